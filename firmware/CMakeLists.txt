@@ -1,0 +1,29 @@
+# socnav::firmware: the executive, the supervisor, configuration, reports, and the programs.
+socnav_add_library(firmware
+  src/config_file.cpp
+  src/config_schema.cpp
+  src/executive.cpp
+  src/firmware.cpp
+  src/json_writer.cpp
+  src/latency_histogram.cpp
+  src/memory_report.cpp
+  src/navigation_summary.cpp
+  src/run_svg.cpp
+  src/sim_session.cpp
+  src/stage_stats.cpp
+  src/stages.cpp
+  src/supervisor.cpp
+  src/timing_report.cpp)
+target_link_libraries(socnav_firmware
+  PUBLIC socnav::hal socnav::hal_sim socnav::drivers socnav::perception socnav::planner
+  PRIVATE yaml-cpp)
+# yaml-cpp reports errors by throwing: its one user is built with exceptions and RTTI.
+set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fexceptions;-frtti")
+
+add_library(socnav_cli STATIC app/cli.cpp)
+target_link_libraries(socnav_cli PRIVATE socnav_loop_options)
+
+foreach(program socnav_sim socnav_fw)
+  add_executable(${program} app/${program}.cpp)
+  target_link_libraries(${program} PRIVATE socnav::firmware socnav_cli socnav_loop_options)
+endforeach()

@@ -1,0 +1,178 @@
+// socnav_fw: the robot program. Reads the configuration, opens the devices it names, and runs the
+// loop in real time until stopped (SIGINT / SIGTERM) or for --cycles cycles. A device that cannot
+// be opened is named, and the program exits non-zero without moving anything.
+#include <csignal>
+#include <cerrno>
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+#include <string_view>
+
+#include "cli.hpp"
+#include "socnav/firmware/config_file.hpp"
+#include "socnav/firmware/firmware.hpp"
+#include "socnav/firmware/memory_report.hpp"
+#include "socnav/firmware/pacer.hpp"
+#include "socnav/firmware/sim_session.hpp"
+#include "socnav/firmware/timing_report.hpp"
+#include "socnav/hal/alloc_counter.hpp"
+#include "socnav/hal/sim/scenario.hpp"
+#include "socnav/hal/sim/sim_world.hpp"
+
+namespace {
+
+using socnav::app::Cli;
+using socnav::app::CliOption;
+namespace fw = socnav::firmware;
+namespace hal = socnav::hal;
+namespace sim = socnav::hal::sim;
+
+constexpr int kExitConfig = 2;
+constexpr int kExitDevice = 3;
+
+constexpr CliOption kOptions[] = {
+    {"config", "FILE", "configuration file (YAML); required"},
+    {"print-config", nullptr, "print the default configuration with its documentation and exit"},
+    {"cycles", "N", "stop after N cycles (default: run until SIGINT or SIGTERM)"},
+    {"json", "FILE", "write the timing and memory report to FILE on exit"},
+};
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+void request_stop(int) { g_stop_requested = 1; }
+
+hal::MonotonicClock g_timing_clock;
+sim::SimWorld g_world;  // used when the configuration names the simulated devices
+
+// Says which configured devices this build cannot open. Returns how many.
+int report_unavailable(const fw::DeviceConfig& d) {
+  int missing = 0;
+  if (d.lidar_driver == "hokuyo_scip") {
+    std::fprintf(stderr,
+                 "socnav_fw: lidar: driver 'hokuyo_scip' (SCIP 2.0 over TCP to %s:%u) is not "
+                 "available in this build\n",
+                 d.lidar_host.c_str(), d.lidar_port);
+    ++missing;
+  }
+  if (d.camera_driver == "openni2") {
+    std::fprintf(stderr,
+                 "socnav_fw: camera: driver 'openni2' (device '%s') is not available in this "
+                 "build; set devices.camera.driver to none to track people by laser alone\n",
+                 d.camera_uri.empty() ? "first found" : d.camera_uri.c_str());
+    ++missing;
+  }
+  if (d.base_driver == "canopen") {
+    std::fprintf(stderr,
+                 "socnav_fw: base: driver 'canopen' (node %u on %s) is not available in this "
+                 "build\n",
+                 d.base_node_id, d.base_can_interface.c_str());
+    ++missing;
+  }
+  return missing;
+}
+
+bool uses_sim(const fw::DeviceConfig& d) {
+  return d.lidar_driver == "sim" || d.camera_driver == "sim" || d.base_driver == "sim";
+}
+bool all_sim(const fw::DeviceConfig& d) {
+  return d.lidar_driver == "sim" && d.base_driver == "sim" &&
+         (d.camera_driver == "sim" || d.camera_driver == "none");
+}
+
+bool write_json(const char* path, const fw::Firmware& firmware) {
+  std::FILE* out = std::fopen(path, "w");
+  if (out == nullptr) {
+    std::fprintf(stderr, "socnav_fw: %s: cannot write: %s\n", path, std::strerror(errno));
+    return false;
+  }
+  fw::JsonWriter json(out);
+  json.begin_object();
+  json.value("program", "socnav_fw");
+  fw::write_timing_json(firmware.executive(), json);
+  fw::MemoryFigures memory;
+  memory.static_bytes = sizeof(fw::Firmware);
+  memory.heap_allocations_after_init = firmware.executive().loop_stats().heap_allocations_after_init;
+  memory.host_stub_bytes = sizeof(sim::SimWorld);
+  memory.malloc_counted = hal::alloc::counts_malloc();
+  fw::write_memory_json(memory, json);
+  json.end_object();
+  json.finish();
+  return std::fclose(out) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Cli cli("socnav_fw", "The socnav robot firmware: runs the control loop on the configured devices.",
+          kOptions);
+  if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : kExitConfig;
+  if (cli.has("print-config")) {
+    fw::print_config(fw::Config{}, stdout);
+    return 0;
+  }
+  const char* config_path = cli.text("config", nullptr);
+  if (config_path == nullptr) {
+    std::fprintf(stderr, "socnav_fw: --config FILE is required (see --print-config)\n");
+    return kExitConfig;
+  }
+  std::uint64_t max_cycles = 0;
+  if (!cli.number("cycles", 0, 1, UINT64_MAX, max_cycles)) return kExitConfig;
+
+  auto loaded = fw::load_config_file(config_path);
+  if (!loaded) {
+    std::fprintf(stderr, "socnav_fw: %s\n", loaded.error().message.c_str());
+    return kExitConfig;
+  }
+  const fw::Config& config = loaded.value();
+  const fw::DeviceConfig& devices = config.devices;
+
+  if (uses_sim(devices) && !all_sim(devices)) {
+    std::fprintf(stderr,
+                 "socnav_fw: %s: the simulated devices come as one world: set lidar and base "
+                 "(and camera, or none) to sim together\n",
+                 config_path);
+    return kExitConfig;
+  }
+  if (report_unavailable(devices) > 0) {
+    std::fprintf(stderr, "socnav_fw: not starting: the robot does not move without its devices\n");
+    return kExitDevice;
+  }
+
+  // Only the simulated world is available so far: run the loop against it in real time.
+  auto scenario = sim::make_scenario(config.sim.scenario.view(), 1);
+  if (!scenario) {
+    std::fprintf(stderr, "socnav_fw: %s\n", scenario.error().message.c_str());
+    return kExitConfig;
+  }
+  if (auto status = g_world.load(scenario.value(), fw::world_settings(config), 1); !status) {
+    std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
+    return kExitDevice;
+  }
+  fw::RobotIo io{&g_world.lidar(), devices.camera_driver == "sim" ? &g_world.camera() : nullptr,
+                 &g_world.base(), &g_world.clock(), &g_timing_clock};
+  static fw::Firmware firmware(io);
+  if (auto status = firmware.init(config); !status) {
+    std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
+    return kExitConfig;
+  }
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  std::printf("socnav_fw: running on the simulated world '%s' at %u us per cycle%s\n",
+              config.sim.scenario.c_str(), config.loop.period_us,
+              max_cycles ? "" : " (Ctrl-C stops)");
+  const hal::TimeNs period_ns = hal::us_to_ns(config.loop.period_us);
+  fw::RealTimePacer pacer(g_timing_clock, period_ns);
+  for (std::uint64_t cycle = 0; !g_stop_requested && (max_cycles == 0 || cycle < max_cycles);
+       ++cycle) {
+    const hal::TimeNs scheduled = pacer.wait_for_next_cycle();
+    firmware.run_cycle(scheduled);
+    g_world.step(period_ns);
+  }
+  (void)g_world.base().stop(g_world.clock().now_ns());
+
+  fw::print_timing_report(firmware.executive(), stdout);
+  if (const char* json_path = cli.text("json", nullptr)) {
+    if (!write_json(json_path, firmware)) return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,169 @@
+// socnav_sim: the firmware on the simulated HAL. Runs a scenario for a number of seeded runs,
+// prints a summary and the timing-budget report, and writes the JSON report and pictures.
+#include <sys/stat.h>
+
+#include <array>
+#include <cerrno>
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+
+#include "cli.hpp"
+#include "socnav/firmware/config_file.hpp"
+#include "socnav/firmware/memory_report.hpp"
+#include "socnav/firmware/navigation_summary.hpp"
+#include "socnav/firmware/run_svg.hpp"
+#include "socnav/firmware/sim_session.hpp"
+#include "socnav/firmware/timing_report.hpp"
+#include "socnav/hal/alloc_counter.hpp"
+#include "socnav/hal/sim/scenario.hpp"
+
+namespace {
+
+using socnav::app::Cli;
+using socnav::app::CliOption;
+namespace fw = socnav::firmware;
+namespace sim = socnav::hal::sim;
+
+constexpr std::size_t kMaxRuns = 1000;
+
+constexpr CliOption kOptions[] = {
+    {"scenario", "NAME", "scenario to run: paper (default) or empty"},
+    {"runs", "N", "number of runs (default 1, at most 1000)"},
+    {"seed", "S", "seed of the first run; run k uses S + k (default 1)"},
+    {"cycles", "N", "cycles per run at most (default: the scenario's time limit)"},
+    {"config", "FILE", "configuration file (default: the built-in defaults)"},
+    {"json", "FILE", "write the machine-readable report to FILE"},
+    {"svg", "DIR", "write a picture of each run into DIR (created if missing)"},
+    {"events", nullptr, "print the supervisor's events of the last run"},
+};
+
+// Static storage: the session holds the world, the firmware and their buffers.
+fw::SimSession g_session;
+std::array<fw::SimRunResult, kMaxRuns> g_results;
+
+void print_run_row(const fw::SimRunResult& r) {
+  char closest[16] = "-";
+  if (r.people > 0) std::snprintf(closest, sizeof closest, "%.2f", r.min_person_distance_m);
+  std::printf("%5" PRIu64 " %4u/%-4u %-4s %7" PRIu64 " %10u %6u %7" PRIu64 " %8.2f %9s\n", r.seed,
+              r.people_looking, r.people, r.reached_goal ? "yes" : "no", r.cycles,
+              r.person_collisions, r.wall_contacts, r.stopped_cycles, r.path_length_m, closest);
+}
+
+bool write_json(const char* path, const fw::NavigationSummary& nav, const char* scenario,
+                std::uint64_t seed) {
+  std::FILE* out = std::fopen(path, "w");
+  if (out == nullptr) {
+    std::fprintf(stderr, "socnav_sim: %s: cannot write: %s\n", path, std::strerror(errno));
+    return false;
+  }
+  fw::JsonWriter json(out);
+  json.begin_object();
+  json.value("program", "socnav_sim");
+  json.value("scenario", scenario);
+  json.value("seed", seed);
+  fw::write_navigation_json(nav, json);
+  fw::write_timing_json(g_session.firmware().executive(), json);
+  fw::MemoryFigures memory;
+  memory.static_bytes = sizeof(fw::Firmware);
+  memory.heap_allocations_after_init =
+      g_session.firmware().executive().loop_stats().heap_allocations_after_init;
+  memory.host_stub_bytes = sizeof(sim::SimWorld);
+  memory.host_stub_heap_allocations = g_session.world_heap_allocations();
+  memory.malloc_counted = socnav::hal::alloc::counts_malloc();
+  fw::write_memory_json(memory, json);
+  json.end_object();
+  json.finish();
+  return std::fclose(out) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Cli cli("socnav_sim", "Runs the socnav firmware against the simulated world.", kOptions);
+  if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
+  std::uint64_t runs = 0, seed = 0, max_cycles = 0;
+  if (!cli.number("runs", 1, 1, kMaxRuns, runs) || !cli.number("seed", 1, 0, UINT32_MAX, seed) ||
+      !cli.number("cycles", 0, 1, 100'000'000, max_cycles)) {
+    return 2;
+  }
+  const char* scenario_name = cli.text("scenario", "paper");
+
+  fw::Config config;
+  if (const char* path = cli.text("config", nullptr)) {
+    auto loaded = fw::load_config_file(path);
+    if (!loaded) {
+      std::fprintf(stderr, "socnav_sim: %s\n", loaded.error().message.c_str());
+      return 2;
+    }
+    config = loaded.value();
+  }
+  // Check the scenario name before starting anything.
+  if (auto probe = sim::make_scenario(scenario_name, seed); !probe) {
+    std::fprintf(stderr, "socnav_sim: %s\n", probe.error().message.c_str());
+    return 2;
+  }
+  const char* svg_dir = cli.text("svg", nullptr);
+  if (svg_dir != nullptr && mkdir(svg_dir, 0755) != 0 && errno != EEXIST) {
+    std::fprintf(stderr, "socnav_sim: %s: cannot create: %s\n", svg_dir, std::strerror(errno));
+    return 2;
+  }
+  if (auto status = g_session.init(config); !status) {
+    std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
+    return 2;
+  }
+
+  std::printf("socnav_sim: scenario %s, %" PRIu64 " run(s) from seed %" PRIu64 ", target %.*s\n",
+              scenario_name, runs, seed, static_cast<int>(fw::kTargetName.size()),
+              fw::kTargetName.data());
+  std::printf("%5s %9s %-4s %7s %10s %6s %7s %8s %9s\n", "seed", "aware", "goal", "cycles",
+              "collisions", "walls", "held", "path_m", "closest_m");
+  for (std::uint64_t k = 0; k < runs; ++k) {
+    auto scenario = sim::make_scenario(scenario_name, seed + k);
+    fw::SimRunResult& result = g_results[k];
+    if (auto status = g_session.run(scenario.value(), seed + k, max_cycles, result); !status) {
+      std::fprintf(stderr, "socnav_sim: run %" PRIu64 ": %s\n", k, status.error().message.c_str());
+      return 1;
+    }
+    print_run_row(result);
+    if (svg_dir != nullptr) {
+      char path[512];
+      std::snprintf(path, sizeof path, "%s/run_%03" PRIu64 "_seed_%" PRIu64 ".svg", svg_dir, k,
+                    seed + k);
+      if (auto status = fw::write_run_svg(path, g_session, result); !status) {
+        std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
+        return 1;
+      }
+    }
+  }
+
+  const fw::NavigationSummary nav = fw::summarise({g_results.data(), runs});
+  std::printf("\nnavigation: reached goal %" PRIu64 "/%" PRIu64 ", person collisions %" PRIu64
+              ", wall contacts %" PRIu64,
+              nav.reached_goal, nav.runs, nav.collisions, nav.wall_contacts);
+  if (nav.runs_with_steps > 0) {
+    std::printf(", steps %.2f +/- %.2f\n", nav.steps_mean, nav.steps_std);
+  } else {
+    std::printf(", steps n/a\n");
+  }
+  if (!g_session.firmware().executive().attached(fw::StageId::kPlan)) {
+    std::printf("note: no planning stage is wired in this build, so the control stage commands "
+                "a stop every cycle and the robot holds its start.\n");
+  }
+  if (cli.has("events")) {
+    const auto& events = g_session.firmware().events().events();
+    std::printf("\nevents of the last run (%zu):\n", events.size());
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      std::printf("  %8.3fs %-7s %s (x%u)\n", socnav::hal::ns_to_s(events[i].stamp_ns),
+                  socnav::hal::to_string(events[i].severity), events[i].text.c_str(),
+                  events[i].repeats + 1);
+    }
+  }
+  std::printf("\n");
+  fw::print_timing_report(g_session.firmware().executive(), stdout);
+
+  if (const char* json_path = cli.text("json", nullptr)) {
+    if (!write_json(json_path, nav, scenario_name, seed)) return 1;
+  }
+  return 0;
+}

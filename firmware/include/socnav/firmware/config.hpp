@@ -1,0 +1,91 @@
+#pragma once
+// The firmware's configuration: one YAML file, read once at init. Every field has a default
+// (the values below) and a range; config_schema.hpp lists them with their documentation, and
+// `socnav_fw --print-config` prints them as a commented YAML file.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "socnav/firmware/stage_table.hpp"
+#include "socnav/hal/fixed_string.hpp"
+
+namespace socnav::firmware {
+
+struct LoopConfig {
+  std::uint32_t period_us = 100'000;      // 10 Hz, the paper's planning rate
+  std::uint32_t plan_margin_us = 5'000;   // kept free after the planner for control and report
+};
+
+struct StageConfig {
+  std::uint32_t budget_us = 0;
+  std::uint32_t rate_divisor = 1;
+};
+
+struct SupervisorSettings {
+  std::uint32_t lidar_timeout_ms = 200;     // 8 scans at 40 Hz
+  std::uint32_t camera_timeout_ms = 500;    // 15 frames at 30 Hz
+  std::uint32_t odometry_timeout_ms = 200;
+  bool camera_required = false;             // without it, people are tracked by laser alone
+  std::uint32_t recovery_cycles = 3;
+};
+
+struct RobotConfig {
+  double max_speed_mps = 0.22;      // the HSR's speed in the paper
+  double max_yaw_rate_radps = 1.5;  // HSR navigation limit
+  double radius_m = 0.215;          // HSR base, 0.43 m across
+};
+
+inline constexpr std::string_view kLidarDrivers[] = {"hokuyo_scip", "sim"};
+inline constexpr std::string_view kCameraDrivers[] = {"none", "openni2", "sim"};
+inline constexpr std::string_view kBaseDrivers[] = {"canopen", "sim"};
+
+struct DeviceConfig {
+  hal::FixedString<32> lidar_driver{"hokuyo_scip"};
+  hal::FixedString<64> lidar_host{"192.168.0.10"};  // the UST-20LX's factory address
+  std::uint32_t lidar_port = 10940;
+  hal::FixedString<32> camera_driver{"openni2"};
+  hal::FixedString<64> camera_uri{""};  // empty: the first OpenNI2 device found
+  hal::FixedString<32> base_driver{"canopen"};
+  hal::FixedString<64> base_can_interface{"can0"};
+  std::uint32_t base_node_id = 1;
+  std::uint32_t base_command_timeout_ms = 300;  // the drive stops when commands stop
+};
+
+inline constexpr std::string_view kSimScenarios[] = {"paper", "empty"};
+
+struct SimConfig {
+  hal::FixedString<32> scenario{"paper"};  // the world socnav_fw runs against with sim drivers
+  std::uint32_t physics_step_us = 5'000;
+  bool render_camera = true;
+  double lidar_noise_m = 0.01;  // UST-20LX: +-40 mm accuracy, about 10 mm repeatability
+};
+
+struct Config {
+  LoopConfig loop;
+  std::array<StageConfig, kStageCount> stages = default_stage_configs(kTargetStageTable);
+  SupervisorSettings supervisor;
+  RobotConfig robot;
+  DeviceConfig devices;
+  SimConfig sim;
+
+  static std::array<StageConfig, kStageCount> default_stage_configs(const StageTable& table) {
+    std::array<StageConfig, kStageCount> out{};
+    for (std::size_t i = 0; i < kStageCount; ++i) {
+      out[i] = {table[i].budget_us, table[i].rate_divisor};
+    }
+    return out;
+  }
+
+  // The target's stage table with this configuration's budgets and rates.
+  StageTable stage_table() const {
+    StageTable table = kTargetStageTable;
+    for (std::size_t i = 0; i < kStageCount; ++i) {
+      table[i].budget_us = stages[i].budget_us;
+      table[i].rate_divisor = stages[i].rate_divisor;
+    }
+    return table;
+  }
+};
+
+}  // namespace socnav::firmware

@@ -1,0 +1,31 @@
+#pragma once
+// The configuration's schema as code: one function walks every field with its path, range and
+// documentation, so that loading, validation and the printed defaults all read the same list.
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "socnav/firmware/config.hpp"
+
+namespace socnav::firmware {
+
+class ConfigVisitor {
+ public:
+  virtual ~ConfigVisitor() = default;
+  virtual void u32(std::string_view path, std::uint32_t& value, std::uint32_t min,
+                   std::uint32_t max, const char* doc) = 0;
+  virtual void f64(std::string_view path, double& value, double min, double max,
+                   const char* doc) = 0;
+  virtual void boolean(std::string_view path, bool& value, const char* doc) = 0;
+  virtual void text(std::string_view path, hal::FixedString<64>& value, const char* doc) = 0;
+  virtual void choice(std::string_view path, hal::FixedString<32>& value,
+                      std::span<const std::string_view> allowed, const char* doc) = 0;
+};
+
+// Visits every field of `config` in file order.
+void visit_config(Config& config, ConfigVisitor& visitor);
+
+// Checks that hold between fields (the budgets fit in the period, ...). Empty when consistent.
+hal::FixedString<256> cross_check(const Config& config);
+
+}  // namespace socnav::firmware

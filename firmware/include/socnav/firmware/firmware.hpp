@@ -1,0 +1,58 @@
+#pragma once
+// The firmware: the executive, the supervisor and the stages over one set of devices, all in
+// static storage. Initialisation is the only phase that may allocate; after init() returns the
+// loop touches no heap, and the executive counts it to prove so.
+#include <cstdint>
+
+#include "socnav/firmware/config.hpp"
+#include "socnav/firmware/executive.hpp"
+#include "socnav/firmware/motion_request.hpp"
+#include "socnav/firmware/robot_io.hpp"
+#include "socnav/firmware/sensor_snapshot.hpp"
+#include "socnav/firmware/stages.hpp"
+#include "socnav/firmware/supervisor.hpp"
+#include "socnav/firmware/telemetry.hpp"
+#include "socnav/hal/event_log.hpp"
+#include "socnav/hal/result.hpp"
+
+namespace socnav::firmware {
+
+class Firmware {
+ public:
+  // `io` must be complete and outlive the firmware. The object is large (it holds a camera
+  // frame): give it static storage.
+  explicit Firmware(const RobotIo& io);
+  Firmware(const Firmware&) = delete;
+  Firmware& operator=(const Firmware&) = delete;
+
+  // Applies the configuration, resets every statistic and starts counting allocations.
+  hal::Status init(const Config& config);
+  // Starts a new run on the same devices (a new simulated episode): clears the supervisor, the
+  // sensor snapshot and the telemetry, keeps the timing statistics.
+  void begin_run();
+  // One cycle of the loop. `scheduled_start_ns` as for Executive::run_cycle.
+  bool run_cycle(hal::TimeNs scheduled_start_ns = -1);
+
+  const Executive& executive() const { return executive_; }
+  const Supervisor& supervisor() const { return supervisor_; }
+  const SensorSnapshot& snapshot() const { return snapshot_; }
+  const TelemetryHistory& telemetry() const { return telemetry_; }
+  const hal::EventLog& events() const { return events_; }
+  const Config& config() const { return config_; }
+  void clear_telemetry() { telemetry_.clear(); }
+
+ private:
+  RobotIo io_;
+  Config config_;
+  hal::EventLog events_;
+  Supervisor supervisor_;
+  Executive executive_;
+  SensorSnapshot snapshot_;
+  MotionRequest motion_request_;
+  TelemetryHistory telemetry_;
+  SenseStage sense_;
+  ControlStage control_;
+  ReportStage report_;
+};
+
+}  // namespace socnav::firmware

@@ -1,0 +1,29 @@
+#pragma once
+// The report's "navigation" block over a set of simulated runs.
+#include <cstdint>
+#include <limits>
+#include <span>
+
+#include "socnav/firmware/json_writer.hpp"
+#include "socnav/firmware/sim_session.hpp"
+
+namespace socnav::firmware {
+
+struct NavigationSummary {
+  std::uint64_t runs = 0;
+  std::uint64_t reached_goal = 0;
+  std::uint64_t collisions = 0;       // robot-person contacts
+  std::uint64_t wall_contacts = 0;
+  std::uint64_t runs_with_steps = 0;  // runs that reached the goal: steps are counted over these
+  double steps_mean = 0.0;            // cycles from start to goal
+  double steps_std = 0.0;
+  // Mean distance to the closest person while the robot waits, by that person's awareness.
+  // NaN (null in JSON) until a planner stage chooses Wait.
+  double wait_distance_aware_mean_m = std::numeric_limits<double>::quiet_NaN();
+  double wait_distance_non_aware_mean_m = std::numeric_limits<double>::quiet_NaN();
+};
+
+NavigationSummary summarise(std::span<const SimRunResult> runs);
+void write_navigation_json(const NavigationSummary& s, JsonWriter& json);
+
+}  // namespace socnav::firmware

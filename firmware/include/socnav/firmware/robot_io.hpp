@@ -1,0 +1,23 @@
+#pragma once
+// The devices the firmware runs with: real drivers on the robot, the simulated world on a host.
+// firmware/ is the one place that picks them.
+#include "socnav/hal/base.hpp"
+#include "socnav/hal/clock.hpp"
+#include "socnav/hal/lidar.hpp"
+#include "socnav/hal/rgbd_camera.hpp"
+
+namespace socnav::firmware {
+
+struct RobotIo {
+  hal::Lidar* lidar = nullptr;
+  hal::RgbdCamera* camera = nullptr;  // optional: people are then tracked by laser alone
+  hal::Base* base = nullptr;
+  const hal::Clock* world_clock = nullptr;  // the robot's time: monotonic, or virtual in sim
+  const hal::Clock* timing_clock = nullptr;  // always the real monotonic clock
+
+  bool complete() const {
+    return lidar != nullptr && base != nullptr && world_clock != nullptr && timing_clock != nullptr;
+  }
+};
+
+}  // namespace socnav::firmware

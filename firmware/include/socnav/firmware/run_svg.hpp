@@ -1,0 +1,11 @@
+#pragma once
+// A picture of one simulated run: the map, the robot's path (grey where the supervisor held it),
+// each person's path, start and goal. Written after the run.
+#include "socnav/firmware/sim_session.hpp"
+#include "socnav/hal/result.hpp"
+
+namespace socnav::firmware {
+
+hal::Status write_run_svg(const char* path, const SimSession& session, const SimRunResult& result);
+
+}  // namespace socnav::firmware

@@ -1,0 +1,18 @@
+#pragma once
+// The timing-budget report, read at a glance (after PX4's `perf` and ArduPilot's scheduler
+// report): a versioned first line, the loop line, one row per stage, the cycle histogram, END.
+// The JSON form carries the same figures under the report's "timing" key.
+#include <cstdio>
+
+#include "socnav/firmware/executive.hpp"
+#include "socnav/firmware/json_writer.hpp"
+
+namespace socnav::firmware {
+
+inline constexpr const char* kTimingReportVersion = "socnav-timing v1";
+
+void print_timing_report(const Executive& executive, std::FILE* out);
+// Writes the "timing" object.
+void write_timing_json(const Executive& executive, JsonWriter& json);
+
+}  // namespace socnav::firmware

@@ -1,0 +1,75 @@
+#include "socnav/firmware/config_schema.hpp"
+
+namespace socnav::firmware {
+
+void visit_config(Config& c, ConfigVisitor& v) {
+  v.u32("loop.period_us", c.loop.period_us, 10'000, 1'000'000,
+        "cycle period in microseconds (100000 = 10 Hz)");
+  v.u32("loop.plan_margin_us", c.loop.plan_margin_us, 0, 500'000,
+        "time kept free after the planner for the control and report stages");
+
+  for (std::size_t i = 0; i < kStageCount; ++i) {
+    hal::FixedString<64> path;
+    const std::string_view name = kTargetStageTable[i].name;
+    path.format("stages.%.*s.budget_us", static_cast<int>(name.size()), name.data());
+    v.u32(path.view(), c.stages[i].budget_us, 0, 1'000'000,
+          "time budget in microseconds; an overrun is counted");
+    path.format("stages.%.*s.rate_divisor", static_cast<int>(name.size()), name.data());
+    v.u32(path.view(), c.stages[i].rate_divisor, 1, 100, "runs every N-th cycle");
+  }
+
+  v.u32("supervisor.lidar_timeout_ms", c.supervisor.lidar_timeout_ms, 10, 5'000,
+        "stop when no new scan arrived for this long");
+  v.u32("supervisor.camera_timeout_ms", c.supervisor.camera_timeout_ms, 10, 5'000,
+        "stop when no new frame arrived for this long (if the camera is required)");
+  v.u32("supervisor.odometry_timeout_ms", c.supervisor.odometry_timeout_ms, 10, 5'000,
+        "stop when the base sent no odometry for this long");
+  v.boolean("supervisor.camera_required", c.supervisor.camera_required,
+            "stop without camera frames (false: track people by laser alone)");
+  v.u32("supervisor.recovery_cycles", c.supervisor.recovery_cycles, 1, 100,
+        "good cycles before a stop reason clears");
+
+  v.f64("robot.max_speed_mps", c.robot.max_speed_mps, 0.01, 1.0, "linear speed limit");
+  v.f64("robot.max_yaw_rate_radps", c.robot.max_yaw_rate_radps, 0.1, 3.0, "turn rate limit");
+  v.f64("robot.radius_m", c.robot.radius_m, 0.05, 1.0, "radius of the base's footprint");
+
+  v.choice("devices.lidar.driver", c.devices.lidar_driver, kLidarDrivers,
+           "lidar driver: Hokuyo SCIP 2.0 over TCP, or the simulated world");
+  v.text("devices.lidar.host", c.devices.lidar_host, "lidar address");
+  v.u32("devices.lidar.port", c.devices.lidar_port, 1, 65'535, "lidar TCP port");
+  v.choice("devices.camera.driver", c.devices.camera_driver, kCameraDrivers,
+           "RGB-D camera driver");
+  v.text("devices.camera.uri", c.devices.camera_uri,
+         "OpenNI2 device URI; empty for the first device found");
+  v.choice("devices.base.driver", c.devices.base_driver, kBaseDrivers,
+           "base driver: CANopen (CiA 402) over SocketCAN, or the simulated world");
+  v.text("devices.base.can_interface", c.devices.base_can_interface, "SocketCAN interface");
+  v.u32("devices.base.node_id", c.devices.base_node_id, 1, 127, "CANopen node id of the drive");
+  v.u32("devices.base.command_timeout_ms", c.devices.base_command_timeout_ms, 20, 2'000,
+        "the base stops when no command arrived for this long");
+
+  v.choice("sim.scenario", c.sim.scenario, kSimScenarios,
+           "simulated world for sim drivers (socnav_sim takes --scenario instead)");
+  v.u32("sim.physics_step_us", c.sim.physics_step_us, 1'000, 50'000,
+        "integration step of the simulated world");
+  v.boolean("sim.render_camera", c.sim.render_camera,
+            "render the simulated camera's images (the people list is always made)");
+  v.f64("sim.lidar_noise_m", c.sim.lidar_noise_m, 0.0, 0.5,
+        "standard deviation of the simulated range noise");
+}
+
+hal::FixedString<256> cross_check(const Config& c) {
+  hal::FixedString<256> problem;
+  std::uint64_t budgets_us = 0;
+  for (const StageConfig& s : c.stages) budgets_us += s.budget_us;
+  if (budgets_us > c.loop.period_us) {
+    problem.format("stages: the budgets add up to %llu us, more than loop.period_us = %u",
+                   static_cast<unsigned long long>(budgets_us), c.loop.period_us);
+  } else if (c.loop.plan_margin_us >= c.loop.period_us) {
+    problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
+                   c.loop.plan_margin_us, c.loop.period_us);
+  }
+  return problem;
+}
+
+}  // namespace socnav::firmware

@@ -1,0 +1,59 @@
+#include "socnav/firmware/firmware.hpp"
+
+#include "socnav/firmware/config_schema.hpp"
+
+namespace socnav::firmware {
+
+Firmware::Firmware(const RobotIo& io)
+    : io_(io),
+      supervisor_(*io.base, events_),
+      executive_(*io.timing_clock),
+      sense_(io_, snapshot_),
+      control_(io_, snapshot_, motion_request_, supervisor_),
+      report_(snapshot_, control_, supervisor_, telemetry_) {}
+
+hal::Status Firmware::init(const Config& config) {
+  if (!io_.complete()) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                            "firmware: lidar, base and both clocks are required");
+  }
+  const hal::FixedString<256> problem = cross_check(config);
+  if (!problem.empty()) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument, "%s", problem.c_str());
+  }
+  config_ = config;
+
+  SupervisorConfig sc;
+  sc.lidar_timeout_ns = hal::ms_to_ns(config.supervisor.lidar_timeout_ms);
+  sc.camera_timeout_ns = hal::ms_to_ns(config.supervisor.camera_timeout_ms);
+  sc.odometry_timeout_ns = hal::ms_to_ns(config.supervisor.odometry_timeout_ms);
+  sc.camera_required = config.supervisor.camera_required;
+  sc.recovery_cycles = config.supervisor.recovery_cycles;
+  supervisor_.configure(sc);
+
+  control_.set_limits({static_cast<float>(config.robot.max_speed_mps),
+                       static_cast<float>(config.robot.max_yaw_rate_radps)});
+
+  executive_.configure(config.stage_table(), config.loop.period_us);
+  executive_.attach(StageId::kSense, sense_);
+  executive_.attach(StageId::kControl, control_);
+  executive_.attach(StageId::kReport, report_);
+  executive_.set_deadline_handler(supervisor_);
+  begin_run();
+  return hal::Status::success();
+}
+
+void Firmware::begin_run() {
+  supervisor_.reset(io_.world_clock->now_ns());
+  snapshot_.status = SensorStatus{};
+  snapshot_.scans_received = snapshot_.frames_received = 0;
+  motion_request_ = MotionRequest{};
+  telemetry_.clear();
+  events_.clear();
+}
+
+bool Firmware::run_cycle(hal::TimeNs scheduled_start_ns) {
+  return executive_.run_cycle(io_.world_clock->now_ns(), scheduled_start_ns);
+}
+
+}  // namespace socnav::firmware

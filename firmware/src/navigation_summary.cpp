@@ -1,0 +1,48 @@
+#include "socnav/firmware/navigation_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace socnav::firmware {
+
+NavigationSummary summarise(std::span<const SimRunResult> runs) {
+  NavigationSummary s;
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  for (const SimRunResult& r : runs) {
+    ++s.runs;
+    s.collisions += r.person_collisions;
+    s.wall_contacts += r.wall_contacts;
+    if (!r.reached_goal) continue;
+    ++s.reached_goal;
+    ++s.runs_with_steps;
+    const double steps = static_cast<double>(r.cycles_to_goal);
+    sum += steps;
+    sum_sq += steps * steps;
+  }
+  if (s.runs_with_steps > 0) {
+    const double n = static_cast<double>(s.runs_with_steps);
+    s.steps_mean = sum / n;
+    s.steps_std = s.runs_with_steps > 1
+                      ? std::sqrt(std::max(0.0, (sum_sq - n * s.steps_mean * s.steps_mean) / (n - 1)))
+                      : 0.0;
+  } else {
+    s.steps_mean = s.steps_std = std::nan("");
+  }
+  return s;
+}
+
+void write_navigation_json(const NavigationSummary& s, JsonWriter& json) {
+  json.begin_object("navigation");
+  json.value("runs", s.runs);
+  json.value("reached_goal", s.reached_goal);
+  json.value("collisions", s.collisions);
+  json.value("wall_contacts", s.wall_contacts);
+  json.value("steps_mean", s.steps_mean);
+  json.value("steps_std", s.steps_std);
+  json.value("wait_distance_aware_mean_m", s.wait_distance_aware_mean_m);
+  json.value("wait_distance_non_aware_mean_m", s.wait_distance_non_aware_mean_m);
+  json.end_object();
+}
+
+}  // namespace socnav::firmware

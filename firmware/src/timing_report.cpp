@@ -1,0 +1,143 @@
+#include "socnav/firmware/timing_report.hpp"
+
+#include <cinttypes>
+
+namespace socnav::firmware {
+namespace {
+
+double rate_hz(const Executive& e, const StageSpec& spec) {
+  return 1e6 / (static_cast<double>(e.period_us()) * spec.rate_divisor);
+}
+
+// Share of all cycle time that the stage used.
+double share_of_cycle(const Executive& e, const StageStats& s) {
+  const double available =
+      static_cast<double>(e.loop_stats().cycles) * static_cast<double>(e.period_us());
+  return available > 0.0 ? static_cast<double>(s.total_us()) / available : 0.0;
+}
+
+const char* kind_name(StageKind kind) {
+  switch (kind) {
+    case StageKind::kEssential: return "essential";
+    case StageKind::kSkippable: return "skippable";
+    case StageKind::kAnytime: return "anytime";
+  }
+  return "?";
+}
+
+}  // namespace
+
+void print_timing_report(const Executive& e, std::FILE* out) {
+  const LoopStats& loop = e.loop_stats();
+  const StageStats& c = loop.cycle;
+  std::fprintf(out, "%s target=%.*s period_us=%u clock=monotonic\n", kTimingReportVersion,
+               static_cast<int>(kTargetName.size()), kTargetName.data(), e.period_us());
+  std::fprintf(out,
+               "loop  cycles=%" PRIu64 " min=%" PRIu64 "us avg=%.1fus p99=%" PRIu64
+               "us max=%" PRIu64 "us misses=%" PRIu64 " slips=%" PRIu64,
+               loop.cycles, c.min_us(), c.mean_us(), c.p99_us(), c.max_us(), loop.deadline_misses,
+               loop.slips);
+  if (loop.start_jitter.count() > 0) {
+    std::fprintf(out, " jitter_p99=%" PRIu64 "us jitter_max=%" PRIu64 "us",
+                 loop.start_jitter.percentile_us(0.99), loop.jitter_max_us);
+  } else {
+    std::fputs(" jitter=n/a(virtual-time)", out);
+  }
+  std::fprintf(out, " heap_after_init=%" PRIu64 "\n", loop.heap_allocations_after_init);
+
+  std::fprintf(out, "%-10s %7s %8s %7s %8s %7s %7s %8s %5s %5s %8s %6s %5s\n", "stage", "rate",
+               "budget", "min", "avg", "p99", "max", "runs", "ovr", "skip", "cpu_avg", "share",
+               "heap");
+  for (const StageSpec& spec : e.table()) {
+    const StageStats& s = e.stage_stats(spec.id);
+    char rate[16];
+    std::snprintf(rate, sizeof rate, "%.1fHz", rate_hz(e, spec));
+    if (!e.attached(spec.id)) {
+      std::fprintf(out, "%-10.*s %7s %8u %7s %8s %7s %7s %8s %5s %5s %8s %6s %5s  (not wired)\n",
+                   static_cast<int>(spec.name.size()), spec.name.data(), rate, spec.budget_us, "-",
+                   "-", "-", "-", "0", "-", "-", "-", "-", "-");
+      continue;
+    }
+    std::fprintf(out,
+                 "%-10.*s %7s %8u %7" PRIu64 " %8.1f %7" PRIu64 " %7" PRIu64 " %8" PRIu64
+                 " %5" PRIu64 " %5" PRIu64 " %8.1f %5.1f%% %5" PRIu64 "\n",
+                 static_cast<int>(spec.name.size()), spec.name.data(), rate, spec.budget_us,
+                 s.min_us(), s.mean_us(), s.p99_us(), s.max_us(), s.count(), s.overruns(),
+                 s.skips(), s.cpu_mean_us(), 100.0 * share_of_cycle(e, s), s.allocations());
+  }
+
+  std::fputs("cycle/period", out);
+  for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
+    if (b < kCycleShareBinEdges.size()) {
+      std::fprintf(out, " <%g%%:%" PRIu64, 100.0 * kCycleShareBinEdges[b], loop.cycle_share_bins[b]);
+    } else {
+      std::fprintf(out, " >=100%%:%" PRIu64, loop.cycle_share_bins[b]);
+    }
+  }
+  std::fputs("\nEND\n", out);
+}
+
+void write_timing_json(const Executive& e, JsonWriter& json) {
+  const LoopStats& loop = e.loop_stats();
+  json.begin_object("timing");
+  json.value("version", kTimingReportVersion);
+  json.value("target", kTargetName);
+  json.value("period_us", e.period_us());
+  json.value("cycles", loop.cycles);
+  json.value("deadline_misses", loop.deadline_misses);
+  json.value("slips", loop.slips);
+  json.value("heap_allocations", loop.heap_allocations_after_init);
+  json.begin_object("cycle");
+  json.value("min_us", loop.cycle.min_us());
+  json.value("mean_us", loop.cycle.mean_us());
+  json.value("p50_us", loop.cycle.p50_us());
+  json.value("p99_us", loop.cycle.p99_us());
+  json.value("max_us", loop.cycle.max_us());
+  json.value("cpu_mean_us", loop.cycle.cpu_mean_us());
+  json.end_object();
+  if (loop.start_jitter.count() > 0) {
+    json.value("jitter_p99_us", loop.start_jitter.percentile_us(0.99));
+    json.value("jitter_max_us", loop.jitter_max_us);
+  } else {
+    json.null("jitter_p99_us");
+    json.null("jitter_max_us");
+  }
+  json.begin_array("cycle_share_histogram");
+  for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
+    json.begin_object();
+    if (b < kCycleShareBinEdges.size()) {
+      json.value("below_share", kCycleShareBinEdges[b]);
+    } else {
+      json.null("below_share");
+    }
+    json.value("cycles", loop.cycle_share_bins[b]);
+    json.end_object();
+  }
+  json.end_array();
+  json.begin_array("stages");
+  for (const StageSpec& spec : e.table()) {
+    const StageStats& s = e.stage_stats(spec.id);
+    json.begin_object();
+    json.value("name", spec.name);
+    json.value("kind", kind_name(spec.kind));
+    json.value("wired", e.attached(spec.id));
+    json.value("rate_hz", rate_hz(e, spec));
+    json.value("budget_us", spec.budget_us);
+    json.value("count", s.count());
+    json.value("min_us", s.min_us());
+    json.value("mean_us", s.mean_us());
+    json.value("p50_us", s.p50_us());
+    json.value("p99_us", s.p99_us());
+    json.value("max_us", s.max_us());
+    json.value("overruns", s.overruns());
+    json.value("skips", s.skips());
+    json.value("cpu_mean_us", s.cpu_mean_us());
+    json.value("share_of_cycle", share_of_cycle(e, s));
+    json.value("heap_allocations", s.allocations());
+    json.end_object();
+  }
+  json.end_array();
+  json.end_object();
+}
+
+}  // namespace socnav::firmware

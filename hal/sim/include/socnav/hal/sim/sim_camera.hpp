@@ -1,0 +1,72 @@
+#pragma once
+// The simulated RGB-D camera (an Xtion on the robot's head). It renders a registered depth and
+// colour image of the walls, floor and people, and lists the people in its field of view with
+// whether each is looking at the robot: the simulated counterpart of person and gaze detection.
+#include <cstdint>
+#include <span>
+
+#include "socnav/hal/rgbd_camera.hpp"
+#include "socnav/hal/sim/sim_lidar.hpp"
+#include "socnav/hal/sim/sim_person.hpp"
+#include "socnav/hal/sim/sim_robot.hpp"
+#include "socnav/hal/static_vector.hpp"
+
+namespace socnav::hal::sim {
+
+class SimMap;
+
+struct CameraModel {
+  std::uint16_t width_px = 640;
+  std::uint16_t height_px = 480;
+  double horizontal_fov_rad = 1.0122909661567112;  // 58 deg
+  double height_m = 1.0;       // optical centre above the floor
+  double depth_min_m = 0.5;
+  double depth_max_m = 6.0;    // beyond this the Xtion gives no depth
+  double wall_height_m = 2.2;
+  TimeNs period_ns = 33'333'333;  // 30 Hz
+  double detection_range_m = 6.0;
+};
+
+struct VisiblePerson {
+  std::uint16_t person_id = 0;
+  double bearing_rad = 0.0;  // in the camera frame, counter-clockwise from the optical axis
+  double range_m = 0.0;
+  // Probability that both eyes rest in the camera's centre rectangle in this frame (p_gaze).
+  double p_gaze = 0.0;
+};
+
+class SimCamera final : public RgbdCamera {
+ public:
+  static constexpr std::size_t kMaxVisible = 16;
+  using VisibleList = StaticVector<VisiblePerson, kMaxVisible>;
+
+  void reset(const CameraModel& model);
+  // Renders the frame taken at `stamp_ns`; with_image false lists the people only.
+  void render(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot,
+              TimeNs stamp_ns, bool with_image);
+  void set_fault(SensorFault fault) { fault_ = fault; }
+
+  ReadResult read_latest(RgbdFrame& out) override;
+  CameraIntrinsics intrinsics() const override { return intrinsics_; }
+  DeviceHealth health() const override;
+
+  // People in view in the latest frame (occluded ones excluded).
+  const VisibleList& visible_people() const { return visible_; }
+  const RgbdFrame& latest() const { return latest_; }
+
+ private:
+  void render_image(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot);
+  void find_visible(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot);
+
+  CameraModel model_;
+  CameraIntrinsics intrinsics_;
+  RgbdFrame latest_;
+  VisibleList visible_;
+  std::uint32_t next_sequence_ = 0;
+  std::uint32_t returned_sequence_ = 0;
+  bool has_frame_ = false;
+  bool returned_any_ = false;
+  SensorFault fault_ = SensorFault::kNone;
+};
+
+}  // namespace socnav::hal::sim

@@ -1,0 +1,68 @@
+#pragma once
+// A simulated pedestrian: a body that walks a predefined path or wanders at random, with two legs
+// (the circles the lidar sees) that swing with the gait, and a gaze behaviour.
+#include <cstdint>
+
+#include "socnav/hal/random.hpp"
+#include "socnav/hal/static_vector.hpp"
+#include "socnav/hal/time.hpp"
+
+namespace socnav::hal::sim {
+
+class SimMap;
+
+struct Point2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
+enum class WalkMode : std::uint8_t {
+  kStand,      // stays where it is
+  kWaypoints,  // walks the waypoints in order, then stands (or loops)
+  kRandom,     // picks a heading, keeps it for a while, turns away from walls
+};
+
+struct PersonSpec {
+  static constexpr std::size_t kMaxWaypoints = 16;
+  Point2 start;
+  WalkMode mode = WalkMode::kStand;
+  StaticVector<Point2, kMaxWaypoints> waypoints;
+  bool loop_waypoints = false;
+  double speed_mps = 0.6;
+  bool looks_at_robot = false;  // gaze behaviour, constant over a run as in the paper
+};
+
+class SimPerson {
+ public:
+  static constexpr double kBodyRadiusM = 0.22;  // for collisions with the robot
+  static constexpr double kLegRadiusM = 0.06;
+  static constexpr double kHipHalfWidthM = 0.10;  // legs stand this far either side of the centre
+  static constexpr double kStrideAmplitudeM = 0.18;
+  static constexpr double kHeightM = 1.70;
+
+  void reset(std::uint16_t id, const PersonSpec& spec, std::uint64_t seed);
+  void step(TimeNs dt_ns, const SimMap& map);
+
+  std::uint16_t id() const { return id_; }
+  Point2 position() const { return position_; }
+  Point2 velocity() const { return velocity_; }
+  bool looks_at_robot() const { return spec_.looks_at_robot; }
+  // Centres of the two legs in the world.
+  void legs(Point2& left, Point2& right) const;
+
+ private:
+  void steer_random(const SimMap& map, double dt_s);
+  void steer_waypoints();
+
+  std::uint16_t id_ = 0;
+  PersonSpec spec_;
+  Random rng_;
+  Point2 position_;
+  Point2 velocity_;
+  double heading_rad_ = 0.0;
+  double gait_phase_rad_ = 0.0;
+  double time_to_turn_s_ = 0.0;
+  std::size_t next_waypoint_ = 0;
+};
+
+}  // namespace socnav::hal::sim

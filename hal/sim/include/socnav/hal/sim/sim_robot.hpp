@@ -1,0 +1,51 @@
+#pragma once
+// The simulated robot: unicycle kinematics with the HSR's speed and acceleration limits.
+#include <cstdint>
+
+#include "socnav/hal/time.hpp"
+
+namespace socnav::hal::sim {
+
+struct RobotLimits {
+  double max_speed_mps = 0.22;      // the paper's figure for the HSR
+  double max_yaw_rate_radps = 1.5;  // HSR navigation limit
+  double max_accel_mps2 = 1.0;
+  double max_yaw_accel_radps2 = 3.0;
+  double radius_m = 0.215;  // HSR base: 0.43 m across
+};
+
+struct RobotPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+class SimRobot {
+ public:
+  void reset(const RobotPose& pose, const RobotLimits& limits);
+  // The velocity the drives try to reach; clamped to the limits.
+  void set_target(double v_mps, double w_radps);
+  // Advances the kinematics by dt; returns the pose it would reach (the world decides whether
+  // that pose is free before accepting it with `accept`).
+  RobotPose predict(TimeNs dt_ns);
+  void accept(const RobotPose& pose);
+  // A bumper stop: velocity to zero at once, as the base's bumper does.
+  void halt();
+
+  const RobotPose& pose() const { return pose_; }
+  double v_mps() const { return v_mps_; }
+  double w_radps() const { return w_radps_; }
+  const RobotLimits& limits() const { return limits_; }
+  double distance_travelled_m() const { return distance_m_; }
+
+ private:
+  RobotLimits limits_;
+  RobotPose pose_;
+  double v_mps_ = 0.0;
+  double w_radps_ = 0.0;
+  double target_v_mps_ = 0.0;
+  double target_w_radps_ = 0.0;
+  double distance_m_ = 0.0;
+};
+
+}  // namespace socnav::hal::sim

@@ -1,0 +1,118 @@
+#include "socnav/hal/sim/sim_world.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace socnav::hal::sim {
+namespace {
+
+// Sub-seeds, so that adding a person does not change what the lidar noise draws.
+constexpr std::uint64_t kLidarSeedSalt = 0x6C696461;   // "lida"
+constexpr std::uint64_t kPersonSeedSalt = 0x70657273;  // "pers"
+
+// The last multiple of `period` in (from, to], or -1 when there is none.
+TimeNs last_tick_in(TimeNs from_ns, TimeNs to_ns, TimeNs period_ns) {
+  const TimeNs tick = to_ns / period_ns * period_ns;
+  return tick > from_ns ? tick : -1;
+}
+
+}  // namespace
+
+Status SimWorld::load(const Scenario& scenario, const WorldSettings& settings,
+                      std::uint64_t seed) {
+  if (settings.physics_step_ns <= 0 || settings.lidar.period_ns <= 0 ||
+      settings.camera.period_ns <= 0) {
+    return Error::make(ErrorCode::kInvalidArgument,
+                       "sim world: physics step and sensor periods must be positive");
+  }
+  Status map_status =
+      map_.assign_ascii(scenario.map_rows.span(), scenario.map_resolution_m,
+                        scenario.map_origin_x_m, scenario.map_origin_y_m);
+  if (!map_status) return map_status;
+  if (map_.disc_collides(scenario.robot_start.x_m, scenario.robot_start.y_m,
+                         settings.robot.radius_m)) {
+    return Error::make(ErrorCode::kInvalidArgument, "scenario '%.*s': the robot starts in a wall",
+                       static_cast<int>(scenario.name.size()), scenario.name.data());
+  }
+  scenario_ = scenario;
+  settings_ = settings;
+  stats_ = WorldStats{};
+  touching_mask_ = 0;
+  clock_.reset(0);
+  robot_.reset(scenario.robot_start, settings.robot);
+  base_.reset(settings.base_command_timeout_ns);
+  lidar_.reset(settings.lidar, seed ^ kLidarSeedSalt);
+  camera_.reset(settings.camera);
+  people_.clear();
+  for (std::size_t k = 0; k < scenario.people.size(); ++k) {
+    SimPerson person;
+    person.reset(static_cast<std::uint16_t>(k), scenario.people[k],
+                 seed ^ (kPersonSeedSalt + 0x9E3779B97F4A7C15ull * (k + 1)));
+    (void)people_.try_push_back(person);  // same capacity as scenario.people
+  }
+  // The first scan and frame exist at t = 0, as a sensor that was running before the loop.
+  lidar_.render(map_, people_.span(), robot_.pose(), 0);
+  camera_.render(map_, people_.span(), robot_.pose(), 0, settings_.render_camera_images);
+  return Status::success();
+}
+
+void SimWorld::step(TimeNs dt_ns) {
+  const TimeNs start_ns = clock_.now_ns();
+  const TimeNs end_ns = start_ns + dt_ns;
+  while (clock_.now_ns() < end_ns) {
+    step_physics(std::min(settings_.physics_step_ns, end_ns - clock_.now_ns()));
+  }
+  render_due_sensors(start_ns, end_ns);
+}
+
+void SimWorld::step_physics(TimeNs dt_ns) {
+  base_.apply(clock_.now_ns());
+  for (SimPerson& person : people_) person.step(dt_ns, map_);
+  move_robot(dt_ns);
+  clock_.advance(dt_ns);
+  const RobotPose& pose = robot_.pose();
+  if (!stats_.reached_goal &&
+      std::hypot(pose.x_m - scenario_.goal.x_m, pose.y_m - scenario_.goal.y_m) <=
+          settings_.goal_tolerance_m) {
+    stats_.reached_goal = true;
+    stats_.goal_time_ns = clock_.now_ns();
+  }
+}
+
+void SimWorld::move_robot(TimeNs dt_ns) {
+  const RobotPose next = robot_.predict(dt_ns);
+  const double radius = settings_.robot.radius_m;
+  if (map_.disc_collides(next.x_m, next.y_m, radius)) {
+    robot_.halt();  // the bumper stops the base; it does not pass through walls
+    ++stats_.wall_contacts;
+  } else {
+    robot_.accept(next);
+  }
+  const RobotPose& pose = robot_.pose();
+  std::uint32_t touching = 0;
+  for (std::size_t k = 0; k < people_.size(); ++k) {
+    const Point2 p = people_[k].position();
+    const double d = std::hypot(p.x_m - pose.x_m, p.y_m - pose.y_m);
+    stats_.min_person_distance_m = std::min(stats_.min_person_distance_m, d);
+    if (d < radius + SimPerson::kBodyRadiusM) touching |= 1u << k;
+  }
+  // A collision is the start of a contact, not every step of it.
+  stats_.person_collisions += static_cast<std::uint32_t>(std::popcount(touching & ~touching_mask_));
+  if (touching != 0) robot_.halt();
+  touching_mask_ = touching;
+}
+
+void SimWorld::render_due_sensors(TimeNs from_ns, TimeNs to_ns) {
+  // Only the newest scan and frame of the interval can be read before the next step, so only
+  // they are rendered (with the world as it is at the end of the step).
+  const TimeNs lidar_tick = last_tick_in(from_ns, to_ns, settings_.lidar.period_ns);
+  if (lidar_tick >= 0) lidar_.render(map_, people_.span(), robot_.pose(), lidar_tick);
+  const TimeNs camera_tick = last_tick_in(from_ns, to_ns, settings_.camera.period_ns);
+  if (camera_tick >= 0) {
+    camera_.render(map_, people_.span(), robot_.pose(), camera_tick,
+                   settings_.render_camera_images);
+  }
+}
+
+}  // namespace socnav::hal::sim

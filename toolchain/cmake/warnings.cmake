@@ -1,0 +1,19 @@
+# Compile options for the project's own code. Loop code is built without exceptions and RTTI
+# (the few translation units that talk to exception-throwing libraries opt back in).
+add_library(socnav_build_options INTERFACE)
+target_compile_options(socnav_build_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
+  -Wimplicit-fallthrough -Wcast-align -Wmissing-declarations
+  $<$<BOOL:${SOCNAV_WERROR}>:-Werror>)
+
+add_library(socnav_loop_options INTERFACE)
+target_compile_options(socnav_loop_options INTERFACE -fno-exceptions -fno-rtti)
+target_link_libraries(socnav_loop_options INTERFACE socnav_build_options)
+
+# socnav_add_library(NAME ...sources): one library per folder, public headers in include/.
+function(socnav_add_library name)
+  add_library(socnav_${name} STATIC ${ARGN})
+  add_library(socnav::${name} ALIAS socnav_${name})
+  target_include_directories(socnav_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(socnav_${name} PRIVATE socnav_loop_options)
+endfunction()

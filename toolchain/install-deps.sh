@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Installs the Debian packages socnav builds and tests with.
+#   toolchain/install-deps.sh            host toolchain and libraries
+#   toolchain/install-deps.sh --cross    also the aarch64 and armhf cross toolchains, the targets'
+#                                        runtime libraries (Debian multiarch) and qemu-user
+# Safe to run again: apt-get skips what is already there.
+set -euo pipefail
+
+want_cross=0
+for arg in "$@"; do
+  case "$arg" in
+    --cross) want_cross=1 ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    *) echo "install-deps.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+apt_install() {
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "$@"
+}
+
+host_packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  libeigen3-dev libyaml-cpp-dev
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  libopencv-dev opencv-data libopenni2-dev
+)
+
+if [ "$want_cross" -eq 1 ]; then
+  # The targets' C library and yaml-cpp come from Debian multiarch; the loaders they install
+  # (/lib/ld-linux-aarch64.so.1, /lib/ld-linux-armhf.so.3) are what qemu-user runs.
+  for arch in arm64 armhf; do
+    dpkg --print-foreign-architectures | grep -qx "$arch" || "${sudo_cmd[@]}" dpkg --add-architecture "$arch"
+  done
+fi
+
+"${sudo_cmd[@]}" apt-get update
+apt_install "${host_packages[@]}"
+
+if [ "$want_cross" -eq 1 ]; then
+  apt_install g++-aarch64-linux-gnu g++-arm-linux-gnueabihf qemu-user-static
+  # --no-remove: never let a foreign-architecture package take a host package with it.
+  apt_install --no-remove libc6:arm64 libstdc++6:arm64 libyaml-cpp0.7:arm64 \
+                          libc6:armhf libstdc++6:armhf libyaml-cpp0.7:armhf
+fi
+echo "install-deps.sh: done"
