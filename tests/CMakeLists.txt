@@ -1,1 +1,62 @@
-# tests
+# GoogleTest suites under CTest. Cross builds run the same suites under qemu-user through
+# CMAKE_CROSSCOMPILING_EMULATOR; tests are discovered at test time so the build never runs them.
+include(GoogleTest)
+
+function(socnav_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main
+                        socnav_build_options)
+  target_compile_definitions(${name} PRIVATE SOCNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 300)
+endfunction()
+
+socnav_add_test(hal_tests
+  SOURCES
+    unit/hal/alloc_counter_test.cpp
+    unit/hal/event_log_test.cpp
+    unit/hal/random_test.cpp
+    unit/hal/ring_buffer_test.cpp
+    unit/hal/static_arena_test.cpp
+    unit/hal/static_vector_test.cpp
+  LIBS socnav::hal)
+
+socnav_add_test(sim_tests
+  SOURCES
+    unit/sim/scenario_test.cpp
+    unit/sim/sim_base_test.cpp
+    unit/sim/sim_camera_test.cpp
+    unit/sim/sim_lidar_test.cpp
+    unit/sim/sim_map_test.cpp
+    unit/sim/sim_world_test.cpp
+  LIBS socnav::hal_sim)
+
+socnav_add_test(firmware_tests
+  SOURCES
+    unit/firmware/config_file_test.cpp
+    unit/firmware/executive_test.cpp
+    unit/firmware/json_writer_test.cpp
+    unit/firmware/latency_histogram_test.cpp
+    unit/firmware/sim_session_test.cpp
+    unit/firmware/supervisor_test.cpp
+  LIBS socnav::firmware)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  # The programs, as a user runs them (host only: they are the same code as above).
+  add_test(NAME socnav_sim_paper_json
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper.json
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim.cmake)
+  add_test(NAME socnav_fw_names_missing_devices
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
+            -DCONFIG=${PROJECT_SOURCE_DIR}/firmware/config/robot.yaml
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_devices.cmake)
+  add_test(NAME socnav_fw_sim_realtime
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
+            -DCONFIG=${PROJECT_SOURCE_DIR}/firmware/config/sim.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fw.json
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_sim.cmake)
+endif()
+
+if(SOCNAV_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -45,7 +45,9 @@ class SimSession {
                   std::uint64_t max_cycles, SimRunResult& result);
 
   const Firmware& firmware() const { return firmware_; }
+  Firmware& firmware() { return firmware_; }
   const hal::sim::SimWorld& world() const { return world_; }
+  hal::sim::SimWorld& world() { return world_; }  // for fault injection
   const PersonTrail& trail(std::size_t person) const { return trails_[person]; }
   // Heap allocations made while stepping the world (outside the firmware's cycles).
   std::uint64_t world_heap_allocations() const { return world_allocations_; }
