@@ -9,6 +9,8 @@ option(SOCNAV_BUILD_TESTS "Build the GoogleTest unit tests" ON)
 option(SOCNAV_BUILD_BENCHMARKS "Build the Google Benchmark programs (host only)" ON)
 option(SOCNAV_WITH_OPENCV "Build the camera vision stages that need OpenCV" OFF)
 option(SOCNAV_WITH_OPENNI2 "Build the Xtion driver that needs OpenNI2" OFF)
+# UBSan's vptr check needs RTTI, so the sanitizer preset turns this off.
+option(SOCNAV_NO_RTTI "Build the loop libraries without RTTI" ON)
 option(SOCNAV_WERROR "Treat warnings as errors in the project's own code" ON)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  const fw::NavigationSummary nav = fw::summarise({g_results.data(), runs});
+  const fw::NavigationSummary nav = fw::summarise({g_results.data(), static_cast<std::size_t>(runs)});
   std::printf("\nnavigation: reached goal %" PRIu64 "/%" PRIu64 ", person collisions %" PRIu64
               ", wall contacts %" PRIu64,
               nav.reached_goal, nav.runs, nav.collisions, nav.wall_contacts);

@@ -60,7 +60,7 @@ void print_timing_report(const Executive& e, std::FILE* out) {
     }
     std::fprintf(out,
                  "%-10.*s %7s %8u %7" PRIu64 " %8.1f %7" PRIu64 " %7" PRIu64 " %8" PRIu64
-                 " %5" PRIu64 " %5" PRIu64 " %8.1f %5.1f%% %5" PRIu64 "\n",
+                 " %5" PRIu64 " %5" PRIu64 " %8.1f %5.2f%% %5" PRIu64 "\n",
                  static_cast<int>(spec.name.size()), spec.name.data(), rate, spec.budget_us,
                  s.min_us(), s.mean_us(), s.p99_us(), s.max_us(), s.count(), s.overruns(),
                  s.skips(), s.cpu_mean_us(), 100.0 * share_of_cycle(e, s), s.allocations());

@@ -4,10 +4,13 @@ add_library(socnav_build_options INTERFACE)
 target_compile_options(socnav_build_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual
   -Wimplicit-fallthrough -Wcast-align -Wmissing-declarations
-  $<$<BOOL:${SOCNAV_WERROR}>:-Werror>)
+  $<$<BOOL:${SOCNAV_WERROR}>:-Werror>
+  # GCC notes an ABI change of GCC 7.1 on 32-bit ARM; nothing here crosses that boundary.
+  $<$<STREQUAL:${CMAKE_SYSTEM_PROCESSOR},arm>:-Wno-psabi>)
 
 add_library(socnav_loop_options INTERFACE)
-target_compile_options(socnav_loop_options INTERFACE -fno-exceptions -fno-rtti)
+target_compile_options(socnav_loop_options INTERFACE -fno-exceptions
+                       $<$<BOOL:${SOCNAV_NO_RTTI}>:-fno-rtti>)
 target_link_libraries(socnav_loop_options INTERFACE socnav_build_options)
 
 # socnav_add_library(NAME ...sources): one library per folder, public headers in include/.

@@ -65,8 +65,11 @@ class StaticVector {
     size_ = 0;
   }
 
-  T* data() { return std::launder(reinterpret_cast<T*>(storage_)); }
-  const T* data() const { return std::launder(reinterpret_cast<const T*>(storage_)); }
+  // storage_ is aligned for T; going through void* says so to the compiler.
+  T* data() { return std::launder(static_cast<T*>(static_cast<void*>(storage_))); }
+  const T* data() const {
+    return std::launder(static_cast<const T*>(static_cast<const void*>(storage_)));
+  }
   // Unchecked, as std::vector's; callers index below size().
   T& operator[](size_type i) { return data()[i]; }
   const T& operator[](size_type i) const { return data()[i]; }
