@@ -15,7 +15,6 @@
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/sim_session.hpp"
 #include "socnav/firmware/timing_report.hpp"
-#include "socnav/hal/alloc_counter.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/hal/sim/sim_world.hpp"
 
@@ -88,11 +87,8 @@ bool write_json(const char* path, const fw::Firmware& firmware) {
   json.begin_object();
   json.value("program", "socnav_fw");
   fw::write_timing_json(firmware.executive(), json);
-  fw::MemoryFigures memory;
-  memory.static_bytes = sizeof(fw::Firmware);
-  memory.heap_allocations_after_init = firmware.executive().loop_stats().heap_allocations_after_init;
+  fw::MemoryFigures memory = fw::memory_figures(firmware);
   memory.host_stub_bytes = sizeof(sim::SimWorld);
-  memory.malloc_counted = hal::alloc::counts_malloc();
   fw::write_memory_json(memory, json);
   json.end_object();
   json.finish();

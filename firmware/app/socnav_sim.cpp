@@ -15,7 +15,6 @@
 #include "socnav/firmware/run_svg.hpp"
 #include "socnav/firmware/sim_session.hpp"
 #include "socnav/firmware/timing_report.hpp"
-#include "socnav/hal/alloc_counter.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 
 namespace {
@@ -64,13 +63,9 @@ bool write_json(const char* path, const fw::NavigationSummary& nav, const char* 
   json.value("seed", seed);
   fw::write_navigation_json(nav, json);
   fw::write_timing_json(g_session.firmware().executive(), json);
-  fw::MemoryFigures memory;
-  memory.static_bytes = sizeof(fw::Firmware);
-  memory.heap_allocations_after_init =
-      g_session.firmware().executive().loop_stats().heap_allocations_after_init;
+  fw::MemoryFigures memory = fw::memory_figures(g_session.firmware());
   memory.host_stub_bytes = sizeof(sim::SimWorld);
   memory.host_stub_heap_allocations = g_session.world_heap_allocations();
-  memory.malloc_counted = socnav::hal::alloc::counts_malloc();
   fw::write_memory_json(memory, json);
   json.end_object();
   json.finish();

@@ -1,6 +1,17 @@
 #include "socnav/firmware/memory_report.hpp"
 
+#include "socnav/firmware/firmware.hpp"
+#include "socnav/hal/alloc_counter.hpp"
+
 namespace socnav::firmware {
+
+MemoryFigures memory_figures(const Firmware& firmware) {
+  MemoryFigures m;
+  m.static_bytes = sizeof(Firmware);
+  m.heap_allocations_after_init = firmware.executive().loop_stats().heap_allocations_after_init;
+  m.malloc_counted = hal::alloc::counts_malloc();
+  return m;
+}
 
 void write_memory_json(const MemoryFigures& m, JsonWriter& json) {
   json.begin_object("memory");

@@ -40,20 +40,18 @@ void SimCamera::reset(const CameraModel& model) {
                                  model_.width_px, model_.height_px};
   latest_.intrinsics = intrinsics_;
   visible_.clear();
-  has_frame_ = returned_any_ = false;
-  returned_sequence_ = 0;
-  fault_ = SensorFault::kNone;
+  link_.reset();
 }
 
 void SimCamera::render(const SimMap& map, std::span<const SimPerson> people,
                        const RobotPose& robot, TimeNs stamp_ns, bool with_image) {
-  if (fault_ != SensorFault::kNone) return;
+  if (!link_.delivering()) return;
   latest_.stamp_ns = stamp_ns;
   latest_.sequence = static_cast<std::uint32_t>(stamp_ns / model_.period_ns);
   latest_.intrinsics = intrinsics_;
   if (with_image) render_image(map, people, robot);
   find_visible(map, people, robot);
-  has_frame_ = true;
+  link_.publish(latest_.sequence);
 }
 
 void SimCamera::render_image(const SimMap& map, std::span<const SimPerson> people,
@@ -138,10 +136,8 @@ void SimCamera::find_visible(const SimMap& map, std::span<const SimPerson> peopl
 }
 
 ReadResult SimCamera::read_latest(RgbdFrame& out) {
-  if (fault_ == SensorFault::kDisconnect) return ReadResult::kUnavailable;
-  if (!has_frame_ || (returned_any_ && latest_.sequence == returned_sequence_)) {
-    return ReadResult::kNoNewData;
-  }
+  const ReadResult result = link_.take();
+  if (result != ReadResult::kNew) return result;
   // Copy only the pixels in use: a full frame is 1.5 MB.
   const std::uint32_t pixels = std::uint32_t{model_.width_px} * model_.height_px;
   out.stamp_ns = latest_.stamp_ns;
@@ -149,15 +145,7 @@ ReadResult SimCamera::read_latest(RgbdFrame& out) {
   out.intrinsics = latest_.intrinsics;
   std::copy_n(latest_.rgb.begin(), 3 * pixels, out.rgb.begin());
   std::copy_n(latest_.depth_mm.begin(), pixels, out.depth_mm.begin());
-  returned_sequence_ = latest_.sequence;
-  returned_any_ = true;
   return ReadResult::kNew;
-}
-
-DeviceHealth SimCamera::health() const {
-  DeviceHealth health;
-  health.state = fault_ == SensorFault::kDisconnect ? DeviceState::kDisconnected : DeviceState::kOk;
-  return health;
 }
 
 }  // namespace socnav::hal::sim

@@ -19,14 +19,12 @@ void SimLidar::reset(const LidarModel& model, std::uint64_t seed) {
   model_.beam_count = std::min(model_.beam_count, LidarScan::kMaxBeams);
   rng_.reseed(seed);
   latest_ = LidarScan{};
-  has_scan_ = returned_any_ = false;
-  returned_sequence_ = 0;
-  fault_ = SensorFault::kNone;
+  link_.reset();
 }
 
 void SimLidar::render(const SimMap& map, std::span<const SimPerson> people,
                       const RobotPose& robot, TimeNs stamp_ns) {
-  if (fault_ != SensorFault::kNone) return;  // a stalled or unplugged sensor sends nothing
+  if (!link_.delivering()) return;
   const double c = std::cos(robot.yaw_rad);
   const double s = std::sin(robot.yaw_rad);
   const double sx = robot.x_m + c * model_.mount_x_m - s * model_.mount_y_m;
@@ -65,25 +63,13 @@ void SimLidar::render(const SimMap& map, std::span<const SimPerson> people,
     latest_.ranges_m[beam] = valid ? static_cast<float>(range) : LidarScan::kNoReturn;
     latest_.intensities[beam] = valid ? intensity : 0.0f;
   }
-  has_scan_ = true;
+  link_.publish(latest_.sequence);
 }
 
 ReadResult SimLidar::read_latest(LidarScan& out) {
-  if (fault_ == SensorFault::kDisconnect) return ReadResult::kUnavailable;
-  if (!has_scan_ || (returned_any_ && latest_.sequence == returned_sequence_)) {
-    return ReadResult::kNoNewData;
-  }
-  out = latest_;
-  returned_sequence_ = latest_.sequence;
-  returned_any_ = true;
-  return ReadResult::kNew;
-}
-
-DeviceHealth SimLidar::health() const {
-  DeviceHealth health;
-  // A stall looks healthy from the driver's side: only the supervisor's freshness check sees it.
-  health.state = fault_ == SensorFault::kDisconnect ? DeviceState::kDisconnected : DeviceState::kOk;
-  return health;
+  const ReadResult result = link_.take();
+  if (result == ReadResult::kNew) out = latest_;
+  return result;
 }
 
 }  // namespace socnav::hal::sim

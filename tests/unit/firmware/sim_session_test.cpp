@@ -31,9 +31,13 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kSense).count(), 10'000u);
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kSense).allocations(), 0u);
   // The sense stage saw the sensors' rates: one new scan per cycle, and the supervisor never
-  // had to stop the robot.
+  // found a sensor stale (those checks run on the virtual clock; a deadline miss, which depends
+  // on how loaded the host is, is not asserted on here).
   EXPECT_EQ(session->firmware().snapshot().scans_received, 10'000u);
-  EXPECT_EQ(result.stopped_cycles, 0u);
+  const Supervisor& supervisor = session->firmware().supervisor();
+  EXPECT_EQ(supervisor.stop_count(StopReason::kLidarStale), 0u);
+  EXPECT_EQ(supervisor.stop_count(StopReason::kOdometryStale), 0u);
+  EXPECT_EQ(supervisor.stop_count(StopReason::kBaseFault), 0u);
 }
 
 TEST(SimSession, WithoutAPlannerTheRobotHoldsStill) {
@@ -54,7 +58,7 @@ TEST(SimSession, AStalledLidarMakesTheSupervisorHoldTheRobot) {
   auto scenario = hal::sim::make_scenario("empty", 1);
   SimRunResult result;
   ASSERT_TRUE(session->run(scenario.value(), 1, 5, result));
-  EXPECT_EQ(result.stopped_cycles, 0u);
+  EXPECT_EQ(session->firmware().supervisor().stop_count(StopReason::kLidarStale), 0u);
   // Same world, sensor stalls from the start: after the 200 ms timeout the robot is held.
   hal::sim::SimWorld& world = session->world();
   ASSERT_TRUE(world.load(scenario.value(), world_settings(Config{}), 1));

@@ -15,6 +15,10 @@ struct MemoryFigures {
   bool malloc_counted = false;  // false under a sanitizer: then only operator new is counted
 };
 
+class Firmware;
+
+// The figures of a firmware as it stands; the host stub's are filled in by the caller that has one.
+MemoryFigures memory_figures(const Firmware& firmware);
 void write_memory_json(const MemoryFigures& m, JsonWriter& json);
 
 }  // namespace socnav::firmware

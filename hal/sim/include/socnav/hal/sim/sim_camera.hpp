@@ -6,7 +6,7 @@
 #include <span>
 
 #include "socnav/hal/rgbd_camera.hpp"
-#include "socnav/hal/sim/sim_lidar.hpp"
+#include "socnav/hal/sim/sensor_link.hpp"
 #include "socnav/hal/sim/sim_person.hpp"
 #include "socnav/hal/sim/sim_robot.hpp"
 #include "socnav/hal/static_vector.hpp"
@@ -44,11 +44,11 @@ class SimCamera final : public RgbdCamera {
   // Renders the frame taken at `stamp_ns`; with_image false lists the people only.
   void render(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot,
               TimeNs stamp_ns, bool with_image);
-  void set_fault(SensorFault fault) { fault_ = fault; }
+  void set_fault(SensorFault fault) { link_.set_fault(fault); }
 
   ReadResult read_latest(RgbdFrame& out) override;
   CameraIntrinsics intrinsics() const override { return intrinsics_; }
-  DeviceHealth health() const override;
+  DeviceHealth health() const override { return link_.health(); }
 
   // People in view in the latest frame (occluded ones excluded).
   const VisibleList& visible_people() const { return visible_; }
@@ -62,11 +62,7 @@ class SimCamera final : public RgbdCamera {
   CameraIntrinsics intrinsics_;
   RgbdFrame latest_;
   VisibleList visible_;
-  std::uint32_t next_sequence_ = 0;
-  std::uint32_t returned_sequence_ = 0;
-  bool has_frame_ = false;
-  bool returned_any_ = false;
-  SensorFault fault_ = SensorFault::kNone;
+  SensorLink link_;
 };
 
 }  // namespace socnav::hal::sim

@@ -6,6 +6,7 @@
 
 #include "socnav/hal/lidar.hpp"
 #include "socnav/hal/random.hpp"
+#include "socnav/hal/sim/sensor_link.hpp"
 #include "socnav/hal/sim/sim_person.hpp"
 #include "socnav/hal/sim/sim_robot.hpp"
 
@@ -26,22 +27,16 @@ struct LidarModel {
   double mount_yaw_rad = 0.0;
 };
 
-enum class SensorFault : std::uint8_t {
-  kNone,
-  kStall,       // connected, but no new data
-  kDisconnect,  // the link is gone
-};
-
 class SimLidar final : public Lidar {
  public:
   void reset(const LidarModel& model, std::uint64_t seed);
   // Renders the scan taken at `stamp_ns` (called by the world as it steps).
   void render(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot,
               TimeNs stamp_ns);
-  void set_fault(SensorFault fault) { fault_ = fault; }
+  void set_fault(SensorFault fault) { link_.set_fault(fault); }
 
   ReadResult read_latest(LidarScan& out) override;
-  DeviceHealth health() const override;
+  DeviceHealth health() const override { return link_.health(); }
 
   const LidarModel& model() const { return model_; }
   const LidarScan& latest() const { return latest_; }
@@ -50,11 +45,7 @@ class SimLidar final : public Lidar {
   LidarModel model_;
   Random rng_;
   LidarScan latest_;
-  std::uint32_t next_sequence_ = 0;
-  std::uint32_t returned_sequence_ = 0;
-  bool has_scan_ = false;
-  bool returned_any_ = false;
-  SensorFault fault_ = SensorFault::kNone;
+  SensorLink link_;
 };
 
 }  // namespace socnav::hal::sim
