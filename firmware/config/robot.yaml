@@ -19,4 +19,4 @@ devices:
     driver: canopen
     can_interface: "can0"
     node_id: 1
-    command_timeout_ms: 300
+    command_timeout_ms: 150

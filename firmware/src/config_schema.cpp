@@ -68,6 +68,10 @@ hal::FixedString<256> cross_check(const Config& c) {
   } else if (c.loop.plan_margin_us >= c.loop.period_us) {
     problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
                    c.loop.plan_margin_us, c.loop.period_us);
+  } else if (std::uint64_t{c.devices.base_command_timeout_ms} * 1000 <= c.loop.period_us) {
+    problem.format("devices.base.command_timeout_ms = %u must be longer than one cycle "
+                   "(loop.period_us = %u), or the base stops between commands",
+                   c.devices.base_command_timeout_ms, c.loop.period_us);
   }
   return problem;
 }

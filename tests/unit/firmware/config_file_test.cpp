@@ -86,6 +86,11 @@ TEST(ConfigFile, BudgetsMustFitThePeriod) {
   EXPECT_NE(m.find("budgets add up"), std::string::npos) << m;
 }
 
+TEST(ConfigFile, TheBaseWatchdogMustOutlastACycle) {
+  const std::string m = message_of("devices:\n  base:\n    command_timeout_ms: 100\n");
+  EXPECT_NE(m.find("longer than one cycle"), std::string::npos) << m;
+}
+
 TEST(ConfigFile, AMissingFileIsAnError) {
   auto result = load_config_file("/nonexistent/socnav.yaml");
   ASSERT_FALSE(result);

@@ -68,11 +68,13 @@ TEST(SimWorld, WallsStopTheRobot) {
   EXPECT_LE(world->robot().pose().y_m, 2.25 - world->robot().limits().radius_m + 0.01);
 }
 
-TEST(SimWorld, StepsWithoutTheHeap) {
+TEST(SimWorld, StepsWithoutTheHeapImagesIncluded) {
   auto world = std::make_unique<SimWorld>();
   auto scenario = make_scenario("paper", 5);
   ASSERT_TRUE(scenario);
-  ASSERT_TRUE(world->load(scenario.value(), WorldSettings{}, 5));
+  WorldSettings settings;
+  settings.render_camera_images = true;
+  ASSERT_TRUE(world->load(scenario.value(), settings, 5));
   alloc::Scope scope;
   for (int c = 0; c < 20; ++c) world->step(100 * kNsPerMs);
   EXPECT_EQ(scope.allocations(), 0u);

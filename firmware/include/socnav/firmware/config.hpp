@@ -49,7 +49,9 @@ struct DeviceConfig {
   hal::FixedString<32> base_driver{"canopen"};
   hal::FixedString<64> base_can_interface{"can0"};
   std::uint32_t base_node_id = 1;
-  std::uint32_t base_command_timeout_ms = 300;  // the drive stops when commands stop
+  // The drive stops when commands stop: 1.5 cycles, so one missing command stops the base within
+  // the next cycle.
+  std::uint32_t base_command_timeout_ms = 150;
 };
 
 inline constexpr std::string_view kSimScenarios[] = {"paper", "empty"};
@@ -57,7 +59,8 @@ inline constexpr std::string_view kSimScenarios[] = {"paper", "empty"};
 struct SimConfig {
   hal::FixedString<32> scenario{"paper"};  // the world socnav_fw runs against with sim drivers
   std::uint32_t physics_step_us = 5'000;
-  bool render_camera = true;
+  // Off by default: no stage reads camera images yet (the people list stands in for vision).
+  bool render_camera = false;
   double lidar_noise_m = 0.01;  // UST-20LX: +-40 mm accuracy, about 10 mm repeatability
 };
 

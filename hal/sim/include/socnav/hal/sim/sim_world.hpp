@@ -21,9 +21,9 @@ struct WorldSettings {
   RobotLimits robot;
   LidarModel lidar;
   CameraModel camera;
-  bool render_camera_images = true;  // the people list is always produced
+  bool render_camera_images = false;  // the people list is always produced
   TimeNs physics_step_ns = 5 * kNsPerMs;
-  TimeNs base_command_timeout_ns = 300 * kNsPerMs;
+  TimeNs base_command_timeout_ns = 150 * kNsPerMs;
   double goal_tolerance_m = 0.375;  // half a planning cell
 };
 
