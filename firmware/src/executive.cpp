@@ -28,8 +28,7 @@ bool Executive::run_cycle(hal::TimeNs world_now_ns, hal::TimeNs scheduled_start_
   if (scheduled_start_ns >= 0) {
     const hal::TimeNs late_ns = start_ns - scheduled_start_ns;
     const std::uint64_t jitter_us = to_us(late_ns < 0 ? -late_ns : late_ns);
-    loop_.start_jitter.record(jitter_us);
-    if (jitter_us > loop_.jitter_max_us) loop_.jitter_max_us = jitter_us;
+    loop_.start_jitter.record(jitter_us, 0, false, 0);
     if (late_ns >= period_ns) ++loop_.slips;
   }
 

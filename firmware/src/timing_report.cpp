@@ -39,7 +39,7 @@ void print_timing_report(const Executive& e, std::FILE* out) {
                loop.slips);
   if (loop.start_jitter.count() > 0) {
     std::fprintf(out, " jitter_p99=%" PRIu64 "us jitter_max=%" PRIu64 "us",
-                 loop.start_jitter.percentile_us(0.99), loop.jitter_max_us);
+                 loop.start_jitter.p99_us(), loop.start_jitter.max_us());
   } else {
     std::fputs(" jitter=n/a(virtual-time)", out);
   }
@@ -96,8 +96,8 @@ void write_timing_json(const Executive& e, JsonWriter& json) {
   json.value("cpu_mean_us", loop.cycle.cpu_mean_us());
   json.end_object();
   if (loop.start_jitter.count() > 0) {
-    json.value("jitter_p99_us", loop.start_jitter.percentile_us(0.99));
-    json.value("jitter_max_us", loop.jitter_max_us);
+    json.value("jitter_p99_us", loop.start_jitter.p99_us());
+    json.value("jitter_max_us", loop.start_jitter.max_us());
   } else {
     json.null("jitter_p99_us");
     json.null("jitter_max_us");

@@ -123,7 +123,7 @@ TEST_F(ExecutiveTest, MeasuresStartJitterAndSlipsOnlyWhenPaced) {
   EXPECT_EQ(exec_.loop_stats().start_jitter.count(), 0u);
   const hal::TimeNs now = clock_.now_ns();
   exec_.run_cycle(0, now - 250 * hal::kNsPerUs);  // started 250 us late
-  EXPECT_EQ(exec_.loop_stats().jitter_max_us, 250u);
+  EXPECT_EQ(exec_.loop_stats().start_jitter.max_us(), 250u);
   EXPECT_EQ(exec_.loop_stats().slips, 0u);
   exec_.run_cycle(0, clock_.now_ns() - 150'000 * hal::kNsPerUs);  // 1.5 periods late
   EXPECT_EQ(exec_.loop_stats().slips, 1u);

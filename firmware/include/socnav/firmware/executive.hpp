@@ -28,8 +28,7 @@ struct LoopStats {
   std::uint64_t deadline_misses = 0;
   std::uint64_t slips = 0;  // cycles that started a whole period or more late (real-time pacing)
   StageStats cycle;         // whole-cycle duration
-  LatencyHistogram start_jitter;  // |actual - scheduled start|, real-time pacing only
-  std::uint64_t jitter_max_us = 0;
+  StageStats start_jitter;  // |actual - scheduled start|, real-time pacing only
   std::uint64_t heap_allocations_after_init = 0;  // in cycles, stages and between them
   std::array<std::uint64_t, kCycleShareBinEdges.size() + 1> cycle_share_bins{};
 };
