@@ -7,6 +7,7 @@ socnav_add_library(firmware
   src/json_writer.cpp
   src/latency_histogram.cpp
   src/memory_report.cpp
+  src/navigation.cpp
   src/navigation_summary.cpp
   src/run_svg.cpp
   src/sim_session.cpp

@@ -1,6 +1,15 @@
 # socnav::planner: occupancy grid and map loading, the MDP global planner, spline smoothing, the
-# DESPOT solver, the social-navigation POMDP, the belief filter and the path follower.
+# local replan, and (with the issues that follow) DESPOT, the social POMDP and the path follower.
 # May include hal/ and Eigen only.
-add_library(socnav_planner INTERFACE)
-add_library(socnav::planner ALIAS socnav_planner)
-target_link_libraries(socnav_planner INTERFACE socnav::hal)
+socnav_add_library(planner
+  src/grid_path.cpp
+  src/local_replanner.cpp
+  src/map_loader.cpp
+  src/map_metadata.cpp
+  src/mdp_planner.cpp
+  src/obstacle_map.cpp
+  src/path_follower.cpp
+  src/path_smoother.cpp
+  src/pgm_image.cpp
+  src/planning_grid.cpp)
+target_link_libraries(socnav_planner PUBLIC socnav::hal)

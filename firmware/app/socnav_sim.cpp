@@ -5,6 +5,8 @@
 #include <array>
 #include <cerrno>
 #include <cinttypes>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 
@@ -28,6 +30,9 @@ constexpr std::size_t kMaxRuns = 1000;
 
 constexpr CliOption kOptions[] = {
     {"scenario", "NAME", "scenario to run: paper (default) or empty"},
+    {"map", "FILE.yaml", "run on a ROS map_server map instead (with --start and --goal)"},
+    {"start", "X,Y", "with --map: the robot's start in metres, in the map's frame"},
+    {"goal", "X,Y", "with --map: the goal in metres, in the map's frame"},
     {"runs", "N", "number of runs (default 1, at most 1000)"},
     {"seed", "S", "seed of the first run; run k uses S + k (default 1)"},
     {"cycles", "N", "cycles per run at most (default: the scenario's time limit)"},
@@ -40,6 +45,23 @@ constexpr CliOption kOptions[] = {
 // Static storage: the session holds the world, the firmware and their buffers.
 fw::SimSession g_session;
 std::array<fw::SimRunResult, kMaxRuns> g_results;
+
+// "X,Y" in metres.
+bool parse_point(const char* text, const char* option, double& x, double& y) {
+  char* end = nullptr;
+  x = std::strtod(text, &end);
+  if (end == text || *end != ',') {
+    std::fprintf(stderr, "socnav_sim: --%s '%s': expected X,Y in metres\n", option, text);
+    return false;
+  }
+  const char* second = end + 1;
+  y = std::strtod(second, &end);
+  if (end == second || *end != '\0' || !std::isfinite(x) || !std::isfinite(y)) {
+    std::fprintf(stderr, "socnav_sim: --%s '%s': expected X,Y in metres\n", option, text);
+    return false;
+  }
+  return true;
+}
 
 void print_run_row(const fw::SimRunResult& r) {
   char closest[16] = "-";
@@ -93,8 +115,24 @@ int main(int argc, char** argv) {
     }
     config = loaded.value();
   }
-  // Check the scenario name before starting anything.
-  if (auto probe = sim::make_scenario(scenario_name, seed); !probe) {
+  const char* map_path = cli.text("map", nullptr);
+  if (map_path == nullptr && (cli.has("start") || cli.has("goal"))) {
+    std::fprintf(stderr, "socnav_sim: --start and --goal go with --map\n");
+    return 2;
+  }
+  double start_x = 0, start_y = 0, goal_x = 0, goal_y = 0;
+  if (map_path != nullptr) {
+    if (!cli.has("start") || !cli.has("goal")) {
+      std::fprintf(stderr, "socnav_sim: --map needs --start X,Y and --goal X,Y\n");
+      return 2;
+    }
+    if (!parse_point(cli.text("start", ""), "start", start_x, start_y) ||
+        !parse_point(cli.text("goal", ""), "goal", goal_x, goal_y)) {
+      return 2;
+    }
+    scenario_name = "map";
+  } else if (auto probe = sim::make_scenario(scenario_name, seed); !probe) {
+    // Check the scenario name before starting anything.
     std::fprintf(stderr, "socnav_sim: %s\n", probe.error().message.c_str());
     return 2;
   }
@@ -107,6 +145,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
     return 2;
   }
+  if (map_path != nullptr) {
+    auto loaded = g_session.load_map_file(map_path);
+    if (!loaded) {
+      std::fprintf(stderr, "socnav_sim: %s\n", loaded.error().message.c_str());
+      return 2;
+    }
+    const auto& grid = g_session.firmware().navigation().grid();
+    std::printf("map %s: %s, %ux%u planning cells of %.2f m%s\n", map_path,
+                loaded.value().image_path.c_str(), grid.width(), grid.height(),
+                grid.resolution_m(),
+                loaded.value().image_path_rewritten ? " (image found beside the YAML)" : "");
+  }
 
   std::printf("socnav_sim: scenario %s, %" PRIu64 " run(s) from seed %" PRIu64 ", target %.*s\n",
               scenario_name, runs, seed, static_cast<int>(fw::kTargetName.size()),
@@ -114,11 +164,17 @@ int main(int argc, char** argv) {
   std::printf("%5s %9s %-4s %7s %10s %6s %7s %8s %9s\n", "seed", "aware", "goal", "cycles",
               "collisions", "walls", "held", "path_m", "closest_m");
   for (std::uint64_t k = 0; k < runs; ++k) {
-    auto scenario = sim::make_scenario(scenario_name, seed + k);
+    auto scenario = map_path != nullptr ? g_session.map_scenario(start_x, start_y, goal_x, goal_y)
+                                        : sim::make_scenario(scenario_name, seed + k);
+    if (!scenario) {
+      std::fprintf(stderr, "socnav_sim: %s\n", scenario.error().message.c_str());
+      return 2;
+    }
     fw::SimRunResult& result = g_results[k];
     if (auto status = g_session.run(scenario.value(), seed + k, max_cycles, result); !status) {
+      // An unreachable goal or a start in an obstacle: said before the robot moves.
       std::fprintf(stderr, "socnav_sim: run %" PRIu64 ": %s\n", k, status.error().message.c_str());
-      return 1;
+      return 2;
     }
     print_run_row(result);
     if (svg_dir != nullptr) {
@@ -137,14 +193,17 @@ int main(int argc, char** argv) {
               ", wall contacts %" PRIu64,
               nav.reached_goal, nav.runs, nav.collisions, nav.wall_contacts);
   if (nav.runs_with_steps > 0) {
-    std::printf(", steps %.2f +/- %.2f\n", nav.steps_mean, nav.steps_std);
+    std::printf(", steps %.2f +/- %.2f (%.1f s)\n", nav.steps_mean, nav.steps_std,
+                nav.time_to_goal_mean_s);
   } else {
     std::printf(", steps n/a\n");
   }
-  if (!g_session.firmware().executive().attached(fw::StageId::kPlan)) {
-    std::printf("note: no planning stage is wired in this build, so the control stage commands "
-                "a stop every cycle and the robot holds its start.\n");
-  }
+  const auto& navigation = g_session.firmware().navigation();
+  const auto& grid_path = navigation.grid_path();
+  std::printf("global path of the last run: %zu moves, %.2f m smoothed (%s); MDP residual %.2g\n",
+              grid_path.empty() ? 0 : grid_path.size() - 1, navigation.path().length_m,
+              socnav::planner::to_string(navigation.path().smoothing),
+              navigation.mdp().stats().residual);
   if (cli.has("events")) {
     const auto& events = g_session.firmware().events().events();
     std::printf("\nevents of the last run (%zu):\n", events.size());

@@ -33,6 +33,21 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("robot.max_yaw_rate_radps", c.robot.max_yaw_rate_radps, 0.1, 3.0, "turn rate limit");
   v.f64("robot.radius_m", c.robot.radius_m, 0.05, 1.0, "radius of the base's footprint");
 
+  v.f64("planner.resolution_m", c.planner.resolution_m, 0.05, 5.0,
+        "planning cell size (the paper: 0.75 m, one robot per cell)");
+  v.f64("planner.slip_probability", c.planner.slip_probability, 0.0, 0.5,
+        "chance that a move ends one direction to either side");
+  v.f64("planner.path_step_m", c.planner.path_step_m, 0.01, 0.5,
+        "spacing of the smoothed path's samples");
+  v.f64("planner.person_radius_m", c.planner.person_radius_m, 0.0, 3.0,
+        "cells within this distance of a tracked person count as taken");
+  v.u32("planner.replan_window_cells", c.planner.replan_window_cells, 3, 32,
+        "side of the local window the Avoid replan searches");
+  v.f64("controller.lookahead_m", c.controller.lookahead_m, 0.1, 3.0,
+        "pure-pursuit look-ahead distance");
+  v.f64("controller.goal_tolerance_m", c.controller.goal_tolerance_m, 0.01, 1.0,
+        "distance from the path's end at which the robot has arrived");
+
   v.choice("devices.lidar.driver", c.devices.lidar_driver, kLidarDrivers,
            "lidar driver: Hokuyo SCIP 2.0 over TCP, or the simulated world");
   v.text("devices.lidar.host", c.devices.lidar_host, "lidar address");

@@ -4,12 +4,26 @@
 
 namespace socnav::firmware {
 
+NavigationOptions navigation_options(const Config& config) {
+  NavigationOptions o;
+  o.map.planning_resolution_m = config.planner.resolution_m;
+  o.map.robot_radius_m = config.robot.radius_m;
+  o.mdp.slip_probability = config.planner.slip_probability;
+  o.smoothing.step_m = config.planner.path_step_m;
+  o.follower.lookahead_m = config.controller.lookahead_m;
+  o.follower.goal_tolerance_m = config.controller.goal_tolerance_m;
+  o.follower.max_speed_mps = config.robot.max_speed_mps;
+  o.follower.max_yaw_rate_radps = config.robot.max_yaw_rate_radps;
+  return o;
+}
+
 Firmware::Firmware(const RobotIo& io)
     : io_(io),
       supervisor_(*io.base, events_),
       executive_(*io.timing_clock),
       sense_(io_, snapshot_),
-      control_(io_, snapshot_, motion_request_, supervisor_),
+      plan_(snapshot_, navigation_, motion_target_, events_),
+      control_(io_, snapshot_, motion_target_, navigation_, supervisor_),
       report_(snapshot_, control_, supervisor_, telemetry_) {}
 
 hal::Status Firmware::init(const Config& config) {
@@ -33,9 +47,11 @@ hal::Status Firmware::init(const Config& config) {
 
   control_.set_limits({static_cast<float>(config.robot.max_speed_mps),
                        static_cast<float>(config.robot.max_yaw_rate_radps)});
+  navigation_.configure(navigation_options(config));
 
   executive_.configure(config.stage_table(), config.loop.period_us);
   executive_.attach(StageId::kSense, sense_);
+  executive_.attach(StageId::kPlan, plan_);
   executive_.attach(StageId::kControl, control_);
   executive_.attach(StageId::kReport, report_);
   executive_.set_deadline_handler(supervisor_);
@@ -47,7 +63,7 @@ void Firmware::begin_run() {
   supervisor_.reset(io_.world_clock->now_ns());
   snapshot_.status = SensorStatus{};
   snapshot_.scans_received = snapshot_.frames_received = 0;
-  motion_request_ = MotionRequest{};
+  motion_target_ = MotionTarget{};
   telemetry_.clear();
   events_.clear();
 }

@@ -9,6 +9,7 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
   NavigationSummary s;
   double sum = 0.0;
   double sum_sq = 0.0;
+  double time_sum = 0.0;
   for (const SimRunResult& r : runs) {
     ++s.runs;
     s.collisions += r.person_collisions;
@@ -16,18 +17,20 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
     if (!r.reached_goal) continue;
     ++s.reached_goal;
     ++s.runs_with_steps;
-    const double steps = static_cast<double>(r.cycles_to_goal);
+    const double steps = r.steps_to_goal;
+    time_sum += r.goal_time_s;
     sum += steps;
     sum_sq += steps * steps;
   }
   if (s.runs_with_steps > 0) {
     const double n = static_cast<double>(s.runs_with_steps);
     s.steps_mean = sum / n;
+    s.time_to_goal_mean_s = time_sum / n;
     s.steps_std = s.runs_with_steps > 1
                       ? std::sqrt(std::max(0.0, (sum_sq - n * s.steps_mean * s.steps_mean) / (n - 1)))
                       : 0.0;
   } else {
-    s.steps_mean = s.steps_std = std::nan("");
+    s.steps_mean = s.steps_std = s.time_to_goal_mean_s = std::nan("");
   }
   return s;
 }
@@ -40,6 +43,7 @@ void write_navigation_json(const NavigationSummary& s, JsonWriter& json) {
   json.value("wall_contacts", s.wall_contacts);
   json.value("steps_mean", s.steps_mean);
   json.value("steps_std", s.steps_std);
+  json.value("time_to_goal_mean_s", s.time_to_goal_mean_s);
   json.value("wait_distance_aware_mean_m", s.wait_distance_aware_mean_m);
   json.value("wait_distance_non_aware_mean_m", s.wait_distance_non_aware_mean_m);
   json.end_object();

@@ -1,5 +1,7 @@
 #include "socnav/firmware/sim_session.hpp"
 
+#include <cmath>
+
 #include "socnav/hal/alloc_counter.hpp"
 
 namespace socnav::firmware {
@@ -26,19 +28,74 @@ hal::Status SimSession::init(const Config& config) {
   return firmware_.init(config);
 }
 
-hal::Status SimSession::run(const hal::sim::Scenario& scenario, std::uint64_t seed,
-                            std::uint64_t max_cycles, SimRunResult& result) {
+hal::Result<planner::LoadedMap> SimSession::load_map_file(const char* yaml_path) {
+  auto loaded = firmware_.navigation().load_map_file(yaml_path);
+  map_loaded_ = false;
+  if (!loaded) return loaded;
+  // The simulated world's walls: whatever the map does not know to be free.
+  const planner::ObstacleMap& map = firmware_.navigation().map();
+  for (std::uint32_t j = 0; j < map.height(); ++j) {
+    for (std::uint32_t i = 0; i < map.width(); ++i) {
+      map_cells_[std::size_t{j} * map.width() + i] =
+          map.state(i, j) == planner::PixelState::kFree ? 0 : 1;
+    }
+  }
+  map_loaded_ = true;
+  return loaded;
+}
+
+hal::Result<hal::sim::Scenario> SimSession::map_scenario(double start_x_m, double start_y_m,
+                                                         double goal_x_m, double goal_y_m) const {
+  if (!map_loaded_) {
+    return hal::Error::make(hal::ErrorCode::kUnavailable, "no map loaded");
+  }
+  const planner::ObstacleMap& map = firmware_.navigation().map();
+  // Time enough to drive a detour three times as long as the straight line, at full speed.
+  const double straight_m = std::hypot(goal_x_m - start_x_m, goal_y_m - start_y_m);
+  const double time_s = 30.0 + 3.0 * straight_m / settings_.robot.max_speed_mps;
+  return hal::sim::make_map_scenario(
+      {map_cells_.data(), std::size_t{map.width()} * map.height()}, map.width(), map.height(),
+      map.resolution_m(), map.origin_x_m(), map.origin_y_m(),
+      hal::sim::RobotPose{start_x_m, start_y_m, 0.0}, hal::sim::Point2{goal_x_m, goal_y_m},
+      static_cast<hal::TimeNs>(time_s * 1e9));
+}
+
+hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint64_t seed) {
   hal::Status loaded = world_.load(scenario, settings_, seed);
   if (!loaded) return loaded;
+  scenario_ = scenario;
+  seed_ = seed;
+  Navigation& nav = firmware_.navigation();
+  if (!scenario.map_rows.empty()) {
+    // A built-in map: the robot knows the world's walls (the paper maps in advance).
+    const hal::sim::SimMap& m = world_.map();
+    for (std::uint32_t j = 0; j < m.height(); ++j) {
+      for (std::uint32_t i = 0; i < m.width(); ++i) {
+        map_cells_[std::size_t{j} * m.width() + i] = m.cell_occupied(i, j) ? 1 : 0;
+      }
+    }
+    hal::Status set = nav.set_map(m.width(), m.height(), m.resolution_m(), m.origin_x_m(),
+                                  m.origin_y_m(),
+                                  {map_cells_.data(), std::size_t{m.width()} * m.height()});
+    if (!set) return set;
+    map_loaded_ = false;  // the cells now hold the built-in map, not a loaded one
+  }
+  hal::Status goal = nav.set_goal(scenario.goal.x_m, scenario.goal.y_m);
+  if (!goal) return goal;
+  hal::Status planned = nav.plan(scenario.robot_start.x_m, scenario.robot_start.y_m);
+  if (!planned) return planned;
   firmware_.begin_run();
   for (PersonTrail& t : trails_) t.points.clear();
+  return hal::Status::success();
+}
 
+void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool stop_at_goal) {
   const hal::TimeNs period_ns = hal::us_to_ns(firmware_.config().loop.period_us);
-  if (max_cycles == 0) max_cycles = static_cast<std::uint64_t>(scenario.time_limit_ns / period_ns);
+  if (max_cycles == 0) max_cycles = static_cast<std::uint64_t>(scenario_.time_limit_ns / period_ns);
 
   result = SimRunResult{};
-  result.seed = seed;
-  for (const hal::sim::PersonSpec& p : scenario.people) {
+  result.seed = seed_;
+  for (const hal::sim::PersonSpec& p : scenario_.people) {
     ++result.people;
     if (p.looks_at_robot) ++result.people_looking;
   }
@@ -50,17 +107,26 @@ hal::Status SimSession::run(const hal::sim::Scenario& scenario, std::uint64_t se
     world_.step(period_ns);
     world_allocations_ += step_allocations.allocations();
     ++result.cycles;
-    if (world_.stats().reached_goal) break;
+    if (stop_at_goal && world_.stats().reached_goal) break;
   }
   const hal::sim::WorldStats& stats = world_.stats();
   result.reached_goal = stats.reached_goal;
   result.goal_time_s = hal::ns_to_s(stats.goal_time_ns);
   result.cycles_to_goal = stats.reached_goal ? result.cycles : 0;
+  const double step_s = firmware_.config().planner.resolution_m / firmware_.config().robot.max_speed_mps;
+  result.steps_to_goal = stats.reached_goal ? result.goal_time_s / step_s : 0.0;
   result.person_collisions = stats.person_collisions;
   result.wall_contacts = stats.wall_contacts;
   result.path_length_m = world_.robot().distance_travelled_m();
   result.min_person_distance_m = stats.min_person_distance_m;
   result.stopped_cycles = firmware_.supervisor().stopped_cycles();
+}
+
+hal::Status SimSession::run(const hal::sim::Scenario& scenario, std::uint64_t seed,
+                            std::uint64_t max_cycles, SimRunResult& result) {
+  hal::Status begun = begin_run(scenario, seed);
+  if (!begun) return begun;
+  run_cycles(max_cycles, result);
   return hal::Status::success();
 }
 

@@ -30,15 +30,48 @@ void SenseStage::run(const CycleContext& ctx) {
   (void)ctx;
 }
 
+namespace {
+
+// Event ids of the plan stage.
+constexpr std::uint16_t kEventPlanned = 300;
+constexpr std::uint16_t kEventPlanFailed = 301;
+constexpr std::uint16_t kEventArrived = 302;
+
+}  // namespace
+
+void PlanStage::run(const CycleContext& ctx) {
+  const hal::Odometry& pose = snapshot_.odometry;
+  if (navigation_.state() == NavigationState::kPlanPending) {
+    const hal::Status planned = navigation_.plan(pose.x_m, pose.y_m);
+    if (planned) {
+      events_.record(ctx.world_now_ns, hal::Severity::kInfo, kEventPlanned,
+                     "path to (%.2f, %.2f): %zu cells, %.2f m (%s)", navigation_.goal_x_m(),
+                     navigation_.goal_y_m(), navigation_.grid_path().size(),
+                     navigation_.path().length_m, planner::to_string(navigation_.path().smoothing));
+    } else {
+      events_.record(ctx.world_now_ns, hal::Severity::kError, kEventPlanFailed, "no path: %s",
+                     planned.error().message.c_str());
+    }
+  }
+  target_.mode = navigation_.state() == NavigationState::kFollowing ? MotionMode::kFollowPath
+                                                                     : MotionMode::kHold;
+  target_.cycle = ctx.cycle;
+  target_.written = true;
+}
+
 void ControlStage::run(const CycleContext& ctx) {
   const bool allowed = supervisor_.evaluate(snapshot_.status, ctx.world_now_ns);
   hal::VelocityCommand cmd = hal::VelocityCommand::stop(ctx.world_now_ns);
-  // Only this cycle's request counts: a planner that did not run this cycle gets no motion.
-  if (allowed && request_.valid && request_.cycle == ctx.cycle) {
-    cmd.vx_mps = std::clamp(request_.vx_mps, -limits_.max_speed_mps, limits_.max_speed_mps);
-    cmd.vy_mps = std::clamp(request_.vy_mps, -limits_.max_speed_mps, limits_.max_speed_mps);
-    cmd.wz_radps =
-        std::clamp(request_.wz_radps, -limits_.max_yaw_rate_radps, limits_.max_yaw_rate_radps);
+  // Only this cycle's target counts: a planner that did not run this cycle gets no motion.
+  const bool go = target_.written && target_.cycle == ctx.cycle &&
+                  target_.mode == MotionMode::kFollowPath;
+  if (allowed && go) {
+    const hal::Odometry& pose = snapshot_.odometry;
+    const planner::FollowerCommand follow = navigation_.follow(pose.x_m, pose.y_m, pose.yaw_rad);
+    cmd.vx_mps = std::clamp(static_cast<float>(follow.v_mps), -limits_.max_speed_mps,
+                            limits_.max_speed_mps);
+    cmd.wz_radps = std::clamp(static_cast<float>(follow.w_radps), -limits_.max_yaw_rate_radps,
+                              limits_.max_yaw_rate_radps);
   }
   const hal::CommandResult result = io_.base->command(cmd);
   supervisor_.on_command_result(result, ctx.world_now_ns);

@@ -27,8 +27,11 @@ Status SimWorld::load(const Scenario& scenario, const WorldSettings& settings,
                        "sim world: physics step and sensor periods must be positive");
   }
   Status map_status =
-      map_.assign_ascii(scenario.map_rows.span(), scenario.map_resolution_m,
-                        scenario.map_origin_x_m, scenario.map_origin_y_m);
+      scenario.map_rows.empty()
+          ? map_.assign(scenario.map_width, scenario.map_height, scenario.map_resolution_m,
+                        scenario.map_origin_x_m, scenario.map_origin_y_m, scenario.map_cells)
+          : map_.assign_ascii(scenario.map_rows.span(), scenario.map_resolution_m,
+                              scenario.map_origin_x_m, scenario.map_origin_y_m);
   if (!map_status) return map_status;
   if (map_.disc_collides(scenario.robot_start.x_m, scenario.robot_start.y_m,
                          settings.robot.radius_m)) {

@@ -10,8 +10,9 @@
 namespace socnav::firmware {
 namespace {
 
-// The empty loop (sense, control, report) on the simulated HAL touches no heap: the firmware
-// counts its own cycles, the session counts the world's steps, and the test counts both at once.
+// The loop (sense, plan, control, report: the robot drives to the goal and stays there) on the
+// simulated HAL touches no heap after the run's set-up: the firmware counts its own cycles, the
+// session counts the world's steps, and the test counts both at once.
 TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   auto session = std::make_unique<SimSession>();
   Config config;
@@ -20,9 +21,11 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   auto scenario = hal::sim::make_scenario("paper", 7);
   ASSERT_TRUE(scenario);
   SimRunResult result;
+  ASSERT_TRUE(session->begin_run(scenario.value(), 7));  // map, goal, first plan: may allocate
   const hal::alloc::Scope scope;
-  ASSERT_TRUE(session->run(scenario.value(), 7, 10'000, result));
+  session->run_cycles(10'000, result, /*stop_at_goal=*/false);
   EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_TRUE(result.reached_goal);
   EXPECT_EQ(result.cycles, 10'000u);
   const LoopStats& loop = session->firmware().executive().loop_stats();
   EXPECT_EQ(loop.cycles, 10'000u);
@@ -40,16 +43,31 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   EXPECT_EQ(supervisor.stop_count(StopReason::kBaseFault), 0u);
 }
 
-TEST(SimSession, WithoutAPlannerTheRobotHoldsStill) {
+TEST(SimSession, FollowsTheFourteenMovePathToTheGoal) {
   auto session = std::make_unique<SimSession>();
   ASSERT_TRUE(session->init(Config{}));
-  auto scenario = hal::sim::make_scenario("paper", 3);
+  auto scenario = hal::sim::make_scenario("empty", 3);
   SimRunResult result;
-  ASSERT_TRUE(session->run(scenario.value(), 3, 50, result));
-  EXPECT_EQ(result.path_length_m, 0.0);
-  EXPECT_FALSE(result.reached_goal);
-  EXPECT_TRUE(session->firmware().telemetry().newest().motion_allowed);
-  EXPECT_EQ(session->firmware().telemetry().newest().vx_cmd_mps, 0.0f);
+  ASSERT_TRUE(session->run(scenario.value(), 3, 0, result));
+  EXPECT_TRUE(result.reached_goal);
+  EXPECT_EQ(result.wall_contacts, 0u);
+  const Navigation& nav = session->firmware().navigation();
+  EXPECT_EQ(nav.grid_path().size(), 15u);  // 14 moves
+  EXPECT_NE(nav.path().smoothing, planner::Smoothing::kPolyline);
+  // 14 moves of 0.75 to 1.06 m at 0.22 m/s, with turns and the approach: 14 to 20 steps.
+  EXPECT_GT(result.steps_to_goal, 13.0);
+  EXPECT_LT(result.steps_to_goal, 20.0);
+}
+
+TEST(SimSession, AnUnreachableGoalIsReportedBeforeTheRobotMoves) {
+  auto session = std::make_unique<SimSession>();
+  ASSERT_TRUE(session->init(Config{}));
+  auto scenario = hal::sim::make_scenario("empty", 1);
+  scenario.value().goal = hal::sim::cell_centre(scenario.value(), 6, 5);  // inside the wall
+  SimRunResult result;
+  const hal::Status status = session->run(scenario.value(), 1, 0, result);
+  ASSERT_FALSE(status);
+  EXPECT_NE(status.error().message.view().find("obstacle"), std::string_view::npos);
 }
 
 TEST(SimSession, AStalledLidarMakesTheSupervisorHoldTheRobot) {

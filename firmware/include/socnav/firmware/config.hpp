@@ -36,6 +36,19 @@ struct RobotConfig {
   double radius_m = 0.215;          // HSR base, 0.43 m across
 };
 
+struct PlannerConfig {
+  double resolution_m = 0.75;     // the paper's cell: the robot fits in one
+  double slip_probability = 0.0;  // 0: deterministic moves (the MDP is then a shortest path)
+  double path_step_m = 0.05;      // spacing of the smoothed path's samples
+  double person_radius_m = 0.5;   // cells within this of a tracked person are marked 2
+  std::uint32_t replan_window_cells = 10;  // the paper's local window
+};
+
+struct ControllerConfig {
+  double lookahead_m = 0.6;
+  double goal_tolerance_m = 0.10;
+};
+
 inline constexpr std::string_view kLidarDrivers[] = {"hokuyo_scip", "sim"};
 inline constexpr std::string_view kCameraDrivers[] = {"none", "openni2", "sim"};
 inline constexpr std::string_view kBaseDrivers[] = {"canopen", "sim"};
@@ -69,6 +82,8 @@ struct Config {
   std::array<StageConfig, kStageCount> stages = default_stage_configs(kTargetStageTable);
   SupervisorSettings supervisor;
   RobotConfig robot;
+  PlannerConfig planner;
+  ControllerConfig controller;
   DeviceConfig devices;
   SimConfig sim;
 

@@ -6,7 +6,8 @@
 
 #include "socnav/firmware/config.hpp"
 #include "socnav/firmware/executive.hpp"
-#include "socnav/firmware/motion_request.hpp"
+#include "socnav/firmware/motion_target.hpp"
+#include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stages.hpp"
@@ -16,6 +17,9 @@
 #include "socnav/hal/result.hpp"
 
 namespace socnav::firmware {
+
+// The planner and follower settings a configuration asks for.
+NavigationOptions navigation_options(const Config& config);
 
 class Firmware {
  public:
@@ -38,6 +42,9 @@ class Firmware {
   const SensorSnapshot& snapshot() const { return snapshot_; }
   const TelemetryHistory& telemetry() const { return telemetry_; }
   const hal::EventLog& events() const { return events_; }
+  // Maps and goals are set between runs (initialisation); planning happens in the plan stage.
+  Navigation& navigation() { return navigation_; }
+  const Navigation& navigation() const { return navigation_; }
   const Config& config() const { return config_; }
   void clear_telemetry() { telemetry_.clear(); }
 
@@ -48,9 +55,11 @@ class Firmware {
   Supervisor supervisor_;
   Executive executive_;
   SensorSnapshot snapshot_;
-  MotionRequest motion_request_;
+  MotionTarget motion_target_;
   TelemetryHistory telemetry_;
+  Navigation navigation_;
   SenseStage sense_;
+  PlanStage plan_;
   ControlStage control_;
   ReportStage report_;
 };

@@ -15,8 +15,9 @@ struct NavigationSummary {
   std::uint64_t collisions = 0;       // robot-person contacts
   std::uint64_t wall_contacts = 0;
   std::uint64_t runs_with_steps = 0;  // runs that reached the goal: steps are counted over these
-  double steps_mean = 0.0;            // cycles from start to goal
+  double steps_mean = 0.0;  // navigation time in the paper's steps (SimRunResult::steps_to_goal)
   double steps_std = 0.0;
+  double time_to_goal_mean_s = 0.0;
   // Mean distance to the closest person while the robot waits, by that person's awareness.
   // NaN (null in JSON) until a planner stage chooses Wait.
   double wait_distance_aware_mean_m = std::numeric_limits<double>::quiet_NaN();

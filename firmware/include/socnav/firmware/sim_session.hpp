@@ -2,6 +2,7 @@
 // The firmware on the simulated HAL: one SimWorld, one Firmware, run for as many episodes as
 // asked. The world steps between cycles on its virtual clock; the executive times the cycles on
 // the real monotonic clock. Large: give it static storage.
+#include <array>
 #include <cstdint>
 
 #include "socnav/firmware/config.hpp"
@@ -19,6 +20,9 @@ struct SimRunResult {
   double goal_time_s = 0.0;
   std::uint64_t cycles = 0;
   std::uint64_t cycles_to_goal = 0;
+  // The paper's unit of navigation time: one step is one cell moved at full speed
+  // (planner.resolution_m / robot.max_speed_mps: 0.75 m / 0.22 m/s = 3.4 s by default).
+  double steps_to_goal = 0.0;
   std::uint32_t person_collisions = 0;
   std::uint32_t wall_contacts = 0;
   double path_length_m = 0.0;
@@ -40,7 +44,18 @@ class SimSession {
   SimSession& operator=(const SimSession&) = delete;
 
   hal::Status init(const Config& config);
-  // One episode from `seed`: at most `max_cycles` cycles (0: the scenario's time limit).
+  // Loads a map_server map for the runs on it (initialisation).
+  hal::Result<planner::LoadedMap> load_map_file(const char* yaml_path);
+  // A scenario on the loaded map: the start and goal in the map's frame, nobody about.
+  hal::Result<hal::sim::Scenario> map_scenario(double start_x_m, double start_y_m,
+                                               double goal_x_m, double goal_y_m) const;
+
+  // One episode from `seed`, in two parts: begin_run sets up the world, the robot's map, the
+  // goal and the first plan (initialisation: it may allocate, and it reports an unreachable goal
+  // or a start in an obstacle); run_cycles runs at most `max_cycles` cycles (0: the scenario's
+  // time limit) without the heap. run() does both.
+  hal::Status begin_run(const hal::sim::Scenario& scenario, std::uint64_t seed);
+  void run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool stop_at_goal = true);
   hal::Status run(const hal::sim::Scenario& scenario, std::uint64_t seed,
                   std::uint64_t max_cycles, SimRunResult& result);
 
@@ -61,6 +76,12 @@ class SimSession {
   hal::sim::WorldSettings settings_;
   PersonTrail trails_[hal::sim::Scenario::kMaxPeople];
   std::uint64_t world_allocations_ = 0;
+  hal::sim::Scenario scenario_;
+  std::uint64_t seed_ = 0;
+  // The loaded map's cells for the simulated world (non-zero = wall), and the built-in map's
+  // pixel states for the robot's map.
+  std::array<std::uint8_t, hal::sim::SimMap::kMaxCells> map_cells_{};
+  bool map_loaded_ = false;
 };
 
 // The world settings a configuration asks for.

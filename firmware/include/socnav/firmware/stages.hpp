@@ -1,6 +1,7 @@
 #pragma once
 // The stages this firmware runs so far. Each is a StageHook the executive calls by the table.
-#include "socnav/firmware/motion_request.hpp"
+#include "socnav/firmware/motion_target.hpp"
+#include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
@@ -20,8 +21,25 @@ class SenseStage final : public StageHook {
   SensorSnapshot& snapshot_;
 };
 
-// control: asks the supervisor whether motion is allowed, clamps the request to the robot's
-// limits and commands the base every cycle (the base's watchdog stops it if commands stop).
+// plan: plans the global path when a new goal arrives, and says whether to follow it. (The social
+// local planner takes this stage over: it will choose Go, Wait or Avoid.)
+class PlanStage final : public StageHook {
+ public:
+  PlanStage(const SensorSnapshot& snapshot, Navigation& navigation, MotionTarget& target,
+            hal::EventLog& events)
+      : snapshot_(snapshot), navigation_(navigation), target_(target), events_(events) {}
+  void run(const CycleContext& ctx) override;
+
+ private:
+  const SensorSnapshot& snapshot_;
+  Navigation& navigation_;
+  MotionTarget& target_;
+  hal::EventLog& events_;
+};
+
+// control: asks the supervisor whether motion is allowed, runs the path follower when the plan
+// says go, clamps to the robot's limits and commands the base every cycle (the base's watchdog
+// stops it if commands stop).
 class ControlStage final : public StageHook {
  public:
   struct Limits {
@@ -29,9 +47,13 @@ class ControlStage final : public StageHook {
     float max_yaw_rate_radps = 1.5f;
   };
 
-  ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, const MotionRequest& request,
-               Supervisor& supervisor)
-      : io_(io), snapshot_(snapshot), request_(request), supervisor_(supervisor) {}
+  ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, const MotionTarget& target,
+               Navigation& navigation, Supervisor& supervisor)
+      : io_(io),
+        snapshot_(snapshot),
+        target_(target),
+        navigation_(navigation),
+        supervisor_(supervisor) {}
   void set_limits(const Limits& limits) { limits_ = limits; }
   void run(const CycleContext& ctx) override;
 
@@ -40,7 +62,8 @@ class ControlStage final : public StageHook {
  private:
   const RobotIo& io_;
   const SensorSnapshot& snapshot_;
-  const MotionRequest& request_;
+  const MotionTarget& target_;
+  Navigation& navigation_;
   Supervisor& supervisor_;
   Limits limits_;
   hal::VelocityCommand last_command_;

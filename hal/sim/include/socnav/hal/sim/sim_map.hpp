@@ -13,7 +13,7 @@ namespace socnav::hal::sim {
 
 class SimMap {
  public:
-  static constexpr std::uint32_t kMaxCells = 1024u * 1024u;
+  static constexpr std::uint32_t kMaxCells = 2048u * 2048u;  // a 100 m square at 0.05 m
 
   // `occupied` holds width * height cells, row 0 at the bottom (+y up), non-zero = occupied.
   Status assign(std::uint32_t width, std::uint32_t height, double resolution_m, double origin_x_m,

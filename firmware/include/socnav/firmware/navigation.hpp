@@ -1,0 +1,79 @@
+#pragma once
+// The navigation state of the firmware: the map (inflated and resampled to the planning grid),
+// the goal, the MDP policy towards it, the grid path and the smoothed path, and the follower on
+// it. All storage is static (tens of megabytes: the grids hold a million cells); loading a map is
+// initialisation, planning and following run in the loop without the heap.
+#include <cstdint>
+#include <span>
+
+#include "socnav/hal/result.hpp"
+#include "socnav/planner/grid_path.hpp"
+#include "socnav/planner/map_loader.hpp"
+#include "socnav/planner/mdp_planner.hpp"
+#include "socnav/planner/obstacle_map.hpp"
+#include "socnav/planner/path_follower.hpp"
+#include "socnav/planner/path_smoother.hpp"
+#include "socnav/planner/planning_grid.hpp"
+
+namespace socnav::firmware {
+
+enum class NavigationState : std::uint8_t {
+  kNoMap,
+  kIdle,       // a map, no goal
+  kPlanPending,  // a new goal waits for the plan stage
+  kFollowing,
+  kArrived,
+  kFailed,     // the goal cannot be reached from where the robot is
+};
+const char* to_string(NavigationState state);
+
+struct NavigationOptions {
+  planner::MapLoadOptions map;
+  planner::MdpOptions mdp;
+  planner::SmoothingOptions smoothing;
+  planner::FollowerOptions follower;
+};
+
+class Navigation {
+ public:
+  void configure(const NavigationOptions& options) { options_ = options; }
+
+  // Initialisation: a map_server map from disk, or a map given pixel by pixel (PixelState
+  // values, row 0 at the bottom).
+  hal::Result<planner::LoadedMap> load_map_file(const char* yaml_path);
+  hal::Status set_map(std::uint32_t width, std::uint32_t height, double resolution_m,
+                      double origin_x_m, double origin_y_m, std::span<const std::uint8_t> states);
+
+  // A new goal in world metres: checked against the grid now, planned by the next plan().
+  hal::Status set_goal(double x_m, double y_m);
+  // Plans from (x, y) to the goal: MDP policy, grid path, smoothed path. Fixed memory.
+  hal::Status plan(double x_m, double y_m);
+  // The follower's command for the robot at this pose (marks arrival).
+  planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad);
+
+  NavigationState state() const { return state_; }
+  const planner::PlanningGrid& grid() const { return grid_; }
+  const planner::ObstacleMap& map() const { return map_; }
+  const planner::MdpPlanner& mdp() const { return mdp_; }
+  const planner::GridPath& grid_path() const { return grid_path_; }
+  const planner::SmoothPath& path() const { return path_; }
+  double goal_x_m() const { return goal_x_m_; }
+  double goal_y_m() const { return goal_y_m_; }
+  std::uint32_t plans() const { return plans_; }
+
+ private:
+  NavigationOptions options_;
+  NavigationState state_ = NavigationState::kNoMap;
+  double goal_x_m_ = 0.0;
+  double goal_y_m_ = 0.0;
+  std::uint32_t plans_ = 0;
+  planner::ObstacleMap map_;
+  planner::PlanningGrid grid_;
+  planner::MdpPlanner mdp_;
+  planner::PathSmoother smoother_;
+  planner::GridPath grid_path_;
+  planner::SmoothPath path_;
+  planner::PathFollower follower_;
+};
+
+}  // namespace socnav::firmware

@@ -1,0 +1,88 @@
+#include "socnav/firmware/navigation.hpp"
+
+namespace socnav::firmware {
+
+const char* to_string(NavigationState state) {
+  switch (state) {
+    case NavigationState::kNoMap: return "no-map";
+    case NavigationState::kIdle: return "idle";
+    case NavigationState::kPlanPending: return "plan-pending";
+    case NavigationState::kFollowing: return "following";
+    case NavigationState::kArrived: return "arrived";
+    case NavigationState::kFailed: return "failed";
+  }
+  return "?";
+}
+
+hal::Result<planner::LoadedMap> Navigation::load_map_file(const char* yaml_path) {
+  state_ = NavigationState::kNoMap;
+  auto loaded = planner::load_map(yaml_path, options_.map, map_, grid_);
+  if (loaded) state_ = NavigationState::kIdle;
+  return loaded;
+}
+
+hal::Status Navigation::set_map(std::uint32_t width, std::uint32_t height, double resolution_m,
+                                double origin_x_m, double origin_y_m,
+                                std::span<const std::uint8_t> states) {
+  state_ = NavigationState::kNoMap;
+  hal::Status assigned = map_.assign(width, height, resolution_m, origin_x_m, origin_y_m, states);
+  if (!assigned) return assigned;
+  map_.inflate(options_.map.robot_radius_m);
+  hal::Status built = grid_.build(map_, options_.map.planning_resolution_m);
+  if (!built) return built;
+  state_ = NavigationState::kIdle;
+  return hal::Status::success();
+}
+
+hal::Status Navigation::set_goal(double x_m, double y_m) {
+  if (state_ == NavigationState::kNoMap) {
+    return hal::Error::make(hal::ErrorCode::kUnavailable, "a goal needs a map first");
+  }
+  const planner::GridCell goal = grid_.cell_at(x_m, y_m);
+  if (!grid_.contains(goal)) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                            "the goal (%.2f, %.2f) m is outside the map", x_m, y_m);
+  }
+  if (grid_.occupancy(goal) == planner::CellOccupancy::kObstacle) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                            "the goal (%.2f, %.2f) m is in an obstacle (or closer to one than "
+                            "the robot's radius)",
+                            x_m, y_m);
+  }
+  goal_x_m_ = x_m;
+  goal_y_m_ = y_m;
+  state_ = NavigationState::kPlanPending;
+  return hal::Status::success();
+}
+
+hal::Status Navigation::plan(double x_m, double y_m) {
+  if (state_ == NavigationState::kNoMap || state_ == NavigationState::kIdle) {
+    return hal::Error::make(hal::ErrorCode::kUnavailable, "no goal to plan for");
+  }
+  ++plans_;
+  state_ = NavigationState::kFailed;
+  const planner::GridCell start = grid_.cell_at(x_m, y_m);
+  if (!grid_.contains(start)) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                            "the robot at (%.2f, %.2f) m is outside the map", x_m, y_m);
+  }
+  hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
+  if (!solved) return solved;
+  hal::Status extracted = planner::extract_path(mdp_, grid_, start, grid_path_);
+  if (!extracted) return extracted;
+  hal::Status smoothed = smoother_.smooth(grid_, map_, grid_path_, options_.smoothing, path_);
+  if (!smoothed) return smoothed;
+  follower_.reset();
+  state_ = NavigationState::kFollowing;
+  return hal::Status::success();
+}
+
+planner::FollowerCommand Navigation::follow(double x_m, double y_m, double yaw_rad) {
+  if (state_ != NavigationState::kFollowing) return {};
+  const planner::FollowerCommand cmd =
+      follower_.follow(path_, x_m, y_m, yaw_rad, options_.follower);
+  if (cmd.arrived) state_ = NavigationState::kArrived;
+  return cmd;
+}
+
+}  // namespace socnav::firmware

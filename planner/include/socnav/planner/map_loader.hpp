@@ -1,0 +1,39 @@
+#pragma once
+// Loads a ROS map_server map (YAML + PGM) into the obstacle map, inflated by the robot's radius,
+// and the planning grid resampled from it. Initialisation only: it reads files and uses the heap
+// for the decoded image.
+#include <cstdint>
+
+#include "socnav/hal/fixed_string.hpp"
+#include "socnav/hal/result.hpp"
+#include "socnav/planner/map_metadata.hpp"
+#include "socnav/planner/obstacle_map.hpp"
+#include "socnav/planner/planning_grid.hpp"
+
+namespace socnav::planner {
+
+struct MapLoadOptions {
+  double planning_resolution_m = 0.75;  // the paper's cell: the robot fits in one
+  double robot_radius_m = 0.215;
+};
+
+struct LoadedMap {
+  MapMetadata metadata;
+  hal::FixedString<512> image_path;  // the file actually read
+  bool image_path_rewritten = false;  // the YAML's path did not exist; the file beside it was read
+  std::uint32_t occupied_pixels = 0;
+  std::uint32_t unknown_pixels = 0;
+};
+
+// Pixel states of a map_server image by its metadata (map_server's rules: p = (255 - v) / 255,
+// or v / 255 when negate; p > occupied_thresh occupied, p < free_thresh free; in between unknown
+// in trinary mode, occupied from the middle of the band up in scale mode; raw: the value itself).
+// `states` gets width * height PixelStates, row 0 at the bottom.
+void classify_pixels(const MapMetadata& metadata, std::uint32_t max_value,
+                     const std::uint16_t* top_down_pixels, std::uint32_t width,
+                     std::uint32_t height, std::uint8_t* states);
+
+hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& options,
+                                ObstacleMap& map, PlanningGrid& grid);
+
+}  // namespace socnav::planner

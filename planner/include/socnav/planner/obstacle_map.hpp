@@ -1,0 +1,59 @@
+#pragma once
+// The map at its own (fine) resolution: each pixel free, occupied or unknown, and whether a robot
+// centred there would touch an obstacle or unknown space (the inflation by the robot's radius).
+// Paths are checked against it; the planning grid is resampled from it.
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "socnav/hal/result.hpp"
+
+namespace socnav::planner {
+
+enum class PixelState : std::uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
+
+class ObstacleMap {
+ public:
+  static constexpr std::uint32_t kMaxSide = 2048;
+  static constexpr std::uint32_t kMaxPixels = kMaxSide * kMaxSide;
+
+  // `states` holds width * height PixelState values, row 0 at the bottom (+y up).
+  hal::Status assign(std::uint32_t width, std::uint32_t height, double resolution_m,
+                     double origin_x_m, double origin_y_m, std::span<const std::uint8_t> states);
+  // Marks every pixel whose centre lies within radius_m (plus half a pixel diagonal, so that the
+  // pixel's extent is covered) of an occupied or unknown pixel. Exact Euclidean distance transform
+  // (Felzenszwalb & Huttenlocher 2012); initialisation only: it uses heap scratch space.
+  void inflate(double radius_m);
+
+  std::uint32_t width() const { return width_; }
+  std::uint32_t height() const { return height_; }
+  double resolution_m() const { return resolution_m_; }
+  double origin_x_m() const { return origin_x_m_; }
+  double origin_y_m() const { return origin_y_m_; }
+  double inflation_radius_m() const { return inflation_radius_m_; }
+
+  PixelState state(std::uint32_t i, std::uint32_t j) const {
+    return static_cast<PixelState>(pixels_[index(i, j)] & kStateMask);
+  }
+  // Whether the robot's centre may not be at (x, y): inflated, or outside the map.
+  bool blocked_at(double x_m, double y_m) const;
+  // Whether every point of the segment is unblocked (sampled at a quarter pixel).
+  bool segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const;
+
+ private:
+  static constexpr std::uint8_t kStateMask = 0x03;
+  static constexpr std::uint8_t kInflatedBit = 0x80;
+  std::size_t index(std::uint32_t i, std::uint32_t j) const {
+    return std::size_t{j} * width_ + i;
+  }
+
+  std::uint32_t width_ = 0;
+  std::uint32_t height_ = 0;
+  double resolution_m_ = 1.0;
+  double origin_x_m_ = 0.0;
+  double origin_y_m_ = 0.0;
+  double inflation_radius_m_ = 0.0;
+  std::array<std::uint8_t, kMaxPixels> pixels_{};
+};
+
+}  // namespace socnav::planner

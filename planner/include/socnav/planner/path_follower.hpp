@@ -1,0 +1,39 @@
+#pragma once
+// The path-following controller: pure pursuit (Coulter 1992) on the smoothed path, turning on the
+// spot when the path lies far to the side, and slowing down before the end of the path.
+#include <cstddef>
+
+#include "socnav/planner/grid_path.hpp"
+
+namespace socnav::planner {
+
+struct FollowerOptions {
+  double lookahead_m = 0.6;
+  double max_speed_mps = 0.22;
+  double max_yaw_rate_radps = 1.5;
+  double goal_tolerance_m = 0.10;
+  double turn_in_place_rad = 1.0;  // heading error beyond which the robot turns without driving
+  double turn_gain = 2.0;          // yaw rate per radian of heading error when turning in place
+  double approach_gain = 0.8;      // speed per metre left near the end (1/s)
+  std::size_t search_window = 200;  // path points ahead searched for the robot's progress
+};
+
+struct FollowerCommand {
+  double v_mps = 0.0;
+  double w_radps = 0.0;
+  bool arrived = false;
+};
+
+class PathFollower {
+ public:
+  void reset() { progress_ = 0; }
+  FollowerCommand follow(const SmoothPath& path, double x_m, double y_m, double yaw_rad,
+                         const FollowerOptions& options);
+  // Index of the path point nearest the robot (never moves backwards).
+  std::size_t progress() const { return progress_; }
+
+ private:
+  std::size_t progress_ = 0;
+};
+
+}  // namespace socnav::planner

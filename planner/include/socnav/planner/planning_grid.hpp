@@ -1,0 +1,89 @@
+#pragma once
+// The paper's planning grid (0.75 m cells by default): each cell 0 free, 1 obstacle or 2 person,
+// and for each free cell the moves a robot may make from it. A move is allowed when the target
+// cell is free, a diagonal move does not cut the corner of an occupied orthogonal neighbour, and
+// (for grids resampled from a map) the straight line between the two centres is clear on the
+// inflated map. People are a dynamic layer over the static grid.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "socnav/hal/result.hpp"
+#include "socnav/hal/static_vector.hpp"
+#include "socnav/planner/grid_cell.hpp"
+#include "socnav/planner/obstacle_map.hpp"
+
+namespace socnav::planner {
+
+enum class CellOccupancy : std::uint8_t { kFree = 0, kObstacle = 1, kPerson = 2 };
+
+class PlanningGrid {
+ public:
+  static constexpr std::uint32_t kMaxSide = 1024;
+  static constexpr std::uint32_t kMaxCells = kMaxSide * kMaxSide;
+  static constexpr std::size_t kMaxPersonCells = 4096;
+
+  // Resamples `map` to cells of `resolution_m` over the same area. A cell is free when a robot
+  // centred in it is clear of the inflated map.
+  hal::Status build(const ObstacleMap& map, double resolution_m);
+  // A grid given cell by cell (non-zero = obstacle), row 0 at the bottom; moves by the grid rule.
+  hal::Status assign(std::uint32_t width, std::uint32_t height, double resolution_m,
+                     double origin_x_m, double origin_y_m, std::span<const std::uint8_t> obstacles);
+
+  std::uint32_t width() const { return width_; }
+  std::uint32_t height() const { return height_; }
+  std::uint32_t cell_count() const { return width_ * height_; }
+  double resolution_m() const { return resolution_m_; }
+  double origin_x_m() const { return origin_x_m_; }
+  double origin_y_m() const { return origin_y_m_; }
+
+  bool contains(GridCell c) const {
+    return c.i >= 0 && c.j >= 0 && c.i < static_cast<std::int32_t>(width_) &&
+           c.j < static_cast<std::int32_t>(height_);
+  }
+  std::uint32_t index(GridCell c) const {
+    return static_cast<std::uint32_t>(c.j) * width_ + static_cast<std::uint32_t>(c.i);
+  }
+  GridCell cell_of(std::uint32_t index) const {
+    return {static_cast<std::int32_t>(index % width_), static_cast<std::int32_t>(index / width_)};
+  }
+  CellOccupancy occupancy(GridCell c) const;
+  bool free(GridCell c) const { return contains(c) && occupancy(c) == CellOccupancy::kFree; }
+  // Moves out of cell `index` the static map allows (bit m for kMoves[m]); people not counted.
+  std::uint8_t static_moves(std::uint32_t index) const { return moves_[index]; }
+  // Whether move m from `c` is allowed now: the static map allows it and no person is in the way
+  // (in the target cell or, for a diagonal, in a corner cell).
+  bool move_allowed(GridCell c, std::size_t m) const;
+
+  GridCell cell_at(double x_m, double y_m) const {
+    return {static_cast<std::int32_t>(std::floor((x_m - origin_x_m_) / resolution_m_)),
+            static_cast<std::int32_t>(std::floor((y_m - origin_y_m_) / resolution_m_))};
+  }
+  double centre_x_m(GridCell c) const { return origin_x_m_ + (c.i + 0.5) * resolution_m_; }
+  double centre_y_m(GridCell c) const { return origin_y_m_ + (c.j + 0.5) * resolution_m_; }
+
+  // The dynamic layer: the person's cell and the cells whose centre is within radius_m of the
+  // person become kPerson (free cells only). Returns false when the layer's capacity ran out (the rest are not marked).
+  bool mark_person(double x_m, double y_m, double radius_m);
+  void clear_people();
+  std::size_t person_cells() const { return person_cells_.size(); }
+
+ private:
+  hal::Status set_shape(std::uint32_t width, std::uint32_t height, double resolution_m,
+                        double origin_x_m, double origin_y_m);
+  // Fills moves_ by the grid rule, and by `map`'s segment check when one is given.
+  void compute_moves(const ObstacleMap* map);
+
+  std::uint32_t width_ = 0;
+  std::uint32_t height_ = 0;
+  double resolution_m_ = 0.75;
+  double origin_x_m_ = 0.0;
+  double origin_y_m_ = 0.0;
+  std::array<std::uint8_t, kMaxCells> obstacle_{};
+  std::array<std::uint8_t, kMaxCells> person_{};
+  std::array<std::uint8_t, kMaxCells> moves_{};
+  hal::StaticVector<std::uint32_t, kMaxPersonCells> person_cells_;
+};
+
+}  // namespace socnav::planner

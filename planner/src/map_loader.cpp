@@ -1,0 +1,146 @@
+#include "socnav/planner/map_loader.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "socnav/planner/pgm_image.hpp"
+
+namespace socnav::planner {
+namespace {
+
+using hal::Error;
+using hal::ErrorCode;
+
+bool read_file(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  out.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return !in.bad();
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+std::string base_name(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+void classify_pixels(const MapMetadata& m, std::uint32_t max_value,
+                     const std::uint16_t* pixels, std::uint32_t width, std::uint32_t height,
+                     std::uint8_t* states) {
+  const double scale = static_cast<double>(max_value);
+  for (std::uint32_t r = 0; r < height; ++r) {
+    const std::uint32_t j = height - 1 - r;  // the image's first row is the map's top
+    for (std::uint32_t i = 0; i < width; ++i) {
+      const double v = pixels[std::size_t{r} * width + i];
+      PixelState s = PixelState::kUnknown;
+      if (m.mode == MapMode::kRaw) {
+        // Raw: the value is the occupancy 0..100; anything else is unknown.
+        if (v <= 100.0) {
+          s = v > 100.0 * m.occupied_thresh ? PixelState::kOccupied
+              : v < 100.0 * m.free_thresh   ? PixelState::kFree
+                                            : PixelState::kOccupied;
+        }
+      } else {
+        const double p = m.negate ? v / scale : (scale - v) / scale;
+        if (p > m.occupied_thresh) {
+          s = PixelState::kOccupied;
+        } else if (p < m.free_thresh) {
+          s = PixelState::kFree;
+        } else if (m.mode == MapMode::kScale) {
+          const double middle = 0.5 * (m.free_thresh + m.occupied_thresh);
+          s = p >= middle ? PixelState::kOccupied : PixelState::kFree;
+        }
+      }
+      states[std::size_t{j} * width + i] = static_cast<std::uint8_t>(s);
+    }
+  }
+}
+
+hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& options,
+                                ObstacleMap& map, PlanningGrid& grid) {
+  std::string yaml;
+  if (!read_file(yaml_path, yaml)) {
+    return Error::make(ErrorCode::kNotFound, "%s: cannot read the map file: %s", yaml_path,
+                       std::strerror(errno));
+  }
+  auto metadata = parse_map_metadata(yaml, yaml_path);
+  if (!metadata) return metadata.error();
+  LoadedMap loaded;
+  loaded.metadata = metadata.value();
+  const MapMetadata& m = loaded.metadata;
+  if (std::abs(m.origin_yaw_rad) > 1e-9) {
+    return Error::make(ErrorCode::kInvalidArgument,
+                       "%s: origin yaw %g: rotated maps are not supported (yaw must be 0)",
+                       yaml_path, m.origin_yaw_rad);
+  }
+  if (!(options.planning_resolution_m >= m.resolution_m)) {
+    return Error::make(ErrorCode::kInvalidArgument,
+                       "%s: planning cells of %g m are finer than the map's %g m pixels",
+                       yaml_path, options.planning_resolution_m, m.resolution_m);
+  }
+
+  // The image path is relative to the YAML file. Map files written on another machine often
+  // carry that machine's absolute path: then the file of that name beside the YAML is used.
+  std::string image(m.image.view());
+  if (image[0] != '/') image = directory_of(yaml_path) + "/" + image;
+  if (!exists(image) && m.image.view()[0] == '/') {
+    const std::string beside = directory_of(yaml_path) + "/" + base_name(image);
+    if (!exists(beside)) {
+      return Error::make(ErrorCode::kNotFound,
+                         "%s: image: neither '%s' nor '%s' beside the YAML exists", yaml_path,
+                         m.image.c_str(), beside.c_str());
+    }
+    image = beside;
+    loaded.image_path_rewritten = true;
+  }
+  loaded.image_path.assign(image);
+  std::string bytes;
+  if (!read_file(image, bytes)) {
+    return Error::make(ErrorCode::kNotFound, "%s: image: cannot read '%s': %s", yaml_path,
+                       image.c_str(), std::strerror(errno));
+  }
+  GreyImage pgm;
+  if (hal::Status decoded = decode_pgm(bytes, image.c_str(), ObstacleMap::kMaxPixels, pgm);
+      !decoded) {
+    return decoded.error();
+  }
+  if (pgm.width > ObstacleMap::kMaxSide || pgm.height > ObstacleMap::kMaxSide) {
+    return Error::make(ErrorCode::kCapacity, "%s: %ux%u pixels; at most %ux%u: downsample it",
+                       image.c_str(), pgm.width, pgm.height, ObstacleMap::kMaxSide,
+                       ObstacleMap::kMaxSide);
+  }
+  std::vector<std::uint8_t> states(std::size_t{pgm.width} * pgm.height);
+  classify_pixels(m, pgm.max_value, pgm.pixels.data(), pgm.width, pgm.height, states.data());
+  for (std::uint8_t s : states) {
+    loaded.occupied_pixels += s == static_cast<std::uint8_t>(PixelState::kOccupied) ? 1 : 0;
+    loaded.unknown_pixels += s == static_cast<std::uint8_t>(PixelState::kUnknown) ? 1 : 0;
+  }
+  if (hal::Status s = map.assign(pgm.width, pgm.height, m.resolution_m, m.origin_x_m,
+                                 m.origin_y_m, states);
+      !s) {
+    return s.error();
+  }
+  map.inflate(options.robot_radius_m);
+  if (hal::Status s = grid.build(map, options.planning_resolution_m); !s) return s.error();
+  return loaded;
+}
+
+}  // namespace socnav::planner

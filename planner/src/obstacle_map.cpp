@@ -1,0 +1,129 @@
+#include "socnav/planner/obstacle_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+namespace socnav::planner {
+namespace {
+
+// "No obstacle in this line": large enough to lose against any real distance, finite so that the
+// envelope arithmetic below stays defined.
+constexpr double kFar = 1e18;
+
+// One-dimensional squared distance transform of a sampled function (Felzenszwalb & Huttenlocher,
+// "Distance Transforms of Sampled Functions", 2012): d[p] = min_q (p - q)^2 + f[q], by the lower
+// envelope of the parabolas rooted at each q.
+void distance_transform_1d(const std::vector<double>& f, std::vector<double>& d,
+                           std::vector<int>& v, std::vector<double>& z) {
+  const int n = static_cast<int>(f.size());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const auto intersection = [&](int q, int r) {
+    return ((f[q] + 1.0 * q * q) - (f[r] + 1.0 * r * r)) / (2.0 * q - 2.0 * r);
+  };
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    double s = intersection(q, v[k]);
+    while (k > 0 && s <= z[k]) {
+      --k;
+      s = intersection(q, v[k]);
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = q - v[k];
+    d[q] = dq * dq + f[v[k]];
+  }
+}
+
+}  // namespace
+
+hal::Status ObstacleMap::assign(std::uint32_t width, std::uint32_t height, double resolution_m,
+                                double origin_x_m, double origin_y_m,
+                                std::span<const std::uint8_t> states) {
+  if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide) {
+    return hal::Error::make(hal::ErrorCode::kCapacity,
+                            "map of %ux%u pixels: must be non-empty and at most %ux%u", width,
+                            height, kMaxSide, kMaxSide);
+  }
+  if (states.size() != std::size_t{width} * height || !(resolution_m > 0.0) ||
+      !std::isfinite(origin_x_m) || !std::isfinite(origin_y_m)) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                            "map: %zu pixels for %ux%u, resolution %g m", states.size(), width,
+                            height, resolution_m);
+  }
+  width_ = width;
+  height_ = height;
+  resolution_m_ = resolution_m;
+  origin_x_m_ = origin_x_m;
+  origin_y_m_ = origin_y_m;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const std::uint8_t s = states[k];
+    pixels_[k] = s <= 2 ? s : static_cast<std::uint8_t>(PixelState::kUnknown);
+    if (s != 0) pixels_[k] |= kInflatedBit;  // an obstacle is blocked before any inflation
+  }
+  inflation_radius_m_ = 0.0;
+  return hal::Status::success();
+}
+
+void ObstacleMap::inflate(double radius_m) {
+  inflation_radius_m_ = radius_m;
+  const std::size_t w = width_, h = height_;
+  std::vector<double> grid(w * h);
+  for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & kStateMask) != 0 ? 0.0 : kFar;
+
+  const std::size_t n = std::max(w, h);
+  std::vector<double> f(n), d(n), z(n + 1);
+  std::vector<int> v(n);
+  // Columns, then rows: the squared distance separates.
+  f.resize(h);
+  d.resize(h);
+  for (std::size_t i = 0; i < w; ++i) {
+    for (std::size_t j = 0; j < h; ++j) f[j] = grid[j * w + i];
+    distance_transform_1d(f, d, v, z);
+    for (std::size_t j = 0; j < h; ++j) grid[j * w + i] = d[j];
+  }
+  f.resize(w);
+  d.resize(w);
+  for (std::size_t j = 0; j < h; ++j) {
+    for (std::size_t i = 0; i < w; ++i) f[i] = grid[j * w + i];
+    distance_transform_1d(f, d, v, z);
+    for (std::size_t i = 0; i < w; ++i) grid[j * w + i] = d[i];
+  }
+  const double reach_px = radius_m / resolution_m_ + std::numbers::sqrt2 / 2.0;
+  const double reach2 = reach_px * reach_px;
+  for (std::size_t k = 0; k < w * h; ++k) {
+    pixels_[k] = static_cast<std::uint8_t>((pixels_[k] & kStateMask) |
+                                           (grid[k] <= reach2 ? kInflatedBit : 0));
+  }
+}
+
+bool ObstacleMap::blocked_at(double x_m, double y_m) const {
+  const double gx = std::floor((x_m - origin_x_m_) / resolution_m_);
+  const double gy = std::floor((y_m - origin_y_m_) / resolution_m_);
+  if (gx < 0 || gy < 0 || gx >= width_ || gy >= height_) return true;
+  return (pixels_[index(static_cast<std::uint32_t>(gx), static_cast<std::uint32_t>(gy))] &
+          kInflatedBit) != 0;
+}
+
+bool ObstacleMap::segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const {
+  const double length = std::hypot(x1_m - x0_m, y1_m - y0_m);
+  const auto steps = static_cast<std::uint64_t>(std::ceil(length / (0.25 * resolution_m_)));
+  for (std::uint64_t s = 0; s <= steps; ++s) {
+    const double t = steps == 0 ? 0.0 : static_cast<double>(s) / static_cast<double>(steps);
+    if (blocked_at(x0_m + t * (x1_m - x0_m), y0_m + t * (y1_m - y0_m))) return false;
+  }
+  return true;
+}
+
+}  // namespace socnav::planner

@@ -1,0 +1,62 @@
+#include "socnav/planner/path_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace socnav::planner {
+
+FollowerCommand PathFollower::follow(const SmoothPath& path, double x, double y, double yaw,
+                                     const FollowerOptions& o) {
+  FollowerCommand cmd;
+  const auto& pts = path.points;
+  if (pts.empty()) {
+    cmd.arrived = true;
+    return cmd;
+  }
+  // Progress: the nearest point within the search window ahead of the last one.
+  const std::size_t end = std::min(pts.size(), progress_ + o.search_window);
+  double best = std::hypot(pts[progress_].x_m - x, pts[progress_].y_m - y);
+  for (std::size_t k = progress_ + 1; k < end; ++k) {
+    const double d = std::hypot(pts[k].x_m - x, pts[k].y_m - y);
+    if (d < best) {
+      best = d;
+      progress_ = k;
+    }
+  }
+  const PathPoint& last = pts.back();
+  const double to_end = std::hypot(last.x_m - x, last.y_m - y);
+  if (to_end <= o.goal_tolerance_m && progress_ + o.search_window >= pts.size()) {
+    cmd.arrived = true;
+    return cmd;
+  }
+  // The look-ahead point: lookahead_m further along the path, or its end.
+  std::size_t target = progress_;
+  while (target + 1 < pts.size() && pts[target].s_m < pts[progress_].s_m + o.lookahead_m) {
+    ++target;
+  }
+  const double dx = pts[target].x_m - x;
+  const double dy = pts[target].y_m - y;
+  const double error = std::remainder(std::atan2(dy, dx) - yaw, 2.0 * std::numbers::pi);
+  if (std::abs(error) > o.turn_in_place_rad) {
+    cmd.w_radps = std::clamp(o.turn_gain * error, -o.max_yaw_rate_radps, o.max_yaw_rate_radps);
+    return cmd;
+  }
+  // Pure pursuit: the arc through the look-ahead point has curvature 2 sin(error) / distance.
+  const double distance = std::max(std::hypot(dx, dy), 1e-6);
+  const double curvature = 2.0 * std::sin(error) / distance;
+  double v = o.max_speed_mps * std::cos(error);
+  v = std::min(v, o.approach_gain * (last.s_m - pts[progress_].s_m + to_end));
+  v = std::max(v, 0.0);
+  double w = v * curvature;
+  if (std::abs(w) > o.max_yaw_rate_radps) {
+    // Keep the arc: slow down rather than leave it.
+    v *= o.max_yaw_rate_radps / std::abs(w);
+    w = std::copysign(o.max_yaw_rate_radps, w);
+  }
+  cmd.v_mps = v;
+  cmd.w_radps = w;
+  return cmd;
+}
+
+}  // namespace socnav::planner
