@@ -32,6 +32,18 @@ socnav_add_test(sim_tests
     unit/sim/sim_world_test.cpp
   LIBS socnav::hal_sim)
 
+socnav_add_test(planner_tests
+  SOURCES
+    unit/planner/local_replanner_test.cpp
+    unit/planner/map_loader_test.cpp
+    unit/planner/map_metadata_test.cpp
+    unit/planner/mdp_planner_test.cpp
+    unit/planner/obstacle_map_test.cpp
+    unit/planner/path_follower_test.cpp
+    unit/planner/path_smoother_test.cpp
+    unit/planner/pgm_image_test.cpp
+  LIBS socnav::planner)
+
 socnav_add_test(firmware_tests
   SOURCES
     unit/firmware/config_file_test.cpp

@@ -1,5 +1,7 @@
 #include "socnav/firmware/navigation.hpp"
 
+#include <cmath>
+
 namespace socnav::firmware {
 
 const char* to_string(NavigationState state) {
@@ -43,7 +45,7 @@ hal::Status Navigation::set_goal(double x_m, double y_m) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
                             "the goal (%.2f, %.2f) m is outside the map", x_m, y_m);
   }
-  if (grid_.occupancy(goal) == planner::CellOccupancy::kObstacle) {
+  if (grid_.occupancy(goal) == planner::CellOccupancy::kObstacle || map_.blocked_at(x_m, y_m)) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
                             "the goal (%.2f, %.2f) m is in an obstacle (or closer to one than "
                             "the robot's radius)",
@@ -68,19 +70,43 @@ hal::Status Navigation::plan(double x_m, double y_m) {
   }
   hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
   if (!solved) return solved;
-  hal::Status extracted = planner::extract_path(mdp_, grid_, start, grid_path_);
+  hal::Status extracted =
+      planner::extract_path(mdp_, grid_, start_cell(start, x_m, y_m), grid_path_);
   if (!extracted) return extracted;
-  hal::Status smoothed = smoother_.smooth(grid_, map_, grid_path_, options_.smoothing, path_);
+  const planner::PathEnds ends{x_m, y_m, goal_x_m_, goal_y_m_};
+  hal::Status smoothed =
+      smoother_.smooth(grid_, map_, grid_path_, options_.smoothing, path_, &ends);
   if (!smoothed) return smoothed;
   follower_.reset();
   state_ = NavigationState::kFollowing;
   return hal::Status::success();
 }
 
+planner::GridCell Navigation::start_cell(planner::GridCell cell, double x_m, double y_m) const {
+  // A robot standing clear of obstacles in a cell whose centre is too close to one (a 0.75 m cell
+  // is coarse) starts from the best neighbour it can drive to in a straight line.
+  if (grid_.occupancy(cell) != planner::CellOccupancy::kObstacle || map_.blocked_at(x_m, y_m)) {
+    return cell;
+  }
+  planner::GridCell best = cell;
+  double best_cost = planner::MdpPlanner::kUnreachable;
+  for (const planner::Move& m : planner::kMoves) {
+    const planner::GridCell n{cell.i + m.di, cell.j + m.dj};
+    if (!grid_.free(n) || !mdp_.reachable(n)) continue;
+    const double cx = grid_.centre_x_m(n), cy = grid_.centre_y_m(n);
+    const double cost = mdp_.value(n) + std::hypot(cx - x_m, cy - y_m) / grid_.resolution_m();
+    if (cost < best_cost && map_.segment_clear(x_m, y_m, cx, cy)) {
+      best_cost = cost;
+      best = n;
+    }
+  }
+  return best;
+}
+
 planner::FollowerCommand Navigation::follow(double x_m, double y_m, double yaw_rad) {
   if (state_ != NavigationState::kFollowing) return {};
   const planner::FollowerCommand cmd =
-      follower_.follow(path_, x_m, y_m, yaw_rad, options_.follower);
+      follower_.follow(path_, map_, x_m, y_m, yaw_rad, options_.follower);
   if (cmd.arrived) state_ = NavigationState::kArrived;
   return cmd;
 }

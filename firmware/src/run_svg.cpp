@@ -39,17 +39,45 @@ hal::Status write_run_svg(const char* path, const SimSession& session,
                "font-family=\"sans-serif\" font-size=\"12\">\n"
                "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
                width_px, height_px);
-  // Grid and walls.
+  // Walls as one rectangle per horizontal run of occupied cells; grid lines on small maps only.
+  const bool draw_grid = map.width() <= 64 && map.height() <= 64;
   for (std::uint32_t j = 0; j < map.height(); ++j) {
-    for (std::uint32_t i = 0; i < map.width(); ++i) {
+    for (std::uint32_t i = 0; i < map.width();) {
+      if (!map.cell_occupied(i, j)) {
+        ++i;
+        continue;
+      }
+      std::uint32_t run = 1;
+      while (i + run < map.width() && map.cell_occupied(i + run, j)) ++run;
       const double x0 = map.origin_x_m() + i * res;
       const double y1 = map.origin_y_m() + (j + 1) * res;
       std::fprintf(out,
-                   "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"%s\" "
-                   "stroke=\"#dddddd\" stroke-width=\"0.5\"/>\n",
-                   f.x(x0), f.y(y1), res * kPixelsPerMetre, res * kPixelsPerMetre,
-                   map.cell_occupied(i, j) ? "#404040" : "none");
+                   "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" "
+                   "fill=\"#404040\"/>\n",
+                   f.x(x0), f.y(y1), run * res * kPixelsPerMetre, res * kPixelsPerMetre);
+      i += run;
     }
+  }
+  if (draw_grid) {
+    for (std::uint32_t i = 0; i <= map.width(); ++i) {
+      const double x = f.x(map.origin_x_m() + i * res);
+      std::fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                        "stroke=\"#dddddd\" stroke-width=\"0.5\"/>\n",
+                   x, f.y(map.origin_y_m()), x, f.y(map.origin_y_m() + map.height() * res));
+    }
+    for (std::uint32_t j = 0; j <= map.height(); ++j) {
+      const double y = f.y(map.origin_y_m() + j * res);
+      std::fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                        "stroke=\"#dddddd\" stroke-width=\"0.5\"/>\n",
+                   f.x(map.origin_x_m()), y, f.x(map.origin_x_m() + map.width() * res), y);
+    }
+  }
+  // The planned path, thin, under the robot's track.
+  const auto& planned = session.firmware().navigation().path().points;
+  if (!planned.empty()) {
+    std::fputs("<polyline fill=\"none\" stroke=\"#e08010\" stroke-width=\"1\" points=\"", out);
+    for (const auto& p : planned) std::fprintf(out, "%.1f,%.1f ", f.x(p.x_m), f.y(p.y_m));
+    std::fputs("\"/>\n", out);
   }
   // People.
   const auto people = world.people();

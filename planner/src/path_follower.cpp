@@ -6,8 +6,8 @@
 
 namespace socnav::planner {
 
-FollowerCommand PathFollower::follow(const SmoothPath& path, double x, double y, double yaw,
-                                     const FollowerOptions& o) {
+FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& map, double x,
+                                     double y, double yaw, const FollowerOptions& o) {
   FollowerCommand cmd;
   const auto& pts = path.points;
   if (pts.empty()) {
@@ -34,6 +34,9 @@ FollowerCommand PathFollower::follow(const SmoothPath& path, double x, double y,
   std::size_t target = progress_;
   while (target + 1 < pts.size() && pts[target].s_m < pts[progress_].s_m + o.lookahead_m) {
     ++target;
+  }
+  while (target > progress_ && !map.segment_clear(x, y, pts[target].x_m, pts[target].y_m)) {
+    --target;
   }
   const double dx = pts[target].x_m - x;
   const double dy = pts[target].y_m - y;

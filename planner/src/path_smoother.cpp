@@ -20,7 +20,7 @@ bool append(SmoothPath& out, double x, double y, double heading) {
 
 hal::Status PathSmoother::smooth(const PlanningGrid& grid, const ObstacleMap& map,
                                  const GridPath& path, const SmoothingOptions& options,
-                                 SmoothPath& out) {
+                                 SmoothPath& out, const PathEnds* ends) {
   out.points.clear();
   out.length_m = 0.0;
   if (path.empty() || !(options.step_m > 0.0)) {
@@ -31,6 +31,26 @@ hal::Status PathSmoother::smooth(const PlanningGrid& grid, const ObstacleMap& ma
   for (std::size_t k = 0; k < path.size(); ++k) {
     knot_x_[k] = grid.centre_x_m(path[k]);
     knot_y_[k] = grid.centre_y_m(path[k]);
+  }
+  if (ends != nullptr) {
+    const std::size_t last = path.size() - 1;
+    const std::size_t next = path.size() > 1 ? 1 : 0;
+    const std::size_t before = path.size() > 1 ? last - 1 : 0;
+    if (!map.blocked_at(ends->start_x_m, ends->start_y_m) &&
+        map.segment_clear(ends->start_x_m, ends->start_y_m, knot_x_[next], knot_y_[next])) {
+      knot_x_[0] = ends->start_x_m;
+      knot_y_[0] = ends->start_y_m;
+    }
+    if (!map.blocked_at(ends->goal_x_m, ends->goal_y_m) &&
+        map.segment_clear(knot_x_[before], knot_y_[before], ends->goal_x_m, ends->goal_y_m)) {
+      knot_x_[last] = ends->goal_x_m;
+      knot_y_[last] = ends->goal_y_m;
+    }
+    // Replacing both ends of a two-cell path can leave two knots in one place.
+    if (path.size() > 1 && std::hypot(knot_x_[1] - knot_x_[0], knot_y_[1] - knot_y_[0]) < 1e-6) {
+      knot_x_[1] = grid.centre_x_m(path[1]);
+      knot_y_[1] = grid.centre_y_m(path[1]);
+    }
   }
   if (path.size() == 1) {
     (void)append(out, knot_x_[0], knot_y_[0], 0.0);

@@ -62,6 +62,8 @@ class Navigation {
   std::uint32_t plans() const { return plans_; }
 
  private:
+  planner::GridCell start_cell(planner::GridCell cell, double x_m, double y_m) const;
+
   NavigationOptions options_;
   NavigationState state_ = NavigationState::kNoMap;
   double goal_x_m_ = 0.0;

@@ -1,9 +1,12 @@
 #pragma once
 // The path-following controller: pure pursuit (Coulter 1992) on the smoothed path, turning on the
-// spot when the path lies far to the side, and slowing down before the end of the path.
+// spot when the path lies far to the side, and slowing down before the end of the path. The
+// look-ahead point is pulled back along the path until the straight line to it is clear on the
+// inflated map, so the pursuit arc cannot cut a corner into an obstacle.
 #include <cstddef>
 
 #include "socnav/planner/grid_path.hpp"
+#include "socnav/planner/obstacle_map.hpp"
 
 namespace socnav::planner {
 
@@ -27,8 +30,8 @@ struct FollowerCommand {
 class PathFollower {
  public:
   void reset() { progress_ = 0; }
-  FollowerCommand follow(const SmoothPath& path, double x_m, double y_m, double yaw_rad,
-                         const FollowerOptions& options);
+  FollowerCommand follow(const SmoothPath& path, const ObstacleMap& map, double x_m, double y_m,
+                         double yaw_rad, const FollowerOptions& options);
   // Index of the path point nearest the robot (never moves backwards).
   std::size_t progress() const { return progress_; }
 

@@ -21,12 +21,21 @@ struct SmoothingOptions {
   std::uint32_t max_densify_rounds = 6;
 };
 
+// The true start and goal points (the robot is rarely at its cell's centre, and the goal is a
+// point, not a cell). Each replaces the centre of its end cell when the straight line from it to
+// the next cell's centre is clear.
+struct PathEnds {
+  double start_x_m, start_y_m;
+  double goal_x_m, goal_y_m;
+};
+
 class PathSmoother {
  public:
   static constexpr std::size_t kMaxKnots = 2 * kMaxPathCells;
 
   hal::Status smooth(const PlanningGrid& grid, const ObstacleMap& map, const GridPath& path,
-                     const SmoothingOptions& options, SmoothPath& out);
+                     const SmoothingOptions& options, SmoothPath& out,
+                     const PathEnds* ends = nullptr);
 
  private:
   // Fits and samples the spline through knots_; returns the index of the first knot interval

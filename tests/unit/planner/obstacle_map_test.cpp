@@ -1,0 +1,57 @@
+#include "socnav/planner/obstacle_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "socnav/hal/random.hpp"
+
+namespace socnav::planner {
+namespace {
+
+TEST(ObstacleMap, InflationMatchesABruteForceDistance) {
+  constexpr std::uint32_t kW = 61, kH = 47;
+  constexpr double kRes = 0.05, kRadius = 0.215;
+  hal::Random rng(4);
+  std::vector<std::uint8_t> states(kW * kH, 0);
+  for (auto& s : states) s = rng.bernoulli(0.01) ? 1 : 0;
+  states[10 * kW + 10] = 2;  // unknown counts as an obstacle too
+  auto map = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(map->assign(kW, kH, kRes, 1.0, 2.0, states));
+  map->inflate(kRadius);
+  const double reach = kRadius / kRes + std::sqrt(2.0) / 2.0;
+  for (std::uint32_t j = 0; j < kH; ++j) {
+    for (std::uint32_t i = 0; i < kW; ++i) {
+      double nearest = 1e9;
+      for (std::uint32_t q = 0; q < kW * kH; ++q) {
+        if (states[q] == 0) continue;
+        nearest = std::min(nearest, std::hypot(double(q % kW) - i, double(q / kW) - j));
+      }
+      const bool blocked = map->blocked_at(1.0 + (i + 0.5) * kRes, 2.0 + (j + 0.5) * kRes);
+      ASSERT_EQ(blocked, nearest <= reach) << i << "," << j;
+    }
+  }
+  EXPECT_TRUE(map->blocked_at(0.5, 2.5));  // outside the map
+}
+
+TEST(ObstacleMap, SegmentsAreCheckedAlongTheirLength) {
+  std::vector<std::uint8_t> states(20 * 20, 0);
+  states[10 * 20 + 10] = 1;
+  auto map = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(map->assign(20, 20, 0.1, 0.0, 0.0, states));
+  map->inflate(0.0);
+  EXPECT_FALSE(map->segment_clear(0.05, 1.05, 1.95, 1.05));  // through the obstacle
+  EXPECT_TRUE(map->segment_clear(0.05, 0.55, 1.95, 0.55));
+}
+
+TEST(ObstacleMap, RejectsMapsBeyondItsCapacity) {
+  auto map = std::make_unique<ObstacleMap>();
+  std::vector<std::uint8_t> states(4, 0);
+  EXPECT_FALSE(map->assign(ObstacleMap::kMaxSide + 1, 1, 0.05, 0, 0, states));
+  EXPECT_FALSE(map->assign(2, 2, 0.0, 0, 0, states));
+}
+
+}  // namespace
+}  // namespace socnav::planner
