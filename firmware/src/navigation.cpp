@@ -73,13 +73,51 @@ hal::Status Navigation::plan(double x_m, double y_m) {
   hal::Status extracted =
       planner::extract_path(mdp_, grid_, start_cell(start, x_m, y_m), grid_path_);
   if (!extracted) return extracted;
+  return smooth_and_follow(x_m, y_m);
+}
+
+hal::Status Navigation::smooth_and_follow(double x_m, double y_m) {
   const planner::PathEnds ends{x_m, y_m, goal_x_m_, goal_y_m_};
   hal::Status smoothed =
       smoother_.smooth(grid_, map_, grid_path_, options_.smoothing, path_, &ends);
-  if (!smoothed) return smoothed;
+  if (!smoothed) {
+    state_ = NavigationState::kFailed;
+    return smoothed;
+  }
   follower_.reset();
   state_ = NavigationState::kFollowing;
   return hal::Status::success();
+}
+
+hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m, double y_m) {
+  if (state_ == NavigationState::kNoMap || state_ == NavigationState::kIdle) {
+    return hal::Error::make(hal::ErrorCode::kUnavailable, "no goal to replan for");
+  }
+  grid_.clear_people();
+  for (const PersonPosition& p : people) {
+    // A full layer marks what it can; the rest of the people still count for the MDP below
+    // through the cells already marked (the layer holds thousands of cells).
+    if (!grid_.mark_person(p.x_m, p.y_m, options_.person_radius_m)) break;
+  }
+  // The local window, when the robot is on its path.
+  const planner::GridCell robot = grid_.cell_at(x_m, y_m);
+  last_avoid_local_ = false;
+  for (std::size_t k = 0; k < grid_path_.size(); ++k) {
+    if (grid_path_[k] != robot) continue;
+    if (local_.replan(grid_, grid_path_, k, options_.replan_window_cells, replanned_)) {
+      grid_path_ = replanned_;
+      last_avoid_local_ = true;
+      return smooth_and_follow(x_m, y_m);
+    }
+    break;
+  }
+  ++plans_;
+  state_ = NavigationState::kFailed;
+  hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
+  if (!solved) return solved;
+  hal::Status extracted = planner::extract_path(mdp_, grid_, start_cell(robot, x_m, y_m), grid_path_);
+  if (!extracted) return extracted;
+  return smooth_and_follow(x_m, y_m);
 }
 
 planner::GridCell Navigation::start_cell(planner::GridCell cell, double x_m, double y_m) const {

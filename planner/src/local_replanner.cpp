@@ -37,7 +37,7 @@ hal::Status LocalReplanner::replan(const PlanningGrid& grid, const GridPath& pat
   const std::uint32_t cells = static_cast<std::uint32_t>(w_ * h_);
   std::fill_n(value_.begin(), cells, std::numeric_limits<double>::infinity());
   std::fill_n(next_move_.begin(), cells, kNoMove);
-  heap_.reset(cells);
+  heap_.clear();  // an earlier search may have stopped with cells still queued
   value_[local(target)] = 0.0;
   heap_.push_or_decrease(local(target), 0.0);
   bool reached = false;

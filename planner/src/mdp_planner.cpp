@@ -39,13 +39,13 @@ hal::Status MdpPlanner::solve(const PlanningGrid& grid, GridCell goal, const Mdp
 }
 
 void MdpPlanner::backup_in_dijkstra_order(const PlanningGrid& grid) {
-  heap_.reset(cells_);
+  heap_.clear();
   value_[index(goal_)] = 0.0;
   heap_.push_or_decrease(index(goal_), 0.0);
   while (!heap_.empty()) {
     double v = 0.0;
     const std::uint32_t k = heap_.pop(v);
-    ++stats_.reachable_cells;
+    order_[stats_.reachable_cells++] = k;
     const GridCell c = grid.cell_of(k);
     // Every neighbour n whose move m leads into c gets the backup c(m) + V(c).
     for (std::size_t m = 0; m < kMoveCount; ++m) {
@@ -124,10 +124,10 @@ void MdpPlanner::sweep_until_converged(const PlanningGrid& grid) {
 }
 
 void MdpPlanner::extract_policy(const PlanningGrid& grid) {
-  const std::uint32_t goal = index(goal_);
   double residual = 0.0;
-  for (std::uint32_t k = 0; k < cells_; ++k) {
-    if (k == goal || value_[k] == kUnreachable) continue;
+  // order_[0] is the goal, which has no move.
+  for (std::uint32_t n = 1; n < stats_.reachable_cells; ++n) {
+    const std::uint32_t k = order_[n];
     const double v = backup(grid, k, policy_[k]);
     residual = std::max(residual, std::abs(v - value_[k]));
   }

@@ -1,3 +1,6 @@
 # Google Benchmark programs (host only; not run by CTest: run them by hand, see README.md).
-add_executable(loop_bench loop_bench.cpp)
-target_link_libraries(loop_bench PRIVATE socnav::firmware benchmark::benchmark socnav_build_options)
+foreach(bench loop_bench planner_bench)
+  add_executable(${bench} ${bench}.cpp)
+  target_link_libraries(${bench} PRIVATE socnav::firmware benchmark::benchmark socnav_build_options)
+  target_compile_definitions(${bench} PRIVATE SOCNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -8,6 +8,7 @@
 
 #include "socnav/hal/result.hpp"
 #include "socnav/planner/grid_path.hpp"
+#include "socnav/planner/local_replanner.hpp"
 #include "socnav/planner/map_loader.hpp"
 #include "socnav/planner/mdp_planner.hpp"
 #include "socnav/planner/obstacle_map.hpp"
@@ -27,7 +28,15 @@ enum class NavigationState : std::uint8_t {
 };
 const char* to_string(NavigationState state);
 
+// A person as the planner sees one: a position in the map's frame, in metres.
+struct PersonPosition {
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
 struct NavigationOptions {
+  double person_radius_m = 0.5;          // cells within this of a person are taken (value 2)
+  std::int32_t replan_window_cells = 10;  // the local window of the Avoid replan
   planner::MapLoadOptions map;
   planner::MdpOptions mdp;
   planner::SmoothingOptions smoothing;
@@ -48,6 +57,12 @@ class Navigation {
   hal::Status set_goal(double x_m, double y_m);
   // Plans from (x, y) to the goal: MDP policy, grid path, smoothed path. Fixed memory.
   hal::Status plan(double x_m, double y_m);
+  // The Avoid action: marks `people` in the grid's dynamic layer and replans round them from the
+  // robot's pose, on the local window first and on the whole map when the window has no way.
+  // Fixed memory. On failure the robot has no path (state kFailed) and holds.
+  hal::Status avoid(std::span<const PersonPosition> people, double x_m, double y_m);
+  bool last_avoid_was_local() const { return last_avoid_local_; }
+
   // The follower's command for the robot at this pose (marks arrival).
   planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad);
 
@@ -63,6 +78,7 @@ class Navigation {
 
  private:
   planner::GridCell start_cell(planner::GridCell cell, double x_m, double y_m) const;
+  hal::Status smooth_and_follow(double x_m, double y_m);
 
   NavigationOptions options_;
   NavigationState state_ = NavigationState::kNoMap;
@@ -74,8 +90,11 @@ class Navigation {
   planner::MdpPlanner mdp_;
   planner::PathSmoother smoother_;
   planner::GridPath grid_path_;
+  planner::GridPath replanned_;
   planner::SmoothPath path_;
   planner::PathFollower follower_;
+  planner::LocalReplanner local_;
+  bool last_avoid_local_ = false;
 };
 
 }  // namespace socnav::firmware

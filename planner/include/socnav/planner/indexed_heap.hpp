@@ -12,9 +12,12 @@ class IndexedHeap {
  public:
   static constexpr std::uint32_t kAbsent = std::numeric_limits<std::uint32_t>::max();
 
-  // Makes ids 0..universe-1 usable and the heap empty. O(universe).
-  void reset(std::uint32_t universe) {
-    for (std::uint32_t k = 0; k < universe; ++k) position_[k] = kAbsent;
+  IndexedHeap() { position_.fill(kAbsent); }
+
+  // Empties the heap in O(size): every id not in the heap is already marked absent, so a search
+  // that ran to the end leaves nothing to clean and one that stopped early cleans only its rest.
+  void clear() {
+    for (std::uint32_t at = 0; at < size_; ++at) position_[ids_[at]] = kAbsent;
     size_ = 0;
   }
   bool empty() const { return size_ == 0; }

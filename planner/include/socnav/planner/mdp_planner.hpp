@@ -72,6 +72,8 @@ class MdpPlanner {
   MdpStats stats_;
   std::array<double, kMaxCells> value_{};
   std::array<std::uint8_t, kMaxCells> policy_{};
+  // The cells in the order their values became final: the reachable ones, for the policy pass.
+  std::array<std::uint32_t, kMaxCells> order_{};
   IndexedHeap<kMaxCells> heap_;
 };
 
