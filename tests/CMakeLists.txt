@@ -60,6 +60,9 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME socnav_sim_paper_json
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper.json
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim.cmake)
+  add_test(NAME socnav_sim_map
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim_map.cmake)
   add_test(NAME socnav_fw_names_missing_devices
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
             -DCONFIG=${PROJECT_SOURCE_DIR}/firmware/config/robot.yaml
