@@ -9,6 +9,7 @@ socnav_add_library(firmware
   src/memory_report.cpp
   src/navigation.cpp
   src/navigation_summary.cpp
+  src/report_file.cpp
   src/run_svg.cpp
   src/sim_session.cpp
   src/stage_stats.cpp

@@ -11,7 +11,7 @@
 #include "cli.hpp"
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/firmware/firmware.hpp"
-#include "socnav/firmware/memory_report.hpp"
+#include "socnav/firmware/report_file.hpp"
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/sim_session.hpp"
 #include "socnav/firmware/timing_report.hpp"
@@ -75,24 +75,6 @@ bool uses_sim(const fw::DeviceConfig& d) {
 bool all_sim(const fw::DeviceConfig& d) {
   return d.lidar_driver == "sim" && d.base_driver == "sim" &&
          (d.camera_driver == "sim" || d.camera_driver == "none");
-}
-
-bool write_json(const char* path, const fw::Firmware& firmware) {
-  std::FILE* out = std::fopen(path, "w");
-  if (out == nullptr) {
-    std::fprintf(stderr, "socnav_fw: %s: cannot write: %s\n", path, std::strerror(errno));
-    return false;
-  }
-  fw::JsonWriter json(out);
-  json.begin_object();
-  json.value("program", "socnav_fw");
-  fw::write_timing_json(firmware.executive(), json);
-  fw::MemoryFigures memory = fw::memory_figures(firmware);
-  memory.host_stub_bytes = sizeof(sim::SimWorld);
-  fw::write_memory_json(memory, json);
-  json.end_object();
-  json.finish();
-  return std::fclose(out) == 0;
 }
 
 }  // namespace
@@ -168,7 +150,14 @@ int main(int argc, char** argv) {
 
   fw::print_timing_report(firmware.executive(), stdout);
   if (const char* json_path = cli.text("json", nullptr)) {
-    if (!write_json(json_path, firmware)) return 1;
+    fw::ReportContents report;
+    report.program = "socnav_fw";
+    report.firmware = &firmware;
+    report.host_stub = true;  // only the simulated devices run so far
+    if (auto status = fw::write_report_file(json_path, report); !status) {
+      std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
+      return 1;
+    }
   }
   return 0;
 }

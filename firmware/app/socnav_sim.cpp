@@ -12,8 +12,8 @@
 
 #include "cli.hpp"
 #include "socnav/firmware/config_file.hpp"
-#include "socnav/firmware/memory_report.hpp"
 #include "socnav/firmware/navigation_summary.hpp"
+#include "socnav/firmware/report_file.hpp"
 #include "socnav/firmware/run_svg.hpp"
 #include "socnav/firmware/sim_session.hpp"
 #include "socnav/firmware/timing_report.hpp"
@@ -69,29 +69,6 @@ void print_run_row(const fw::SimRunResult& r) {
   std::printf("%5" PRIu64 " %4u/%-4u %-4s %7" PRIu64 " %10u %6u %7" PRIu64 " %8.2f %9s\n", r.seed,
               r.people_looking, r.people, r.reached_goal ? "yes" : "no", r.cycles,
               r.person_collisions, r.wall_contacts, r.stopped_cycles, r.path_length_m, closest);
-}
-
-bool write_json(const char* path, const fw::NavigationSummary& nav, const char* scenario,
-                std::uint64_t seed) {
-  std::FILE* out = std::fopen(path, "w");
-  if (out == nullptr) {
-    std::fprintf(stderr, "socnav_sim: %s: cannot write: %s\n", path, std::strerror(errno));
-    return false;
-  }
-  fw::JsonWriter json(out);
-  json.begin_object();
-  json.value("program", "socnav_sim");
-  json.value("scenario", scenario);
-  json.value("seed", seed);
-  fw::write_navigation_json(nav, json);
-  fw::write_timing_json(g_session.firmware().executive(), json);
-  fw::MemoryFigures memory = fw::memory_figures(g_session.firmware());
-  memory.host_stub_bytes = sizeof(sim::SimWorld);
-  memory.host_stub_heap_allocations = g_session.world_heap_allocations();
-  fw::write_memory_json(memory, json);
-  json.end_object();
-  json.finish();
-  return std::fclose(out) == 0;
 }
 
 }  // namespace
@@ -217,7 +194,18 @@ int main(int argc, char** argv) {
   fw::print_timing_report(g_session.firmware().executive(), stdout);
 
   if (const char* json_path = cli.text("json", nullptr)) {
-    if (!write_json(json_path, nav, scenario_name, seed)) return 1;
+    fw::ReportContents report;
+    report.program = "socnav_sim";
+    report.firmware = &g_session.firmware();
+    report.navigation = &nav;
+    report.scenario = scenario_name;
+    report.seed = seed;
+    report.host_stub = true;
+    report.host_stub_heap_allocations = g_session.world_heap_allocations();
+    if (auto status = fw::write_report_file(json_path, report); !status) {
+      std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
+      return 1;
+    }
   }
   return 0;
 }

@@ -83,23 +83,22 @@ void ObstacleMap::inflate(double radius_m) {
   for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & kStateMask) != 0 ? 0.0 : kFar;
 
   const std::size_t n = std::max(w, h);
-  std::vector<double> f(n), d(n), z(n + 1);
+  std::vector<double> f, d, z(n + 1);
   std::vector<int> v(n);
-  // Columns, then rows: the squared distance separates.
-  f.resize(h);
-  d.resize(h);
-  for (std::size_t i = 0; i < w; ++i) {
-    for (std::size_t j = 0; j < h; ++j) f[j] = grid[j * w + i];
-    distance_transform_1d(f, d, v, z);
-    for (std::size_t j = 0; j < h; ++j) grid[j * w + i] = d[j];
-  }
-  f.resize(w);
-  d.resize(w);
-  for (std::size_t j = 0; j < h; ++j) {
-    for (std::size_t i = 0; i < w; ++i) f[i] = grid[j * w + i];
-    distance_transform_1d(f, d, v, z);
-    for (std::size_t i = 0; i < w; ++i) grid[j * w + i] = d[i];
-  }
+  // The squared distance separates: transform every column, then every row. A line is `length`
+  // values `step` apart, the lines `stride` apart.
+  const auto transform_lines = [&](std::size_t lines, std::size_t length, std::size_t stride,
+                                   std::size_t step) {
+    f.resize(length);
+    d.resize(length);
+    for (std::size_t line = 0; line < lines; ++line) {
+      for (std::size_t k = 0; k < length; ++k) f[k] = grid[line * stride + k * step];
+      distance_transform_1d(f, d, v, z);
+      for (std::size_t k = 0; k < length; ++k) grid[line * stride + k * step] = d[k];
+    }
+  };
+  transform_lines(w, h, 1, w);
+  transform_lines(h, w, w, 1);
   const double reach_px = radius_m / resolution_m_ + std::numbers::sqrt2 / 2.0;
   const double reach2 = reach_px * reach_px;
   for (std::size_t k = 0; k < w * h; ++k) {
