@@ -1,0 +1,286 @@
+// despot_bench: the DESPOT solver on the benchmark POMDPs of the literature, run as the control
+// loop would run it: every step (sampling the scenarios, the search, the belief update and the
+// tree reset) must fit the budget. Prints the mean discounted return with its standard error and
+// the step times, and writes the same with --json.
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "cli.hpp"
+#include "socnav/firmware/json_writer.hpp"
+#include "socnav/firmware/stage_stats.hpp"
+#include "socnav/hal/alloc_counter.hpp"
+#include "socnav/hal/clock.hpp"
+#include "socnav/planner/despot/despot_solver.hpp"
+#include "socnav/planner/despot/particle_belief.hpp"
+#include "socnav/planner/despot/rock_sample.hpp"
+#include "socnav/planner/despot/tag.hpp"
+
+namespace {
+
+using socnav::app::Cli;
+using socnav::app::CliOption;
+namespace hal = socnav::hal;
+namespace dp = socnav::planner::despot;
+namespace fw = socnav::firmware;
+
+constexpr CliOption kOptions[] = {
+    {"model", "NAME", "tag, rs78, rs1111 or rs1515"},
+    {"episodes", "N", "episodes to run (default 100)"},
+    {"budget-ms", "B", "time per step, search and belief update included (default 100)"},
+    {"trials", "N", "a fixed number of trials per step instead of a time budget"},
+    {"seed", "S", "seed of the first episode (default 1)"},
+    {"scenarios", "K", "sampled scenarios (default 500)"},
+    {"depth", "D", "search depth (default 90)"},
+    {"belief-particles", "N", "particles of the belief (default 5000)"},
+    {"max-steps", "N", "steps per episode at most (default 90)"},
+    {"lambda", "L", "regularisation constant (default 0)"},
+    {"json", "FILE", "write the figures to FILE"},
+};
+
+struct Options {
+  std::uint64_t episodes = 100;
+  std::uint64_t budget_ms = 100;
+  std::uint64_t trials = 0;
+  std::uint64_t seed = 1;
+  std::uint64_t scenarios = 500;
+  std::uint64_t depth = 90;
+  std::uint64_t belief_particles = 5000;
+  std::uint64_t max_steps = 90;
+  double lambda = 0.0;
+};
+
+struct Figures {
+  std::vector<double> returns;
+  fw::StageStats step_us;      // whole steps
+  fw::StageStats search_us;
+  fw::StageStats update_us;    // belief update and scenario sampling
+  std::uint64_t steps = 0;
+  std::uint64_t steps_over_budget = 0;  // more than 5 % over
+  std::uint64_t trials = 0;
+  std::uint32_t peak_vnodes = 0;
+  std::uint32_t peak_tree_particles = 0;
+  std::uint64_t pool_exhaustions = 0;
+  std::uint64_t depletions = 0;
+  std::uint64_t heap_allocations = 0;
+  std::size_t pool_bytes = 0;
+  double model_steps_per_s = 0.0;
+  double trials_per_s = 0.0;
+};
+
+// The model's raw simulation speed, the baseline trials per second are compared with.
+template <typename M>
+double model_steps_per_second(const M& model, hal::Clock& clock) {
+  dp::StepRandom rng(99);
+  typename M::State s = model.sample_initial(rng);
+  std::uint64_t steps = 0;
+  const hal::TimeNs start = clock.now_ns();
+  hal::TimeNs now = start;
+  while (now - start < 200 * hal::kNsPerMs) {
+    for (int i = 0; i < 10'000; ++i) {
+      double reward = 0.0;
+      dp::Observation obs = 0;
+      if (model.step(s, rng, static_cast<int>(rng.below(model.num_actions())), reward, obs)) {
+        s = model.sample_initial(rng);
+      }
+    }
+    steps += 10'000;
+    now = clock.now_ns();
+  }
+  return static_cast<double>(steps) / hal::ns_to_s(now - start);
+}
+
+template <typename M>
+int run(const M& model, const Options& o, Figures& f) {
+  hal::MonotonicClock clock;
+  auto solver = std::make_unique<dp::Solver<M>>();
+  dp::SolverConfig config;
+  config.scenarios = static_cast<std::uint32_t>(o.scenarios);
+  config.lambda = o.lambda;
+  config.search_depth = static_cast<std::uint32_t>(o.depth);
+  if (auto s = solver->init(model, config); !s) {
+    std::fprintf(stderr, "despot_bench: %s\n", s.error().message.c_str());
+    return 2;
+  }
+  auto belief = std::make_unique<dp::ParticleBelief<M>>();
+  if (auto s = belief->init(model, static_cast<std::uint32_t>(o.belief_particles)); !s) {
+    std::fprintf(stderr, "despot_bench: %s\n", s.error().message.c_str());
+    return 2;
+  }
+  std::vector<typename M::State> starts(o.scenarios);
+  std::vector<typename M::State> initial(o.belief_particles);
+  f.pool_bytes = solver->pool_bytes() + belief->pool_bytes();
+  f.model_steps_per_s = model_steps_per_second(model, clock);
+
+  const hal::TimeNs budget_ns = static_cast<hal::TimeNs>(o.budget_ms) * hal::kNsPerMs;
+  hal::TimeNs update_estimate_ns = budget_ns / 10;  // until measured
+  hal::TimeNs search_total_ns = 0;
+  const hal::alloc::Scope allocations;  // everything after initialisation
+  for (std::uint64_t e = 0; e < o.episodes; ++e) {
+    hal::Random world(o.seed + e);
+    hal::Random planner_rng((o.seed + e) * 7919 + 1);
+    dp::StepRandom start_rng(world.next_u64());
+    typename M::State truth = model.sample_initial(start_rng);
+    for (auto& s : initial) {
+      dp::StepRandom r(planner_rng.next_u64());
+      s = model.initial_belief_particle(truth, r);
+    }
+    belief->assign(initial);
+    double discounted = 0.0, discount = 1.0;
+    for (std::uint64_t t = 0; t < o.max_steps; ++t) {
+      const hal::TimeNs t0 = clock.now_ns();
+      belief->sample(starts, planner_rng);
+      dp::SearchLimits limits;
+      if (o.trials > 0) {
+        limits.max_trials = static_cast<std::uint32_t>(o.trials);
+      } else {
+        limits.clock = &clock;
+        limits.deadline_ns = t0 + budget_ns - update_estimate_ns;
+      }
+      dp::SearchStats stats;
+      const hal::TimeNs s0 = clock.now_ns();
+      const dp::ValuedAction action = solver->search(starts, planner_rng.next_u64(), limits, stats);
+      const hal::TimeNs s1 = clock.now_ns();
+      dp::StepRandom world_step(world.next_u64());
+      double reward = 0.0;
+      dp::Observation obs = 0;
+      const bool terminal = model.step(truth, world_step, action.action, reward, obs);
+      discounted += discount * reward;
+      discount *= model.discount();
+      if (!terminal) {
+        if (!belief->update(action.action, obs, planner_rng)) ++f.depletions;
+      }
+      const hal::TimeNs t1 = clock.now_ns();
+      // The next search leaves room for the slowest update and sampling seen, with a margin.
+      const hal::TimeNs update_ns = (t1 - s1) + (s0 - t0);
+      update_estimate_ns = std::max<hal::TimeNs>(update_estimate_ns * 9 / 10, update_ns * 3 / 2);
+      const hal::TimeNs step_ns = t1 - t0;
+      f.step_us.record(static_cast<std::uint64_t>(step_ns / 1000), 0, step_ns > budget_ns, 0);
+      f.search_us.record(static_cast<std::uint64_t>((s1 - s0) / 1000), 0, false, 0);
+      f.update_us.record(static_cast<std::uint64_t>(update_ns / 1000), 0, false, 0);
+      if (o.trials == 0 && step_ns > budget_ns + budget_ns / 20) ++f.steps_over_budget;
+      ++f.steps;
+      f.trials += stats.trials;
+      search_total_ns += s1 - s0;
+      f.peak_vnodes = std::max(f.peak_vnodes, stats.vnodes);
+      f.peak_tree_particles = std::max(f.peak_tree_particles, stats.tree_particles);
+      if (stats.pool_exhausted) ++f.pool_exhaustions;
+      if (terminal) break;
+    }
+    f.returns.push_back(discounted);
+  }
+  f.heap_allocations = allocations.allocations() - 0;
+  f.trials_per_s = search_total_ns > 0 ? static_cast<double>(f.trials) / hal::ns_to_s(search_total_ns) : 0.0;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Cli cli("despot_bench", "DESPOT on Tag and RockSample with a per-step time budget.", kOptions);
+  if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
+  Options o;
+  if (!cli.number("episodes", 100, 1, 100'000, o.episodes) ||
+      !cli.number("budget-ms", 100, 1, 60'000, o.budget_ms) ||
+      !cli.number("trials", 0, 0, 10'000'000, o.trials) ||
+      !cli.number("seed", 1, 0, UINT32_MAX, o.seed) ||
+      !cli.number("scenarios", 500, 1, 100'000, o.scenarios) ||
+      !cli.number("depth", 90, 1, 1'000, o.depth) ||
+      !cli.number("belief-particles", 5000, 1, 10'000'000, o.belief_particles) ||
+      !cli.number("max-steps", 90, 1, 100'000, o.max_steps)) {
+    return 2;
+  }
+  if (const char* l = cli.text("lambda", nullptr)) o.lambda = std::strtod(l, nullptr);
+  const std::string_view name = cli.text("model", "tag");
+  // The episodes' vectors are reserved here, before the counted part.
+  Figures f;
+  f.returns.reserve(o.episodes);
+  int rc = 0;
+  if (name == "tag") {
+    static const dp::Tag tag;
+    rc = run(tag, o, f);
+  } else if (name == "rs78" || name == "rs1111" || name == "rs1515") {
+    const int n = name == "rs78" ? 7 : name == "rs1111" ? 11 : 15;
+    auto model = dp::RockSample::make(n, n == 7 ? 8 : n);
+    if (!model) {
+      std::fprintf(stderr, "despot_bench: %s\n", model.error().message.c_str());
+      return 2;
+    }
+    rc = run(model.value(), o, f);
+  } else {
+    std::fprintf(stderr, "despot_bench: unknown model '%.*s' (tag, rs78, rs1111, rs1515)\n",
+                 static_cast<int>(name.size()), name.data());
+    return 2;
+  }
+  if (rc != 0) return rc;
+
+  const double n = static_cast<double>(f.returns.size());
+  double mean = 0.0;
+  for (double r : f.returns) mean += r / n;
+  double var = 0.0;
+  for (double r : f.returns) var += (r - mean) * (r - mean) / std::max(1.0, n - 1);
+  const double stderr_ = std::sqrt(var / n);
+  const double ms = 1e-3;
+  std::printf("despot_bench %.*s: %llu episodes, K %llu, %s\n", static_cast<int>(name.size()),
+              name.data(), static_cast<unsigned long long>(o.episodes),
+              static_cast<unsigned long long>(o.scenarios),
+              o.trials ? "fixed trials" : "time budget");
+  std::printf("mean discounted return %.2f +/- %.2f (standard error)\n", mean, stderr_);
+  std::printf("step ms: mean %.2f p99 %.2f max %.2f (budget %llu; %llu of %llu steps over by >5%%)\n",
+              f.step_us.mean_us() * ms, f.step_us.p99_us() * ms, f.step_us.max_us() * ms,
+              static_cast<unsigned long long>(o.budget_ms),
+              static_cast<unsigned long long>(f.steps_over_budget),
+              static_cast<unsigned long long>(f.steps));
+  std::printf("search ms mean %.2f, belief update + sampling ms mean %.2f max %.2f\n",
+              f.search_us.mean_us() * ms, f.update_us.mean_us() * ms, f.update_us.max_us() * ms);
+  std::printf("trials/step %.1f, trials/s %.0f, model steps/s %.0f (ratio %.2e)\n",
+              f.steps ? static_cast<double>(f.trials) / f.steps : 0.0, f.trials_per_s,
+              f.model_steps_per_s, f.trials_per_s / f.model_steps_per_s);
+  std::printf("peak nodes %u, peak tree particles %u, pool exhaustions %llu, depletions %llu, "
+              "pools %.1f MB, heap allocations after init %llu\n",
+              f.peak_vnodes, f.peak_tree_particles,
+              static_cast<unsigned long long>(f.pool_exhaustions),
+              static_cast<unsigned long long>(f.depletions), f.pool_bytes / 1e6,
+              static_cast<unsigned long long>(f.heap_allocations));
+
+  if (const char* path = cli.text("json", nullptr)) {
+    std::FILE* out = std::fopen(path, "w");
+    if (out == nullptr) {
+      std::fprintf(stderr, "despot_bench: %s: cannot write\n", path);
+      return 1;
+    }
+    fw::JsonWriter json(out);
+    json.begin_object();
+    json.value("model", name);
+    json.value("episodes", o.episodes);
+    json.value("budget_ms", o.budget_ms);
+    json.value("fixed_trials", o.trials);
+    json.value("scenarios", o.scenarios);
+    json.value("seed", o.seed);
+    json.value("mean_discounted_return", mean);
+    json.value("stderr", stderr_);
+    json.value("mean_step_ms", f.step_us.mean_us() * ms);
+    json.value("p99_step_ms", static_cast<double>(f.step_us.p99_us()) * ms);
+    json.value("max_step_ms", static_cast<double>(f.step_us.max_us()) * ms);
+    json.value("steps", f.steps);
+    json.value("steps_over_budget", f.steps_over_budget);
+    json.value("trials_per_step", f.steps ? static_cast<double>(f.trials) / f.steps : 0.0);
+    json.value("trials_per_s", f.trials_per_s);
+    json.value("model_steps_per_s", f.model_steps_per_s);
+    json.value("peak_vnodes", std::uint64_t{f.peak_vnodes});
+    json.value("peak_tree_particles", std::uint64_t{f.peak_tree_particles});
+    json.value("pool_exhaustions", f.pool_exhaustions);
+    json.value("belief_depletions", f.depletions);
+    json.value("pool_bytes", std::uint64_t{f.pool_bytes});
+    json.value("heap_allocations_after_init", f.heap_allocations);
+    json.end_object();
+    json.finish();
+    std::fclose(out);
+  }
+  return 0;
+}

@@ -1,0 +1,61 @@
+#pragma once
+// RockSample(n, k) (Smith & Simmons, UAI 2004): a rover on an n x n grid with k rocks of unknown
+// value. Actions N, S, E, W, Sample, and Check(i) for each rock, whose noisy sensor answers good
+// or bad correctly with probability (1 + 2^(-d / d0)) / 2 at distance d (d0 = 20). Sampling a
+// good rock gives +10 and makes it bad, a bad one -10, sampling where there is no rock -100;
+// leaving by the east edge gives +10 and ends the episode; a move off another edge -100 (the
+// rover stays). Discount 0.95. The layouts of RS(7,8) and RS(11,11) are the instances the
+// literature's figures use; RS(15,15) is drawn from a fixed seed with the start at (0, 7).
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "socnav/hal/result.hpp"
+#include "socnav/planner/despot/despot_model.hpp"
+
+namespace socnav::planner::despot {
+
+class RockSample {
+ public:
+  static constexpr int kMaxRocks = 16;
+  enum Action : int { kNorth, kSouth, kEast, kWest, kSample, kFirstCheck };
+  enum : Observation { kNone = 0, kGood = 1, kBad = 2 };
+
+  struct State {
+    std::int8_t x = 0;
+    std::int8_t y = 0;
+    std::uint16_t good = 0;  // bit i: rock i is good
+  };
+
+  // size and rocks: 7/8, 11/11 or 15/15.
+  static hal::Result<RockSample> make(int size, int rocks);
+
+  int num_actions() const { return kFirstCheck + rocks_; }
+  double discount() const { return 0.95; }
+  bool step(State& s, StepRandom& rng, int action, double& reward, Observation& obs) const;
+  double observation_probability(const State& s, int action, Observation obs) const;
+  State sample_initial(StepRandom& rng) const;
+  State initial_belief_particle(const State& truth, StepRandom& rng) const;
+  double upper_bound(const State& s) const;
+  ValuedAction analytic_default(std::span<const Particle<State>> particles) const;
+  int default_action(std::span<const Particle<State>> particles) const {
+    return analytic_default(particles).action;
+  }
+
+  int size() const { return size_; }
+  int rocks() const { return rocks_; }
+  int rock_x(int i) const { return rock_[i][0]; }
+  int rock_y(int i) const { return rock_[i][1]; }
+  int rock_at(int x, int y) const;
+  double check_accuracy(const State& s, int rock) const;
+
+ private:
+  int size_ = 7;
+  int rocks_ = 8;
+  int start_x_ = 0;
+  int start_y_ = 3;
+  std::array<std::array<std::int8_t, 2>, kMaxRocks> rock_{};
+  std::array<double, 64> discount_pow_{};  // gamma^d for the short distances of the grid
+};
+
+}  // namespace socnav::planner::despot

@@ -1,0 +1,194 @@
+#include "socnav/planner/despot/rock_sample.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "socnav/hal/random.hpp"
+
+namespace socnav::planner::despot {
+namespace {
+
+constexpr double kHalfEfficiencyDistance = 20.0;
+constexpr std::int8_t kLayout78[8][2] = {{2, 0}, {0, 1}, {3, 1}, {6, 3},
+                                         {2, 4}, {3, 4}, {5, 5}, {1, 6}};
+constexpr std::int8_t kLayout1111[11][2] = {{0, 3}, {0, 7}, {1, 8}, {2, 4}, {3, 3}, {3, 8},
+                                            {4, 3}, {5, 8}, {6, 1}, {9, 3}, {9, 9}};
+
+int manhattan(int x0, int y0, int x1, int y1) { return std::abs(x0 - x1) + std::abs(y0 - y1); }
+
+}  // namespace
+
+hal::Result<RockSample> RockSample::make(int size, int rocks) {
+  RockSample m;
+  m.size_ = size;
+  m.rocks_ = rocks;
+  if (size == 7 && rocks == 8) {
+    m.start_x_ = 0;
+    m.start_y_ = 3;
+    for (int i = 0; i < 8; ++i) m.rock_[i] = {kLayout78[i][0], kLayout78[i][1]};
+  } else if (size == 11 && rocks == 11) {
+    m.start_x_ = 0;
+    m.start_y_ = 5;
+    for (int i = 0; i < 11; ++i) m.rock_[i] = {kLayout1111[i][0], kLayout1111[i][1]};
+  } else if (size == 15 && rocks == 15) {
+    m.start_x_ = 0;
+    m.start_y_ = 7;
+    hal::Random rng(1515);
+    for (int i = 0; i < rocks;) {
+      const auto x = static_cast<std::int8_t>(rng.below(15));
+      const auto y = static_cast<std::int8_t>(rng.below(15));
+      if (m.rock_at(x, y) >= 0 || (x == m.start_x_ && y == m.start_y_)) continue;
+      m.rock_[i++] = {x, y};
+      m.rocks_ = i;  // rock_at looks at the rocks placed so far
+    }
+    m.rocks_ = rocks;
+  } else {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                            "RockSample(%d, %d): only (7,8), (11,11) and (15,15) are defined",
+                            size, rocks);
+  }
+  double g = 1.0;
+  for (double& d : m.discount_pow_) {
+    d = g;
+    g *= m.discount();
+  }
+  return m;
+}
+
+int RockSample::rock_at(int x, int y) const {
+  for (int i = 0; i < rocks_; ++i) {
+    if (rock_[i][0] == x && rock_[i][1] == y) return i;
+  }
+  return -1;
+}
+
+double RockSample::check_accuracy(const State& s, int rock) const {
+  const double d = std::hypot(s.x - rock_[rock][0], s.y - rock_[rock][1]);
+  return 0.5 * (1.0 + std::pow(2.0, -d / kHalfEfficiencyDistance));
+}
+
+bool RockSample::step(State& s, StepRandom& rng, int action, double& reward,
+                      Observation& obs) const {
+  obs = kNone;
+  reward = 0.0;
+  switch (action) {
+    case kNorth:
+    case kSouth:
+    case kWest: {
+      const int nx = s.x + (action == kWest ? -1 : 0);
+      const int ny = s.y + (action == kNorth ? 1 : action == kSouth ? -1 : 0);
+      if (nx < 0 || ny < 0 || ny >= size_) {
+        reward = -100.0;
+      } else {
+        s.x = static_cast<std::int8_t>(nx);
+        s.y = static_cast<std::int8_t>(ny);
+      }
+      return false;
+    }
+    case kEast:
+      if (s.x + 1 == size_) {
+        reward = 10.0;
+        return true;
+      }
+      ++s.x;
+      return false;
+    case kSample: {
+      const int rock = rock_at(s.x, s.y);
+      if (rock < 0) {
+        reward = -100.0;
+      } else if ((s.good >> rock) & 1u) {
+        reward = 10.0;
+        s.good = static_cast<std::uint16_t>(s.good & ~(1u << rock));
+      } else {
+        reward = -10.0;
+      }
+      return false;
+    }
+    default: {
+      const int rock = action - kFirstCheck;
+      const bool good = (s.good >> rock) & 1u;
+      const bool correct = rng.uniform() < check_accuracy(s, rock);
+      obs = (good == correct) ? kGood : kBad;
+      return false;
+    }
+  }
+}
+
+double RockSample::observation_probability(const State& s, int action, Observation obs) const {
+  if (action < kFirstCheck) return obs == kNone ? 1.0 : 0.0;
+  const int rock = action - kFirstCheck;
+  const bool good = (s.good >> rock) & 1u;
+  const double accuracy = check_accuracy(s, rock);
+  if (obs == kNone) return 0.0;
+  return (obs == kGood) == good ? accuracy : 1.0 - accuracy;
+}
+
+RockSample::State RockSample::sample_initial(StepRandom& rng) const {
+  State s{static_cast<std::int8_t>(start_x_), static_cast<std::int8_t>(start_y_), 0};
+  for (int i = 0; i < rocks_; ++i) {
+    if (rng.below(2) == 1) s.good = static_cast<std::uint16_t>(s.good | (1u << i));
+  }
+  return s;
+}
+
+RockSample::State RockSample::initial_belief_particle(const State& truth, StepRandom& rng) const {
+  State s = sample_initial(rng);
+  s.x = truth.x;
+  s.y = truth.y;
+  return s;
+}
+
+double RockSample::upper_bound(const State& s) const {
+  // Every good rock sampled as soon as the rover could reach it, and the exit as soon as it
+  // could: optimistic, since one rover cannot be everywhere first.
+  double value = 10.0 * discount_pow_[size_ - 1 - s.x];
+  for (int i = 0; i < rocks_; ++i) {
+    if ((s.good >> i) & 1u) value += 10.0 * discount_pow_[manhattan(s.x, s.y, rock_[i][0], rock_[i][1])];
+  }
+  return value;
+}
+
+ValuedAction RockSample::analytic_default(std::span<const Particle<State>> particles) const {
+  // The open-loop policy: visit, nearest first, every rock worth sampling in expectation under
+  // the node's particles, sample it, then leave east. Its value is exact for these scenarios:
+  // moves and samples are deterministic. All particles share the rover's cell.
+  if (particles.empty()) return {kEast, 0.0};
+  std::array<double, kMaxRocks> expected{};
+  double weight = 0.0;
+  for (const auto& p : particles) {
+    weight += p.weight;
+    for (int i = 0; i < rocks_; ++i) expected[i] += p.weight * (((p.state.good >> i) & 1u) ? 10.0 : -10.0);
+  }
+  int x = particles[0].state.x, y = particles[0].state.y;
+  int first_action = -1;
+  double value = 0.0;
+  double discount = 1.0;
+  std::array<bool, kMaxRocks> done{};
+  for (int visits = 0; visits < rocks_; ++visits) {
+    int best = -1, best_d = 1 << 20;
+    for (int i = 0; i < rocks_; ++i) {
+      const int d = manhattan(x, y, rock_[i][0], rock_[i][1]);
+      if (!done[i] && expected[i] > 0.0 && d < best_d) {
+        best = i;
+        best_d = d;
+      }
+    }
+    if (best < 0) break;
+    if (first_action < 0) {
+      first_action = rock_[best][0] > x ? kEast : rock_[best][0] < x ? kWest
+                     : rock_[best][1] > y ? kNorth : rock_[best][1] < y ? kSouth : kSample;
+    }
+    discount *= discount_pow_[best_d];  // the moves
+    value += discount * expected[best];  // the sample, one step later than the last move
+    discount *= discount_pow_[1];
+    done[best] = true;
+    x = rock_[best][0];
+    y = rock_[best][1];
+  }
+  if (first_action < 0) first_action = kEast;
+  // Leave: size - x moves east, the last of which exits with +10.
+  value += discount * discount_pow_[size_ - 1 - x] * 10.0 * weight;
+  return {first_action, value};
+}
+
+}  // namespace socnav::planner::despot
