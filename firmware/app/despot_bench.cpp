@@ -37,6 +37,8 @@ constexpr CliOption kOptions[] = {
     {"seed", "S", "seed of the first episode (default 1)"},
     {"scenarios", "K", "sampled scenarios (default 500)"},
     {"depth", "D", "search depth (default 90)"},
+    {"max-nodes", "N", "belief-node pool (default 200000; action nodes the same)"},
+    {"max-tree-particles", "N", "particle pool of the tree (default 2000000)"},
     {"belief-particles", "N", "particles of the belief (default 5000)"},
     {"max-steps", "N", "steps per episode at most (default 90)"},
     {"lambda", "L", "regularisation constant (default 0)"},
@@ -50,6 +52,8 @@ struct Options {
   std::uint64_t seed = 1;
   std::uint64_t scenarios = 500;
   std::uint64_t depth = 90;
+  std::uint64_t max_nodes = 200'000;
+  std::uint64_t max_tree_particles = 2'000'000;
   std::uint64_t belief_particles = 5000;
   std::uint64_t max_steps = 90;
   double lambda = 0.0;
@@ -103,6 +107,8 @@ int run(const M& model, const Options& o, Figures& f) {
   config.scenarios = static_cast<std::uint32_t>(o.scenarios);
   config.lambda = o.lambda;
   config.search_depth = static_cast<std::uint32_t>(o.depth);
+  config.max_vnodes = config.max_qnodes = static_cast<std::uint32_t>(o.max_nodes);
+  config.max_tree_particles = static_cast<std::uint32_t>(o.max_tree_particles);
   if (auto s = solver->init(model, config); !s) {
     std::fprintf(stderr, "despot_bench: %s\n", s.error().message.c_str());
     return 2;
@@ -191,6 +197,8 @@ int main(int argc, char** argv) {
       !cli.number("seed", 1, 0, UINT32_MAX, o.seed) ||
       !cli.number("scenarios", 500, 1, 100'000, o.scenarios) ||
       !cli.number("depth", 90, 1, 1'000, o.depth) ||
+      !cli.number("max-nodes", 200'000, 16, 100'000'000, o.max_nodes) ||
+      !cli.number("max-tree-particles", 2'000'000, 16, 1'000'000'000, o.max_tree_particles) ||
       !cli.number("belief-particles", 5000, 1, 10'000'000, o.belief_particles) ||
       !cli.number("max-steps", 90, 1, 100'000, o.max_steps)) {
     return 2;

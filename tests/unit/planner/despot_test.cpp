@@ -1,0 +1,326 @@
+#include "socnav/planner/despot/despot_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "socnav/hal/alloc_counter.hpp"
+#include "socnav/planner/despot/particle_belief.hpp"
+#include "socnav/planner/despot/rock_sample.hpp"
+#include "socnav/planner/despot/tag.hpp"
+
+namespace socnav::planner::despot {
+namespace {
+
+// A hidden coin and a sensor that reads it right with probability 0.85: the posterior after a
+// reads of heads and b of tails is 0.85^a 0.15^b / (0.85^a 0.15^b + 0.15^a 0.85^b).
+struct CoinModel {
+  struct State {
+    bool heads = false;
+  };
+  int num_actions() const { return 1; }
+  double discount() const { return 0.95; }
+  bool step(State& s, StepRandom& rng, int, double& reward, Observation& obs) const {
+    reward = 0.0;
+    const bool correct = rng.uniform() < 0.85;
+    obs = (s.heads == correct) ? 1 : 0;
+    return false;
+  }
+  double observation_probability(const State& s, int, Observation obs) const {
+    return (obs == 1) == s.heads ? 0.85 : 0.15;
+  }
+  State sample_initial(StepRandom& rng) const { return State{rng.below(2) == 1}; }
+  double upper_bound(const State&) const { return 0.0; }
+  int default_action(std::span<const Particle<State>>) const { return 0; }
+};
+
+TEST(ParticleBelief, ConvergesToTheClosedFormPosterior) {
+  CoinModel model;
+  ParticleBelief<CoinModel> belief;
+  ASSERT_TRUE(belief.init(model, 20'000));
+  hal::Random rng(3);
+  belief.reset(rng);
+  const Observation reads[] = {1, 1, 0, 1, 1, 1, 0, 1};  // 6 heads, 2 tails
+  for (Observation o : reads) ASSERT_TRUE(belief.update(0, o, rng));
+  double heads = 0.0;
+  for (const auto& p : belief.particles()) heads += p.state.heads ? p.weight : 0.0;
+  const double h = std::pow(0.85, 6) * std::pow(0.15, 2);
+  const double t = std::pow(0.15, 6) * std::pow(0.85, 2);
+  EXPECT_NEAR(heads, h / (h + t), 0.01);
+}
+
+TEST(ParticleBelief, RecoversFromDepletion) {
+  Tag tag;
+  ParticleBelief<Tag> belief;
+  ASSERT_TRUE(belief.init(tag, 100));
+  std::vector<Tag::State> states(100, Tag::State{0, 28});
+  belief.assign(states);
+  hal::Random rng(1);
+  // An observation no particle can produce: the robot reported in the opponent's cell.
+  EXPECT_FALSE(belief.update(Tag::kNorth, Tag::observe(Tag::State{27, 27}), rng));
+  EXPECT_EQ(belief.depletions(), 1u);
+  EXPECT_EQ(belief.size(), 100u);
+}
+
+TEST(TagModel, HasThePublishedMapAndRewards) {
+  Tag tag;
+  EXPECT_EQ(tag.cell_at(9, 1), 19);
+  EXPECT_EQ(tag.cell_at(5, 4), 26);
+  EXPECT_EQ(tag.cell_at(4, 2), -1);  // outside the corridor
+  EXPECT_EQ(tag.move(tag.cell_at(0, 0), Tag::kWest), tag.cell_at(0, 0));
+  EXPECT_EQ(tag.move(tag.cell_at(5, 1), Tag::kNorth), tag.cell_at(5, 2));
+  EXPECT_EQ(tag.distance(tag.cell_at(0, 0), tag.cell_at(7, 4)), 11);
+
+  StepRandom rng(5);
+  double reward = 0.0;
+  Observation obs = 0;
+  Tag::State same{3, 3};
+  EXPECT_TRUE(tag.step(same, rng, Tag::kTag, reward, obs));
+  EXPECT_EQ(reward, 10.0);
+  Tag::State apart{0, 19};
+  EXPECT_FALSE(tag.step(apart, rng, Tag::kTag, reward, obs));
+  EXPECT_EQ(reward, -10.0);
+  EXPECT_FALSE(tag.step(apart, rng, Tag::kEast, reward, obs));
+  EXPECT_EQ(reward, -1.0);
+  EXPECT_EQ(obs, Tag::observe(apart));
+}
+
+TEST(TagModel, TheOpponentMovesAwayFourTimesInFive) {
+  Tag tag;
+  int stayed = 0, away_x = 0, closer = 0;
+  for (std::uint64_t k = 0; k < 10'000; ++k) {
+    StepRandom rng(k);
+    Tag::State s{static_cast<std::uint8_t>(tag.cell_at(0, 0)), static_cast<std::uint8_t>(tag.cell_at(4, 1))};
+    double reward = 0.0;
+    Observation obs = 0;
+    tag.step(s, rng, Tag::kTag, reward, obs);  // the robot stays
+    const int x = tag.x_of(s.opponent), y = tag.y_of(s.opponent);
+    if (x == 4 && y == 1) ++stayed;  // stayed, or its y move (north) was blocked
+    if (x == 5) ++away_x;
+    if (x < 4) ++closer;
+  }
+  EXPECT_EQ(closer, 0);
+  EXPECT_NEAR(away_x / 10'000.0, 0.4, 0.02);
+  EXPECT_NEAR(stayed / 10'000.0, 0.6, 0.02);  // 0.2 stays + 0.4 north, blocked at (4, 2)
+}
+
+TEST(RockSampleModel, FollowsTheRulesOfSmithAndSimmons) {
+  auto made = RockSample::make(7, 8);
+  ASSERT_TRUE(made);
+  const RockSample& rs = made.value();
+  EXPECT_EQ(rs.num_actions(), 13);
+  EXPECT_EQ(rs.rock_at(2, 0), 0);
+  EXPECT_EQ(rs.rock_at(1, 6), 7);
+  StepRandom rng(1);
+  double reward = 0.0;
+  Observation obs = 0;
+  RockSample::State s{2, 0, 0b1};  // on rock 0, which is good
+  EXPECT_FALSE(rs.step(s, rng, RockSample::kSample, reward, obs));
+  EXPECT_EQ(reward, 10.0);
+  EXPECT_EQ(s.good & 1u, 0u);  // sampled: now bad
+  EXPECT_FALSE(rs.step(s, rng, RockSample::kSample, reward, obs));
+  EXPECT_EQ(reward, -10.0);
+  RockSample::State nowhere{1, 1, 0};
+  EXPECT_FALSE(rs.step(nowhere, rng, RockSample::kSample, reward, obs));
+  EXPECT_EQ(reward, -100.0);
+  RockSample::State west{0, 3, 0};
+  EXPECT_FALSE(rs.step(west, rng, RockSample::kWest, reward, obs));
+  EXPECT_EQ(reward, -100.0);
+  EXPECT_EQ(west.x, 0);
+  RockSample::State exit{6, 3, 0};
+  EXPECT_TRUE(rs.step(exit, rng, RockSample::kEast, reward, obs));
+  EXPECT_EQ(reward, 10.0);
+  // The sensor is exact on the rock and tends to a coin toss far away.
+  EXPECT_DOUBLE_EQ(rs.check_accuracy(RockSample::State{2, 0, 0}, 0), 1.0);
+  EXPECT_NEAR(rs.check_accuracy(RockSample::State{2, 20, 0}, 0), 0.75, 1e-12);
+  EXPECT_FALSE(RockSample::make(5, 5));
+}
+
+template <typename M>
+std::vector<typename M::State> start_states(const M& model, std::uint32_t k, std::uint64_t seed) {
+  StepRandom truth_rng(seed);
+  const typename M::State truth = model.sample_initial(truth_rng);
+  std::vector<typename M::State> states(k);
+  for (std::uint32_t i = 0; i < k; ++i) {
+    StepRandom r(seed * 1000 + i);
+    states[i] = model.initial_belief_particle(truth, r);
+  }
+  return states;
+}
+
+TEST(DespotSolver, BoundsStayOrderedAndTheSameSeedGivesTheSameTree) {
+  Tag tag;
+  SolverConfig config;
+  config.scenarios = 50;
+  config.search_depth = 40;
+  auto a = std::make_unique<Solver<Tag>>();
+  auto b = std::make_unique<Solver<Tag>>();
+  ASSERT_TRUE(a->init(tag, config));
+  ASSERT_TRUE(b->init(tag, config));
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto starts = start_states(tag, 50, seed);
+    SearchLimits limits;
+    limits.max_trials = 30;
+    SearchStats sa, sb;
+    const ValuedAction x = a->search(starts, seed, limits, sa);
+    const ValuedAction y = b->search(starts, seed, limits, sb);
+    EXPECT_TRUE(a->bounds_consistent());
+    EXPECT_LE(sa.root_lower, sa.root_upper + 1e-9);
+    EXPECT_EQ(x.action, y.action);
+    EXPECT_EQ(x.value, y.value);  // bit for bit
+    EXPECT_EQ(sa.vnodes, sb.vnodes);
+    EXPECT_EQ(sa.trials, 30u);
+  }
+}
+
+TEST(DespotSolver, ALargeLambdaPrunesThePolicyToTheDefault) {
+  auto made = RockSample::make(7, 8);
+  const RockSample& rs = made.value();
+  SolverConfig config;
+  config.scenarios = 100;
+  auto solver = std::make_unique<Solver<RockSample>>();
+  const auto starts = start_states(rs, 100, 4);
+  SearchLimits limits;
+  limits.max_trials = 200;
+  SearchStats stats;
+  ASSERT_TRUE(solver->init(rs, config));
+  (void)solver->search(starts, 4, limits, stats);
+  const std::uint32_t free_size = solver->policy_size();
+  config.lambda = 1.0;  // each policy node must earn 1.0 of weighted value
+  ASSERT_TRUE(solver->init(rs, config));
+  (void)solver->search(starts, 4, limits, stats);
+  EXPECT_TRUE(solver->bounds_consistent());
+  const std::uint32_t pruned = solver->policy_size();
+  EXPECT_LT(pruned, free_size);
+  // A policy of n nodes costs lambda * n and must beat the one-node default policy, so n is at
+  // most 1 + (the most RS(7,8) can pay: 8 good rocks and the exit, 90) / lambda.
+  EXPECT_LE(pruned, 1 + static_cast<std::uint32_t>(90.0 / config.lambda));
+}
+
+TEST(DespotSolver, StopsCleanlyWhenAPoolRunsOut) {
+  Tag tag;
+  SolverConfig config;
+  config.scenarios = 100;
+  config.max_vnodes = 300;
+  config.max_qnodes = 300;
+  config.max_tree_particles = 2'000;
+  auto solver = std::make_unique<Solver<Tag>>();
+  ASSERT_TRUE(solver->init(tag, config));
+  const auto starts = start_states(tag, 100, 2);
+  SearchLimits limits;
+  limits.max_trials = 10'000;
+  SearchStats stats;
+  const hal::alloc::Scope scope;
+  const ValuedAction action = solver->search(starts, 2, limits, stats);
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_TRUE(stats.pool_exhausted);
+  EXPECT_LT(stats.trials, 10'000u);
+  EXPECT_LE(stats.vnodes, 300u);
+  EXPECT_GE(action.action, 0);
+  EXPECT_LT(action.action, tag.num_actions());
+  EXPECT_TRUE(solver->bounds_consistent());
+}
+
+// A clock that moves 1 ms each time it is read: a search with a deadline 40 readings away must
+// stop by itself, whatever the machine's speed.
+class SteppingClock final : public hal::Clock {
+ public:
+  hal::TimeNs now_ns() const override { return now_ += hal::kNsPerMs; }
+
+ private:
+  mutable hal::TimeNs now_ = 0;
+};
+
+TEST(DespotSolver, StopsAtItsDeadline) {
+  Tag tag;
+  SolverConfig config;
+  config.scenarios = 50;
+  auto solver = std::make_unique<Solver<Tag>>();
+  ASSERT_TRUE(solver->init(tag, config));
+  const auto starts = start_states(tag, 50, 3);
+  SteppingClock clock;
+  SearchLimits limits;
+  limits.clock = &clock;
+  limits.deadline_ns = clock.now_ns() + 40 * hal::kNsPerMs;
+  SearchStats stats;
+  (void)solver->search(starts, 3, limits, stats);
+  EXPECT_TRUE(stats.deadline_reached);
+  EXPECT_LT(clock.now_ns(), limits.deadline_ns + 5 * hal::kNsPerMs);
+}
+
+// Episodes of Tag with a fixed trial budget: better than acting at random, and without the heap.
+template <typename Policy>
+double tag_return(const Tag& tag, std::uint64_t seed, Policy&& choose) {
+  hal::Random world(seed);
+  StepRandom start(world.next_u64());
+  Tag::State truth = tag.sample_initial(start);
+  double total = 0.0, discount = 1.0;
+  for (int t = 0; t < 60; ++t) {
+    const int action = choose(truth, t);
+    StepRandom r(world.next_u64());
+    double reward = 0.0;
+    Observation obs = 0;
+    const bool done = tag.step(truth, r, action, reward, obs);
+    total += discount * reward;
+    discount *= tag.discount();
+    if (done) break;
+  }
+  return total;
+}
+
+TEST(DespotSolver, PlaysTagBetterThanChanceWithoutTheHeap) {
+  Tag tag;
+  SolverConfig config;
+  config.scenarios = 50;
+  config.search_depth = 40;
+  auto solver = std::make_unique<Solver<Tag>>();
+  ASSERT_TRUE(solver->init(tag, config));
+  ParticleBelief<Tag> belief;
+  ASSERT_TRUE(belief.init(tag, 500));
+  std::vector<Tag::State> starts(50), initial(500);
+  double despot_total = 0.0, random_total = 0.0;
+  constexpr int kEpisodes = 5;
+  std::uint64_t allocations = 0;
+  for (std::uint64_t e = 1; e <= kEpisodes; ++e) {
+    hal::Random planner(e * 31);
+    hal::Random actions(e * 17);
+    random_total += tag_return(tag, e, [&](const Tag::State&, int) {
+      return static_cast<int>(actions.below(Tag::kActionCount));
+    });
+    // The same episode seed, played by DESPOT on its belief.
+    hal::Random world(e);
+    StepRandom start(world.next_u64());
+    Tag::State truth = tag.sample_initial(start);
+    for (auto& s : initial) {
+      StepRandom r(planner.next_u64());
+      s = tag.initial_belief_particle(truth, r);
+    }
+    belief.assign(initial);
+    const hal::alloc::Scope scope;
+    double total = 0.0, discount = 1.0;
+    for (int t = 0; t < 60; ++t) {
+      belief.sample(starts, planner);
+      SearchLimits limits;
+      limits.max_trials = 15;
+      SearchStats stats;
+      const int action = solver->search(starts, planner.next_u64(), limits, stats).action;
+      StepRandom r(world.next_u64());
+      double reward = 0.0;
+      Observation obs = 0;
+      const bool done = tag.step(truth, r, action, reward, obs);
+      total += discount * reward;
+      discount *= tag.discount();
+      if (done) break;
+      (void)belief.update(action, obs, planner);
+    }
+    allocations += scope.allocations();
+    despot_total += total;
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(despot_total / kEpisodes, random_total / kEpisodes + 5.0);
+}
+
+}  // namespace
+}  // namespace socnav::planner::despot
