@@ -1,5 +1,6 @@
 #include "socnav/planner/despot/rock_sample.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -52,7 +53,34 @@ hal::Result<RockSample> RockSample::make(int size, int rocks) {
     d = g;
     g *= m.discount();
   }
+  m.solve_known_rocks();
   return m;
+}
+
+void RockSample::solve_known_rocks() {
+  // V(cell, S) = max( exit: 10 gamma^(size - 1 - x),
+  //                   max over r in S: gamma^d(cell, r) (10 + gamma V(r, S - r)) )
+  // over subsets in increasing order, since S - r < S. Checking is worthless when the rocks are
+  // known, and moves are deterministic, so this is the MDP's optimum.
+  const std::size_t cells = static_cast<std::size_t>(size_) * size_;
+  const std::size_t sets = std::size_t{1} << rocks_;
+  auto value = std::make_shared<std::vector<float>>(cells * sets);
+  std::vector<int> rock_cell(static_cast<std::size_t>(rocks_));
+  for (int r = 0; r < rocks_; ++r) rock_cell[r] = rock_[r][1] * size_ + rock_[r][0];
+  for (std::size_t set = 0; set < sets; ++set) {
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+      const int x = static_cast<int>(cell) % size_, y = static_cast<int>(cell) / size_;
+      double best = 10.0 * discount_pow_[size_ - 1 - x];
+      for (int r = 0; r < rocks_; ++r) {
+        if (((set >> r) & 1u) == 0) continue;
+        const int d = manhattan(x, y, rock_[r][0], rock_[r][1]);
+        const double after = (*value)[(set & ~(std::size_t{1} << r)) * cells + rock_cell[r]];
+        best = std::max(best, discount_pow_[d] * (10.0 + discount() * after));
+      }
+      (*value)[set * cells + cell] = static_cast<float>(best);
+    }
+  }
+  known_rocks_value_ = std::move(value);
 }
 
 int RockSample::rock_at(int x, int y) const {
@@ -139,13 +167,10 @@ RockSample::State RockSample::initial_belief_particle(const State& truth, StepRa
 }
 
 double RockSample::upper_bound(const State& s) const {
-  // Every good rock sampled as soon as the rover could reach it, and the exit as soon as it
-  // could: optimistic, since one rover cannot be everywhere first.
-  double value = 10.0 * discount_pow_[size_ - 1 - s.x];
-  for (int i = 0; i < rocks_; ++i) {
-    if ((s.good >> i) & 1u) value += 10.0 * discount_pow_[manhattan(s.x, s.y, rock_[i][0], rock_[i][1])];
-  }
-  return value;
+  // Rounded up a little: the table is single precision.
+  const std::size_t cells = static_cast<std::size_t>(size_) * size_;
+  return 1e-4 + (*known_rocks_value_)[std::size_t{s.good} * cells +
+                                      static_cast<std::size_t>(s.y * size_ + s.x)];
 }
 
 ValuedAction RockSample::analytic_default(std::span<const Particle<State>> particles) const {

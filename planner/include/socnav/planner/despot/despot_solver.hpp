@@ -116,6 +116,9 @@ class Solver {
 
     const hal::Clock* clock = limits.clock;
     limits_ = &limits;
+    // The expansion cost estimate forgets a little each search: a preempted expansion must not
+    // make every later search refuse to expand (with no expansion there is nothing to measure).
+    ns_per_work_ *= 0.8;
     while (stats.trials < limits.max_trials) {
       if (gap(vnodes_[root_]) <= 1e-6) {
         stats.gap_closed = true;
@@ -267,8 +270,7 @@ class Solver {
 
   // Expands v by every action; false (and nothing changed) when a pool would overflow or the
   // expansion is predicted not to finish before the deadline. The prediction: the work (particle
-  // steps of the children's rollouts) times the slowest rate measured so far, which decays
-  // slowly so one slow expansion does not stop every later search.
+  // steps of the children's rollouts) times the slowest rate measured recently.
   bool expand(std::uint32_t vi) {
     const std::uint32_t n = vnodes_[vi].particle_count;
     const auto a = static_cast<std::uint32_t>(actions_);

@@ -8,6 +8,8 @@
 // literature's figures use; RS(15,15) is drawn from a fixed seed with the start at (0, 7).
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <vector>
 #include <span>
 
 #include "socnav/hal/result.hpp"
@@ -28,6 +30,7 @@ class RockSample {
   };
 
   // size and rocks: 7/8, 11/11 or 15/15.
+  // Solves the known-rocks MDP for the upper bound: init only (RS(15,15): 7.4 M values).
   static hal::Result<RockSample> make(int size, int rocks);
 
   int num_actions() const { return kFirstCheck + rocks_; }
@@ -56,6 +59,10 @@ class RockSample {
   int start_y_ = 3;
   std::array<std::array<std::int8_t, 2>, kMaxRocks> rock_{};
   std::array<double, 64> discount_pow_{};  // gamma^d for the short distances of the grid
+  // The optimal value with the rocks known (the MDP the hidden state reduces to), for each
+  // rover cell and set of good rocks: the upper bound. Shared, as copies of the model share it.
+  std::shared_ptr<const std::vector<float>> known_rocks_value_;
+  void solve_known_rocks();
 };
 
 }  // namespace socnav::planner::despot
