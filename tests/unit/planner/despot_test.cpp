@@ -150,11 +150,17 @@ std::vector<typename M::State> start_states(const M& model, std::uint32_t k, std
   return states;
 }
 
-TEST(DespotSolver, BoundsStayOrderedAndTheSameSeedGivesTheSameTree) {
-  Tag tag;
+// Tag searches small enough for the suite under qemu.
+SolverConfig small_tag_config() {
   SolverConfig config;
   config.scenarios = 50;
   config.search_depth = 40;
+  return config;
+}
+
+TEST(DespotSolver, BoundsStayOrderedAndTheSameSeedGivesTheSameTree) {
+  Tag tag;
+  const SolverConfig config = small_tag_config();
   auto a = std::make_unique<Solver<Tag>>();
   auto b = std::make_unique<Solver<Tag>>();
   ASSERT_TRUE(a->init(tag, config));
@@ -272,9 +278,7 @@ double tag_return(const Tag& tag, std::uint64_t seed, Policy&& choose) {
 
 TEST(DespotSolver, PlaysTagBetterThanChanceWithoutTheHeap) {
   Tag tag;
-  SolverConfig config;
-  config.scenarios = 50;
-  config.search_depth = 40;
+  const SolverConfig config = small_tag_config();
   auto solver = std::make_unique<Solver<Tag>>();
   ASSERT_TRUE(solver->init(tag, config));
   ParticleBelief<Tag> belief;
