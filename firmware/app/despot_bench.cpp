@@ -180,7 +180,7 @@ int run(const M& model, const Options& o, Figures& f) {
     }
     f.returns.push_back(discounted);
   }
-  f.heap_allocations = allocations.allocations() - 0;
+  f.heap_allocations = allocations.allocations();
   f.trials_per_s = search_total_ns > 0 ? static_cast<double>(f.trials) / hal::ns_to_s(search_total_ns) : 0.0;
   return 0;
 }

@@ -95,9 +95,12 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
   }
   grid_.clear_people();
   for (const PersonPosition& p : people) {
-    // A full layer marks what it can; the rest of the people still count for the MDP below
-    // through the cells already marked (the layer holds thousands of cells).
-    if (!grid_.mark_person(p.x_m, p.y_m, options_.person_radius_m)) break;
+    // A full layer (thousands of cells) leaves the remaining people unmarked: counted, so the
+    // caller can report it, and the replan goes on with the people it has.
+    if (!grid_.mark_person(p.x_m, p.y_m, options_.person_radius_m)) {
+      ++person_layer_overflows_;
+      break;
+    }
   }
   // The local window, when the robot is on its path.
   const planner::GridCell robot = grid_.cell_at(x_m, y_m);

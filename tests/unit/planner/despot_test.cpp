@@ -256,15 +256,18 @@ TEST(DespotSolver, StopsAtItsDeadline) {
   EXPECT_LT(clock.now_ns(), limits.deadline_ns + 5 * hal::kNsPerMs);
 }
 
-// Episodes of Tag with a fixed trial budget: better than acting at random, and without the heap.
-template <typename Policy>
-double tag_return(const Tag& tag, std::uint64_t seed, Policy&& choose) {
+// One Tag episode from `seed`: on_start(truth) once, then choose(t) for each action and
+// observe(action, obs) after each step that did not end the episode. Returns the discounted return.
+template <typename Start, typename Choose, typename Observe>
+double play_tag(const Tag& tag, std::uint64_t seed, Start&& on_start, Choose&& choose,
+                Observe&& observe) {
   hal::Random world(seed);
   StepRandom start(world.next_u64());
   Tag::State truth = tag.sample_initial(start);
+  on_start(truth);
   double total = 0.0, discount = 1.0;
   for (int t = 0; t < 60; ++t) {
-    const int action = choose(truth, t);
+    const int action = choose(t);
     StepRandom r(world.next_u64());
     double reward = 0.0;
     Observation obs = 0;
@@ -272,10 +275,12 @@ double tag_return(const Tag& tag, std::uint64_t seed, Policy&& choose) {
     total += discount * reward;
     discount *= tag.discount();
     if (done) break;
+    observe(action, obs);
   }
   return total;
 }
 
+// Episodes of Tag with a fixed trial budget: better than acting at random, and without the heap.
 TEST(DespotSolver, PlaysTagBetterThanChanceWithoutTheHeap) {
   Tag tag;
   const SolverConfig config = small_tag_config();
@@ -288,39 +293,32 @@ TEST(DespotSolver, PlaysTagBetterThanChanceWithoutTheHeap) {
   constexpr int kEpisodes = 5;
   std::uint64_t allocations = 0;
   for (std::uint64_t e = 1; e <= kEpisodes; ++e) {
-    hal::Random planner(e * 31);
     hal::Random actions(e * 17);
-    random_total += tag_return(tag, e, [&](const Tag::State&, int) {
-      return static_cast<int>(actions.below(Tag::kActionCount));
-    });
+    random_total += play_tag(
+        tag, e, [](const Tag::State&) {},
+        [&](int) { return static_cast<int>(actions.below(Tag::kActionCount)); },
+        [](int, Observation) {});
     // The same episode seed, played by DESPOT on its belief.
-    hal::Random world(e);
-    StepRandom start(world.next_u64());
-    Tag::State truth = tag.sample_initial(start);
-    for (auto& s : initial) {
-      StepRandom r(planner.next_u64());
-      s = tag.initial_belief_particle(truth, r);
-    }
-    belief.assign(initial);
+    hal::Random planner(e * 31);
     const hal::alloc::Scope scope;
-    double total = 0.0, discount = 1.0;
-    for (int t = 0; t < 60; ++t) {
-      belief.sample(starts, planner);
-      SearchLimits limits;
-      limits.max_trials = 15;
-      SearchStats stats;
-      const int action = solver->search(starts, planner.next_u64(), limits, stats).action;
-      StepRandom r(world.next_u64());
-      double reward = 0.0;
-      Observation obs = 0;
-      const bool done = tag.step(truth, r, action, reward, obs);
-      total += discount * reward;
-      discount *= tag.discount();
-      if (done) break;
-      (void)belief.update(action, obs, planner);
-    }
+    despot_total += play_tag(
+        tag, e,
+        [&](const Tag::State& truth) {
+          for (auto& s : initial) {
+            StepRandom r(planner.next_u64());
+            s = tag.initial_belief_particle(truth, r);
+          }
+          belief.assign(initial);
+        },
+        [&](int) {
+          belief.sample(starts, planner);
+          SearchLimits limits;
+          limits.max_trials = 15;
+          SearchStats stats;
+          return solver->search(starts, planner.next_u64(), limits, stats).action;
+        },
+        [&](int action, Observation obs) { (void)belief.update(action, obs, planner); });
     allocations += scope.allocations();
-    despot_total += total;
   }
   EXPECT_EQ(allocations, 0u);
   EXPECT_GT(despot_total / kEpisodes, random_total / kEpisodes + 5.0);

@@ -62,6 +62,8 @@ class Navigation {
   // Fixed memory. On failure the robot has no path (state kFailed) and holds.
   hal::Status avoid(std::span<const PersonPosition> people, double x_m, double y_m);
   bool last_avoid_was_local() const { return last_avoid_local_; }
+  // Avoid calls whose people did not all fit the grid's person layer.
+  std::uint32_t person_layer_overflows() const { return person_layer_overflows_; }
 
   // The follower's command for the robot at this pose (marks arrival).
   planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad);
@@ -95,6 +97,7 @@ class Navigation {
   planner::PathFollower follower_;
   planner::LocalReplanner local_;
   bool last_avoid_local_ = false;
+  std::uint32_t person_layer_overflows_ = 0;
 };
 
 }  // namespace socnav::firmware
