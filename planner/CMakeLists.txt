@@ -2,8 +2,10 @@
 # local replan, and (with the issues that follow) DESPOT, the social POMDP and the path follower.
 # May include hal/ and Eigen only.
 socnav_add_library(planner
+  src/despot/laser_tag.cpp
   src/despot/rock_sample.cpp
   src/despot/tag.cpp
+  src/despot/tag_floor.cpp
   src/grid_path.cpp
   src/local_replanner.cpp
   src/map_loader.cpp

@@ -35,6 +35,7 @@ socnav_add_test(sim_tests
 socnav_add_test(planner_tests
   SOURCES
     unit/planner/despot_test.cpp
+    unit/planner/laser_tag_test.cpp
     unit/planner/local_replanner_test.cpp
     unit/planner/map_loader_test.cpp
     unit/planner/map_metadata_test.cpp

@@ -17,6 +17,7 @@
 #include "socnav/hal/alloc_counter.hpp"
 #include "socnav/hal/clock.hpp"
 #include "socnav/planner/despot/despot_solver.hpp"
+#include "socnav/planner/despot/laser_tag.hpp"
 #include "socnav/planner/despot/particle_belief.hpp"
 #include "socnav/planner/despot/rock_sample.hpp"
 #include "socnav/planner/despot/tag.hpp"
@@ -30,7 +31,7 @@ namespace dp = socnav::planner::despot;
 namespace fw = socnav::firmware;
 
 constexpr CliOption kOptions[] = {
-    {"model", "NAME", "tag, rs78, rs1111 or rs1515"},
+    {"model", "NAME", "tag, lasertag, rs78, rs1111 or rs1515"},
     {"episodes", "N", "episodes to run (default 100)"},
     {"budget-ms", "B", "time per step, search and belief update included (default 100)"},
     {"trials", "N", "a fixed number of trials per step instead of a time budget"},
@@ -188,7 +189,7 @@ int run(const M& model, const Options& o, Figures& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Cli cli("despot_bench", "DESPOT on Tag and RockSample with a per-step time budget.", kOptions);
+  Cli cli("despot_bench", "DESPOT on Tag, LaserTag and RockSample with a per-step time budget.", kOptions);
   if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
   Options o;
   if (!cli.number("episodes", 100, 1, 100'000, o.episodes) ||
@@ -212,6 +213,9 @@ int main(int argc, char** argv) {
   if (name == "tag") {
     static const dp::Tag tag;
     rc = run(tag, o, f);
+  } else if (name == "lasertag") {
+    static const dp::LaserTag laser_tag;
+    rc = run(laser_tag, o, f);
   } else if (name == "rs78" || name == "rs1111" || name == "rs1515") {
     const int n = name == "rs78" ? 7 : name == "rs1111" ? 11 : 15;
     auto model = dp::RockSample::make(n, n == 7 ? 8 : n);
@@ -221,7 +225,7 @@ int main(int argc, char** argv) {
     }
     rc = run(model.value(), o, f);
   } else {
-    std::fprintf(stderr, "despot_bench: unknown model '%.*s' (tag, rs78, rs1111, rs1515)\n",
+    std::fprintf(stderr, "despot_bench: unknown model '%.*s' (tag, lasertag, rs78, rs1111, rs1515)\n",
                  static_cast<int>(name.size()), name.data());
     return 2;
   }

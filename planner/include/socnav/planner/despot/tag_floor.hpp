@@ -1,0 +1,87 @@
+#pragma once
+// The floor both games of tag are played on (Tag, Pineau, Gordon & Thrun 2003; LaserTag, Somani
+// et al. 2013) and the rules they share: the robot moves N, S, E or W (a move into a wall or an
+// obstacle leaves it where it is) or tags; -1 per move, +10 for a tag in the opponent's cell (the
+// episode ends), -10 for a tag elsewhere. The opponent moves away from the robot in x with
+// probability 0.4, away in y with 0.4 (either way at random when level), and stays with 0.2; a
+// blocked move leaves it where it is.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "socnav/planner/despot/despot_model.hpp"
+
+namespace socnav::planner::despot {
+
+struct TagActions {
+  enum Action : int { kNorth, kSouth, kEast, kWest, kTag, kActionCount };
+};
+
+class TagFloor : public TagActions {
+ public:
+  static constexpr int kMaxSide = 16;
+  static constexpr int kMaxCells = 128;
+  static constexpr double kDiscount = 0.95;
+
+  // `rows` holds `height` rows of `width` characters, y = 0 first: '#' is blocked, anything else
+  // free. Init only. False when the floor does not fit the capacities.
+  bool build(int width, int height, std::string_view rows);
+
+  int cell_count() const { return cell_count_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int cell_at(int x, int y) const {
+    return x < 0 || y < 0 || x >= width_ || y >= height_ ? -1 : index_[y][x];
+  }
+  int x_of(int cell) const { return cells_[cell][0]; }
+  int y_of(int cell) const { return cells_[cell][1]; }
+  int move(int cell, int action) const {
+    return action >= 0 && action < 4 ? moves_[cell][action] : cell;
+  }
+  int distance(int a, int b) const { return distance_[a][b]; }
+  // The first move of a shortest path from a to b; kTag when a == b.
+  int toward(int a, int b) const { return toward_[a][b]; }
+
+  // One step of the game for both players. True when the tag ended it.
+  bool play(std::uint8_t& robot, std::uint8_t& opponent, int action, StepRandom& rng,
+            double& reward) const;
+
+  // The value of the game if the robot knew where the opponent is and the opponent stood still:
+  // the shortest path's moves, then the tag. An upper bound, as the opponent never comes closer.
+  double upper_bound(int robot, int opponent) const {
+    return upper_by_distance_[distance_[robot][opponent]];
+  }
+
+  // The default policy of both games: every particle of (at most 64, evenly spaced) votes for
+  // the first move of a shortest path to its opponent, or for the tag where the two share a cell,
+  // and the most weight wins. It reads only the set of particles, which the agent knows.
+  template <typename State>
+  int chase(std::span<const Particle<State>> particles) const {
+    if (particles.empty()) return kTag;
+    std::array<double, kActionCount> votes{};
+    const std::size_t stride = (particles.size() + 63) / 64;
+    for (std::size_t i = 0; i < particles.size(); i += stride) {
+      const State& s = particles[i].state;
+      votes[toward_[s.robot][s.opponent]] += particles[i].weight;
+    }
+    int best = 0;
+    for (int a = 1; a < kActionCount; ++a) {
+      if (votes[a] > votes[best]) best = a;
+    }
+    return best;
+  }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  int cell_count_ = 0;
+  std::array<std::array<std::int8_t, 2>, kMaxCells> cells_{};
+  std::array<std::array<std::int16_t, kMaxSide>, kMaxSide> index_{};
+  std::array<std::array<std::uint8_t, 4>, kMaxCells> moves_{};  // cell after N, S, E, W
+  std::array<std::array<std::uint8_t, kMaxCells>, kMaxCells> distance_{};
+  std::array<std::array<std::int8_t, kMaxCells>, kMaxCells> toward_{};
+  std::array<double, 256> upper_by_distance_{};
+};
+
+}  // namespace socnav::planner::despot
