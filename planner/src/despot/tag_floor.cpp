@@ -1,6 +1,8 @@
 #include "socnav/planner/despot/tag_floor.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace socnav::planner::despot {
 namespace {
@@ -62,11 +64,54 @@ bool TagFloor::build(int width, int height, std::string_view rows) {
       }
     }
   }
-  for (std::size_t d = 0; d < upper_by_distance_.size(); ++d) {
-    const double g = std::pow(kDiscount, static_cast<double>(d));
-    upper_by_distance_[d] = -(1.0 - g) / (1.0 - kDiscount) + 10.0 * g;
-  }
+  tabulate_opponent();
+  solve_seen_game();
   return true;
+}
+
+void TagFloor::tabulate_opponent() {
+  for (int r = 0; r < cell_count_; ++r) {
+    for (int o = 0; o < cell_count_; ++o) {
+      auto& next = opponent_next_[r][o];
+      next[0] = static_cast<std::uint8_t>(o);
+      const auto away = [&](int mine, int theirs, int plus, int minus, int slot) {
+        const int first = theirs < mine ? minus : plus;
+        const int second = theirs > mine ? plus : minus;
+        next[slot] = static_cast<std::uint8_t>(move(o, first));
+        next[slot + 1] = static_cast<std::uint8_t>(move(o, second));
+      };
+      away(x_of(r), x_of(o), kEast, kWest, 1);
+      away(y_of(r), y_of(o), kNorth, kSouth, 3);
+    }
+  }
+}
+
+// Value iteration (Gauss-Seidel) on the game with the opponent in sight: 5 actions, 5 opponent
+// outcomes, |cells|^2 states; the residual shrinks by the discount each sweep, so 600 sweeps
+// bound the error by 0.95^600 * 20 (far below float precision). Starting above the optimum (10 is
+// the most any state is worth) keeps every iterate above it: a valid bound even if stopped early.
+void TagFloor::solve_seen_game() {
+  for (auto& row : seen_value_) row.fill(10.0f);
+  for (int sweep = 0; sweep < 600; ++sweep) {
+    double residual = 0.0;
+    for (int r = 0; r < cell_count_; ++r) {
+      for (int o = 0; o < cell_count_; ++o) {
+        double best = r == o ? 10.0 : -std::numeric_limits<double>::infinity();
+        for (int a = 0; a < kActionCount; ++a) {
+          if (a == kTag && r == o) continue;  // the tag, valued above
+          const int next_robot = move(r, a);
+          double expected = 0.0;
+          for (int i = 0; i < kOpponentOutcomes; ++i) {
+            expected += seen_value_[next_robot][opponent_after(r, o, i)] / kOpponentOutcomes;
+          }
+          best = std::max(best, (a == kTag ? -10.0 : -1.0) + kDiscount * expected);
+        }
+        residual = std::max(residual, std::abs(best - seen_value_[r][o]));
+        seen_value_[r][o] = static_cast<float>(best);
+      }
+    }
+    if (residual < 1e-5) break;  // float precision at these values
+  }
 }
 
 bool TagFloor::play(std::uint8_t& robot, std::uint8_t& opponent, int action, StepRandom& rng,
@@ -77,20 +122,7 @@ bool TagFloor::play(std::uint8_t& robot, std::uint8_t& opponent, int action, Ste
   }
   reward = action == kTag ? -10.0 : -1.0;
   // The opponent moves away from where the robot is now.
-  const int rx = x_of(robot), ry = y_of(robot);
-  const int ox = x_of(opponent), oy = y_of(opponent);
-  const double r = rng.uniform();
-  if (r < 0.8) {
-    int away = 0;
-    if (r < 0.4) {
-      const int dx = ox > rx ? 1 : ox < rx ? -1 : (rng.below(2) == 0 ? 1 : -1);
-      away = dx > 0 ? kEast : kWest;
-    } else {
-      const int dy = oy > ry ? 1 : oy < ry ? -1 : (rng.below(2) == 0 ? 1 : -1);
-      away = dy > 0 ? kNorth : kSouth;
-    }
-    opponent = static_cast<std::uint8_t>(move(opponent, away));
-  }
+  opponent = static_cast<std::uint8_t>(opponent_after(robot, opponent, static_cast<int>(rng.below(kOpponentOutcomes))));
   robot = static_cast<std::uint8_t>(move(robot, action));
   return false;
 }

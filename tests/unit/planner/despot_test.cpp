@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -104,6 +105,53 @@ TEST(TagModel, TheOpponentMovesAwayFourTimesInFive) {
   EXPECT_EQ(closer, 0);
   EXPECT_NEAR(away_x / 10'000.0, 0.4, 0.02);
   EXPECT_NEAR(stayed / 10'000.0, 0.6, 0.02);  // 0.2 stays + 0.4 north, blocked at (4, 2)
+}
+
+// The upper bound is the game's value with the opponent in sight: it satisfies Bellman's
+// equation, and no policy that sees the opponent (here: chase along shortest paths) beats it.
+TEST(TagModel, TheUpperBoundIsTheValueOfTheGameInSight) {
+  const Tag tag;
+  const TagFloor& floor = tag.floor();
+  double residual = 0.0;
+  for (int r = 0; r < Tag::kCells; ++r) {
+    for (int o = 0; o < Tag::kCells; ++o) {
+      double best = r == o ? 10.0 : -1e9;
+      for (int a = 0; a < Tag::kTag; ++a) {
+        double expected = 0.0;
+        for (int i = 0; i < TagFloor::kOpponentOutcomes; ++i) {
+          expected += floor.upper_bound(floor.move(r, a), floor.opponent_after(r, o, i)) / 5.0;
+        }
+        best = std::max(best, -1.0 + 0.95 * expected);
+      }
+      if (r != o) {
+        double expected = 0.0;
+        for (int i = 0; i < TagFloor::kOpponentOutcomes; ++i) {
+          expected += floor.upper_bound(r, floor.opponent_after(r, o, i)) / 5.0;
+        }
+        best = std::max(best, -10.0 + 0.95 * expected);
+      }
+      residual = std::max(residual, std::abs(best - floor.upper_bound(r, o)));
+    }
+  }
+  EXPECT_LT(residual, 1e-4);
+  const Tag::State start{static_cast<std::uint8_t>(tag.cell_at(0, 0)),
+                         static_cast<std::uint8_t>(tag.cell_at(7, 4))};
+  double mean = 0.0;
+  constexpr int kRuns = 4000;
+  for (int run = 0; run < kRuns; ++run) {
+    StepRandom rng(static_cast<std::uint64_t>(run));
+    Tag::State s = start;
+    double value = 0.0, discount = 1.0, reward = 0.0;
+    Observation obs = 0;
+    for (int t = 0; t < 200; ++t, discount *= 0.95) {
+      const bool ended = tag.step(s, rng, floor.toward(s.robot, s.opponent), reward, obs);
+      value += discount * reward;
+      if (ended) break;
+    }
+    mean += value / kRuns;
+  }
+  EXPECT_LE(mean, tag.upper_bound(start) + 0.05);
+  EXPECT_GT(mean, tag.upper_bound(start) - 2.0);  // and chasing comes close to it
 }
 
 TEST(RockSampleModel, FollowsTheRulesOfSmithAndSimmons) {

@@ -46,7 +46,7 @@ class LaserTag : public TagActions {
   State initial_belief_particle(const State&, StepRandom& rng) const { return sample_initial(rng); }
   double upper_bound(const State& s) const { return floor_.upper_bound(s.robot, s.opponent); }
   int default_action(std::span<const Particle<State>> particles) const {
-    return floor_.chase(particles);
+    return floor_.chase_by_vote(particles);
   }
 
   const TagFloor& floor() const { return floor_; }

@@ -30,7 +30,7 @@ class Tag : public TagActions {
   State initial_belief_particle(const State& truth, StepRandom& rng) const;
   double upper_bound(const State& s) const { return floor_.upper_bound(s.robot, s.opponent); }
   int default_action(std::span<const Particle<State>> particles) const {
-    return floor_.chase(particles);
+    return floor_.chase_likeliest(particles);
   }
 
   const TagFloor& floor() const { return floor_; }

@@ -21,7 +21,7 @@ struct TagActions {
 class TagFloor : public TagActions {
  public:
   static constexpr int kMaxSide = 16;
-  static constexpr int kMaxCells = 128;
+  static constexpr int kMaxCells = 80;  // 7 x 11 = 77
   static constexpr double kDiscount = 0.95;
 
   // `rows` holds `height` rows of `width` characters, y = 0 first: '#' is blocked, anything else
@@ -43,21 +43,45 @@ class TagFloor : public TagActions {
   // The first move of a shortest path from a to b; kTag when a == b.
   int toward(int a, int b) const { return toward_[a][b]; }
 
+  // The opponent's move as five equally likely outcomes (every probability of the rule is a
+  // multiple of 0.2): stays; two outcomes away in x (east and west when level), two in y.
+  static constexpr int kOpponentOutcomes = 5;
+  int opponent_after(int robot, int opponent, int outcome) const {
+    return opponent_next_[robot][opponent][outcome];
+  }
+
   // One step of the game for both players. True when the tag ended it.
   bool play(std::uint8_t& robot, std::uint8_t& opponent, int action, StepRandom& rng,
             double& reward) const;
 
-  // The value of the game if the robot knew where the opponent is and the opponent stood still:
-  // the shortest path's moves, then the tag. An upper bound, as the opponent never comes closer.
-  double upper_bound(int robot, int opponent) const {
-    return upper_by_distance_[distance_[robot][opponent]];
-  }
+  // The optimal value of the game if the robot always saw the opponent: the fully observable
+  // MDP, solved at build. An upper bound on the value of any belief over these states.
+  double upper_bound(int robot, int opponent) const { return seen_value_[robot][opponent]; }
 
-  // The default policy of both games: every particle of (at most 64, evenly spaced) votes for
-  // the first move of a shortest path to its opponent, or for the tag where the two share a cell,
-  // and the most weight wins. It reads only the set of particles, which the agent knows.
+  // Default policies, which read only a set of particles (the agent knows it, never one state).
+  // Rollouts apply one action to the whole set, so the policy must still act well on a set that
+  // no observation splits.
+  // Tag (the robot's cell is shared by every particle): head for the opponent's likeliest cell
+  // and tag there. The particles caught there end, and the next likeliest cell is chased: a
+  // sweep. The histogram is taken over at most 64 evenly spaced particles.
   template <typename State>
-  int chase(std::span<const Particle<State>> particles) const {
+  int chase_likeliest(std::span<const Particle<State>> particles) const {
+    if (particles.empty()) return kTag;
+    std::array<double, kMaxCells> mass{};
+    const std::size_t stride = (particles.size() + 63) / 64;
+    for (std::size_t i = 0; i < particles.size(); i += stride) {
+      mass[particles[i].state.opponent] += particles[i].weight;
+    }
+    int mode = 0;
+    for (int c = 1; c < cell_count_; ++c) {
+      if (mass[c] > mass[mode]) mode = c;
+    }
+    return toward_[particles[0].state.robot][mode];
+  }
+  // LaserTag (the robot's own cell differs among particles): each of at most 64 particles votes
+  // for the first move toward its opponent, or the tag where the two share a cell.
+  template <typename State>
+  int chase_by_vote(std::span<const Particle<State>> particles) const {
     if (particles.empty()) return kTag;
     std::array<double, kActionCount> votes{};
     const std::size_t stride = (particles.size() + 63) / 64;
@@ -81,7 +105,11 @@ class TagFloor : public TagActions {
   std::array<std::array<std::uint8_t, 4>, kMaxCells> moves_{};  // cell after N, S, E, W
   std::array<std::array<std::uint8_t, kMaxCells>, kMaxCells> distance_{};
   std::array<std::array<std::int8_t, kMaxCells>, kMaxCells> toward_{};
-  std::array<double, 256> upper_by_distance_{};
+  std::array<std::array<std::array<std::uint8_t, kOpponentOutcomes>, kMaxCells>, kMaxCells>
+      opponent_next_{};
+  std::array<std::array<float, kMaxCells>, kMaxCells> seen_value_{};
+  void tabulate_opponent();
+  void solve_seen_game();
 };
 
 }  // namespace socnav::planner::despot
