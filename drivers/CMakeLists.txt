@@ -1,6 +1,10 @@
 # socnav::drivers: one folder per device, each implementing a hal interface over the real
-# protocol (Hokuyo SCIP 2.0 over TCP, Xtion over OpenNI2, CANopen base over SocketCAN).
-# No driver is built yet: socnav_fw names the device it cannot open and exits non-zero.
-add_library(socnav_drivers INTERFACE)
-add_library(socnav::drivers ALIAS socnav_drivers)
-target_link_libraries(socnav_drivers INTERFACE socnav::hal)
+# protocol. Built so far: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/). The Xtion
+# (OpenNI2) and the CANopen base are not built yet: socnav_fw names them and exits non-zero.
+socnav_add_library(drivers
+  hokuyo/src/reply_framer.cpp
+  hokuyo/src/scip_reply.cpp
+  hokuyo/src/scip_scan.cpp
+  hokuyo/src/sensor_info.cpp)
+target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include)
+target_link_libraries(socnav_drivers PUBLIC socnav::hal)

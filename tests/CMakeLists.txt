@@ -22,6 +22,12 @@ socnav_add_test(hal_tests
     unit/hal/static_vector_test.cpp
   LIBS socnav::hal)
 
+socnav_add_test(driver_tests
+  SOURCES
+    unit/drivers/scip_codec_test.cpp
+    unit/drivers/scip_reply_test.cpp
+  LIBS socnav::drivers)
+
 socnav_add_test(sim_tests
   SOURCES
     unit/sim/scenario_test.cpp
