@@ -5,6 +5,15 @@ socnav_add_library(drivers
   hokuyo/src/reply_framer.cpp
   hokuyo/src/scip_reply.cpp
   hokuyo/src/scip_scan.cpp
-  hokuyo/src/sensor_info.cpp)
+  hokuyo/src/hokuyo_lidar.cpp
+  hokuyo/src/sensor_clock.cpp
+  hokuyo/src/sensor_info.cpp
+  hokuyo/src/tcp_client.cpp)
 target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include)
 target_link_libraries(socnav_drivers PUBLIC socnav::hal)
+
+# The SCIP 2.0 sensor emulator: the host-side stand-in for the lidar that serves simulated scans
+# over loopback TCP (tests and socnav_sim). It speaks the driver's protocol, so it lives beside it.
+socnav_add_library(scip_emulator hokuyo/src/scip_emulator.cpp)
+target_include_directories(socnav_scip_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include)
+target_link_libraries(socnav_scip_emulator PUBLIC socnav::drivers)

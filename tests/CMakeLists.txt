@@ -25,8 +25,9 @@ socnav_add_test(hal_tests
 socnav_add_test(driver_tests
   SOURCES
     unit/drivers/scip_codec_test.cpp
+    unit/drivers/hokuyo_lidar_test.cpp
     unit/drivers/scip_reply_test.cpp
-  LIBS socnav::drivers)
+  LIBS socnav::drivers socnav::scip_emulator socnav::hal_sim)
 
 socnav_add_test(sim_tests
   SOURCES
