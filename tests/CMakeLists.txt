@@ -25,6 +25,7 @@ socnav_add_test(hal_tests
 socnav_add_test(driver_tests
   SOURCES
     unit/drivers/scip_codec_test.cpp
+    unit/drivers/scip_fuzz_test.cpp
     unit/drivers/hokuyo_lidar_test.cpp
     unit/drivers/scip_reply_test.cpp
   LIBS socnav::drivers socnav::scip_emulator socnav::hal_sim)
