@@ -25,7 +25,7 @@ set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fex
 add_library(socnav_cli STATIC app/cli.cpp)
 target_link_libraries(socnav_cli PRIVATE socnav_loop_options)
 
-foreach(program socnav_sim socnav_fw despot_bench)
+foreach(program socnav_sim socnav_fw despot_bench scip_probe)
   add_executable(${program} app/${program}.cpp)
   target_link_libraries(${program} PRIVATE socnav::firmware socnav_cli socnav_loop_options)
 endforeach()
