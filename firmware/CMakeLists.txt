@@ -11,13 +11,15 @@ socnav_add_library(firmware
   src/navigation_summary.cpp
   src/report_file.cpp
   src/run_svg.cpp
+  src/sim_lidar_link.cpp
   src/sim_session.cpp
   src/stage_stats.cpp
   src/stages.cpp
   src/supervisor.cpp
   src/timing_report.cpp)
 target_link_libraries(socnav_firmware
-  PUBLIC socnav::hal socnav::hal_sim socnav::drivers socnav::perception socnav::planner
+  PUBLIC socnav::hal socnav::hal_sim socnav::drivers socnav::scip_emulator socnav::perception
+         socnav::planner
   PRIVATE yaml-cpp)
 # yaml-cpp reports errors by throwing: its one user is built with exceptions and RTTI.
 set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fexceptions;-frtti")

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "cli.hpp"
+#include "socnav/drivers/hokuyo/hokuyo_lidar.hpp"
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/firmware/firmware.hpp"
 #include "socnav/firmware/report_file.hpp"
@@ -25,6 +26,7 @@ using socnav::app::CliOption;
 namespace fw = socnav::firmware;
 namespace hal = socnav::hal;
 namespace sim = socnav::hal::sim;
+namespace drivers = socnav::drivers;
 
 constexpr int kExitConfig = 2;
 constexpr int kExitDevice = 3;
@@ -42,16 +44,37 @@ void request_stop(int) { g_stop_requested = 1; }
 hal::MonotonicClock g_timing_clock;
 sim::SimWorld g_world;  // used when the configuration names the simulated devices
 
+// Connects to the configured lidar and waits (bounded: start-up, not the loop) until it streams.
+bool lidar_streams(const fw::DeviceConfig& d) {
+  drivers::hokuyo::HokuyoConfig config;
+  config.address = d.lidar_host.view();
+  config.port = static_cast<std::uint16_t>(d.lidar_port);
+  static drivers::hokuyo::HokuyoLidar lidar;
+  if (auto s = lidar.init(config, g_timing_clock); !s) {
+    std::fprintf(stderr, "socnav_fw: lidar: driver 'hokuyo_scip': %s\n", s.error().message.c_str());
+    return false;
+  }
+  const hal::TimeNs give_up = g_timing_clock.now_ns() + 3 * hal::kNsPerS;
+  while (!lidar.streaming() && g_timing_clock.now_ns() < give_up) {
+    lidar.service();
+    if (lidar.phase() == drivers::hokuyo::HokuyoLidar::Phase::kPaused) break;  // it failed
+    hal::sleep_until_monotonic_ns(g_timing_clock.now_ns() + hal::kNsPerMs);
+  }
+  const bool ok = lidar.streaming();
+  if (!ok) {
+    const std::string_view problem = lidar.last_error().empty() ? "no reply" : lidar.last_error();
+    std::fprintf(stderr, "socnav_fw: lidar: driver 'hokuyo_scip' at %s:%u does not stream: %.*s\n",
+                 d.lidar_host.c_str(), d.lidar_port, static_cast<int>(problem.size()),
+                 problem.data());
+  }
+  lidar.shutdown();
+  return ok;
+}
+
 // Says which configured devices this build cannot open. Returns how many.
 int report_unavailable(const fw::DeviceConfig& d) {
   int missing = 0;
-  if (d.lidar_driver == "hokuyo_scip") {
-    std::fprintf(stderr,
-                 "socnav_fw: lidar: driver 'hokuyo_scip' (SCIP 2.0 over TCP to %s:%u) is not "
-                 "available in this build\n",
-                 d.lidar_host.c_str(), d.lidar_port);
-    ++missing;
-  }
+  if (d.lidar_driver == "hokuyo_scip" && !lidar_streams(d)) ++missing;
   if (d.camera_driver == "openni2") {
     std::fprintf(stderr,
                  "socnav_fw: camera: driver 'openni2' (device '%s') is not available in this "

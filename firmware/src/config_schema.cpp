@@ -71,6 +71,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
             "render the simulated camera's images (the people list is always made)");
   v.f64("sim.lidar_noise_m", c.sim.lidar_noise_m, 0.0, 0.5,
         "standard deviation of the simulated range noise");
+  v.choice("sim.lidar_link", c.sim.lidar_link, kSimLidarLinks,
+           "socnav_sim: scip, simulated scans reach the firmware through the SCIP 2.0 emulator and the "
+           "Hokuyo driver over loopback TCP; direct: in memory");
 }
 
 hal::FixedString<256> cross_check(const Config& c) {

@@ -19,12 +19,14 @@ hal::sim::WorldSettings world_settings(const Config& config) {
 }
 
 SimSession::SimSession()
-    : io_{&world_.lidar(), &world_.camera(), &world_.base(), &world_.clock(), &timing_clock_},
+    : io_{&lidar_link_, &world_.camera(), &world_.base(), &world_.clock(), &timing_clock_},
       firmware_(io_) {}
 
 hal::Status SimSession::init(const Config& config) {
   settings_ = world_settings(config);
   world_allocations_ = 0;
+  hal::Status link = lidar_link_.init(config.sim.lidar_link == "scip");
+  if (!link) return link;
   return firmware_.init(config);
 }
 
@@ -65,6 +67,8 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
   if (!loaded) return loaded;
   scenario_ = scenario;
   seed_ = seed;
+  hal::Status lidar = lidar_link_.begin_run();
+  if (!lidar) return lidar;
   Navigation& nav = firmware_.navigation();
   if (!scenario.map_rows.empty()) {
     // A built-in map: the robot knows the world's walls (the paper maps in advance).
@@ -104,7 +108,7 @@ void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool
     const auto people = world_.people();
     for (std::size_t k = 0; k < people.size(); ++k) (void)trails_[k].points.push(people[k].position());
     const hal::alloc::Scope step_allocations;
-    world_.step(period_ns);
+    lidar_link_.step_world(period_ns);
     world_allocations_ += step_allocations.allocations();
     ++result.cycles;
     if (stop_at_goal && world_.stats().reached_goal) break;

@@ -17,6 +17,7 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   auto session = std::make_unique<SimSession>();
   Config config;
   config.sim.render_camera = false;  // the people list is still made; keeps qemu runs short
+  config.sim.lidar_link.assign("direct");  // the SCIP path has its own test below, shorter
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("paper", 7);
   ASSERT_TRUE(scenario);
@@ -41,6 +42,32 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   EXPECT_EQ(supervisor.stop_count(StopReason::kLidarStale), 0u);
   EXPECT_EQ(supervisor.stop_count(StopReason::kOdometryStale), 0u);
   EXPECT_EQ(supervisor.stop_count(StopReason::kBaseFault), 0u);
+}
+
+// The same through the SCIP 2.0 emulator and the Hokuyo driver: every scan crosses loopback TCP.
+TEST(SimSession, ScansThroughTheScipDriverWithoutAHeapAllocation) {
+  auto session = std::make_unique<SimSession>();
+  Config config;
+  ASSERT_EQ(config.sim.lidar_link, "scip");  // the default
+  ASSERT_TRUE(session->init(config));
+  auto scenario = hal::sim::make_scenario("paper", 7);
+  ASSERT_TRUE(scenario);
+  SimRunResult result;
+  ASSERT_TRUE(session->begin_run(scenario.value(), 7));
+  const hal::alloc::Scope scope;
+  session->run_cycles(2'000, result, /*stop_at_goal=*/false);
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(session->world_heap_allocations(), 0u);
+  EXPECT_TRUE(result.reached_goal);
+  // The first cycle runs before the sensor has finished its first scan; then one per cycle.
+  EXPECT_EQ(session->firmware().snapshot().scans_received, 1'999u);
+  const auto& driver = session->lidar_link().driver();
+  // 40 Hz: four scans a cycle, all decoded, none missed; the last cycle's are still on their way
+  // (in the emulator or the socket) when the run stops.
+  EXPECT_GE(driver.counters().scans, 2'000u * 4 - 5);
+  EXPECT_EQ(driver.counters().checksum_errors + driver.counters().malformed_frames, 0u);
+  EXPECT_EQ(driver.counters().missed_scans, 0u);
+  EXPECT_EQ(session->firmware().supervisor().stop_count(StopReason::kLidarStale), 0u);
 }
 
 TEST(SimSession, FollowsTheFourteenMovePathToTheGoal) {

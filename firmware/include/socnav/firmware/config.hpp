@@ -68,6 +68,7 @@ struct DeviceConfig {
 };
 
 inline constexpr std::string_view kSimScenarios[] = {"paper", "empty"};
+inline constexpr std::string_view kSimLidarLinks[] = {"scip", "direct"};
 
 struct SimConfig {
   hal::FixedString<32> scenario{"paper"};  // the world socnav_fw runs against with sim drivers
@@ -75,6 +76,8 @@ struct SimConfig {
   // Off by default: no stage reads camera images yet (the people list stands in for vision).
   bool render_camera = false;
   double lidar_noise_m = 0.01;  // UST-20LX: +-40 mm accuracy, about 10 mm repeatability
+  // scip: scans go through the SCIP 2.0 emulator and the Hokuyo driver; direct: in memory.
+  hal::FixedString<32> lidar_link{"scip"};
 };
 
 struct Config {

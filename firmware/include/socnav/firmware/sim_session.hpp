@@ -8,6 +8,7 @@
 #include "socnav/firmware/config.hpp"
 #include "socnav/firmware/firmware.hpp"
 #include "socnav/firmware/robot_io.hpp"
+#include "socnav/firmware/sim_lidar_link.hpp"
 #include "socnav/hal/clock.hpp"
 #include "socnav/hal/ring_buffer.hpp"
 #include "socnav/hal/sim/sim_world.hpp"
@@ -63,6 +64,7 @@ class SimSession {
   Firmware& firmware() { return firmware_; }
   const hal::sim::SimWorld& world() const { return world_; }
   hal::sim::SimWorld& world() { return world_; }  // for fault injection
+  SimLidarLink& lidar_link() { return lidar_link_; }
   const PersonTrail& trail(std::size_t person) const { return trails_[person]; }
   // Heap allocations made while stepping the world (outside the firmware's cycles).
   std::uint64_t world_heap_allocations() const { return world_allocations_; }
@@ -71,6 +73,7 @@ class SimSession {
  private:
   hal::MonotonicClock timing_clock_;
   hal::sim::SimWorld world_;
+  SimLidarLink lidar_link_{world_};
   RobotIo io_;
   Firmware firmware_;
   hal::sim::WorldSettings settings_;
