@@ -30,6 +30,12 @@ socnav_add_test(driver_tests
     unit/drivers/scip_reply_test.cpp
   LIBS socnav::drivers socnav::scip_emulator socnav::hal_sim)
 
+socnav_add_test(perception_tests
+  SOURCES
+    unit/perception/leg_detector_test.cpp
+    unit/perception/person_tracker_test.cpp
+  LIBS socnav::perception)
+
 socnav_add_test(sim_tests
   SOURCES
     unit/sim/scenario_test.cpp

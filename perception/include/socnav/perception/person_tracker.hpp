@@ -1,0 +1,82 @@
+#pragma once
+// Multi-person tracking: one constant-velocity Kalman filter per person, state (x, y, vx, vy) in
+// a fixed (odometry) frame, as the paper's section III-C.4 describes after Leigh et al. (ICRA
+// 2015). Each scan: predict every track to the scan's time; gate detections by the Mahalanobis
+// distance of the innovation; assign by global nearest neighbour (the Hungarian method on the
+// gated squared distances); correct; start a tentative track from each detection left over;
+// confirm a track after `confirm_hits` updates; drop it when it has not been seen for
+// `delete_after_s` (a tentative one after its first miss). Ids are never reused.
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "socnav/hal/static_vector.hpp"
+#include "socnav/hal/time.hpp"
+#include "socnav/perception/hungarian.hpp"
+
+namespace socnav::perception {
+
+struct TrackerConfig {
+  double acceleration_sigma_mps2 = 1.5;  // white-noise acceleration of a walking person
+  double measurement_sigma_m = 0.10;     // a leg pair's centre, two legs seen
+  double gate_chi2 = 9.21;               // 99 % of a 2-D innovation
+  double initial_speed_sigma_mps = 1.0;  // a new track's velocity is unknown
+  std::uint32_t confirm_hits = 3;
+  double delete_after_s = 1.0;
+  double max_position_sigma_m = 1.5;     // a track this unsure is dropped
+};
+
+struct Detection {
+  double x_m = 0.0;  // in the tracking frame
+  double y_m = 0.0;
+  double confidence = 1.0;  // 0..1: the measurement noise is scaled by 1 / confidence
+};
+
+struct Track {
+  std::uint32_t id = 0;
+  Eigen::Vector4d state = Eigen::Vector4d::Zero();  // x, y, vx, vy
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
+  hal::TimeNs last_update_ns = 0;
+  std::uint32_t hits = 0;
+  bool confirmed = false;
+  bool updated = false;  // in the last step
+};
+
+class PersonTracker {
+ public:
+  static constexpr std::size_t kMaxTracks = 48;
+  static constexpr std::size_t kMaxDetections = 64;
+
+  explicit PersonTracker(const TrackerConfig& config = {}) : config_(config) {}
+  void reset() {
+    tracks_.clear();
+    next_id_ = 1;
+    time_ns_ = 0;
+    started_ = false;
+  }
+
+  // One scan's detections at `stamp_ns`. Extra detections beyond the capacities are counted.
+  void step(hal::TimeNs stamp_ns, const Detection* detections, std::size_t count);
+
+  const hal::StaticVector<Track, kMaxTracks>& tracks() const { return tracks_; }
+  std::uint64_t dropped_detections() const { return dropped_detections_; }
+  std::uint64_t births_refused() const { return births_refused_; }
+
+ private:
+  void predict(Track& track, double dt) const;
+  void correct(Track& track, const Detection& d, hal::TimeNs stamp_ns) const;
+  double gated_distance(const Track& track, const Detection& d) const;
+
+  TrackerConfig config_;
+  hal::StaticVector<Track, kMaxTracks> tracks_;
+  Assignment<kMaxDetections> assignment_;
+  std::array<int, kMaxDetections> track_to_detection_{};
+  std::array<bool, kMaxDetections> detection_used_{};
+  std::uint32_t next_id_ = 1;
+  hal::TimeNs time_ns_ = 0;
+  bool started_ = false;
+  std::uint64_t dropped_detections_ = 0;
+  std::uint64_t births_refused_ = 0;
+};
+
+}  // namespace socnav::perception

@@ -1,0 +1,128 @@
+#include "socnav/perception/leg_detector.hpp"
+
+#include <cmath>
+
+namespace socnav::perception {
+
+const char* to_string(LegPattern pattern) {
+  switch (pattern) {
+    case LegPattern::kLegsApart: return "LA";
+    case LegPattern::kForwardStraddle: return "FS";
+    case LegPattern::kSingleLeg: return "SL";
+  }
+  return "?";
+}
+
+bool LegDetector::is_leg(const Segment& s) const {
+  return s.last - s.first + 1u >= config_.min_beams && s.width_m >= config_.leg_width_min_m &&
+         s.width_m <= config_.leg_width_max_m;
+}
+
+void LegDetector::add(LegDetection& out, float x, float y, LegPattern pattern, float confidence) {
+  if (!out.people.try_push_back(PersonCandidate{x, y, pattern, confidence})) ++out.dropped;
+}
+
+void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
+  out.people.clear();
+  out.dropped = 0;
+  segments_.clear();
+  const std::uint32_t n = std::min(scan.beam_count, hal::LidarScan::kMaxBeams);
+  // A beam without a return reads as far away, so a leg in front of open space still has edges.
+  const auto range = [&](std::uint32_t i) {
+    return scan.has_return(i) ? scan.ranges_m[i] : scan.range_max_m + 1.0f;
+  };
+  const auto point = [&](std::uint32_t i, float& x, float& y) {
+    const float a = scan.angle_rad(i);
+    x = range(i) * std::cos(a);
+    y = range(i) * std::sin(a);
+  };
+  // Segments: runs of beams with returns and no jump between neighbours.
+  for (std::uint32_t i = 0; i < n;) {
+    if (!scan.has_return(i)) {
+      ++i;
+      continue;
+    }
+    std::uint32_t j = i;
+    while (j + 1 < n && scan.has_return(j + 1) && std::fabs(range(j + 1) - range(j)) <= config_.jump_m) ++j;
+    Segment s;
+    s.first = static_cast<std::uint16_t>(i);
+    s.last = static_cast<std::uint16_t>(j);
+    float sx = 0.0f, sy = 0.0f;
+    for (std::uint32_t k = i; k <= j; ++k) {
+      float x = 0.0f, y = 0.0f;
+      point(k, x, y);
+      sx += x;
+      sy += y;
+    }
+    const float count = static_cast<float>(j - i + 1);
+    s.x_m = sx / count;
+    s.y_m = sy / count;
+    s.range_m = std::hypot(s.x_m, s.y_m);
+    float x0 = 0.0f, y0 = 0.0f, x1 = 0.0f, y1 = 0.0f;
+    point(i, x0, y0);
+    point(j, x1, y1);
+    s.width_m = std::hypot(x1 - x0, y1 - y0);
+    s.nearer_than_left = i == 0 || range(i - 1) > range(i) + config_.jump_m;
+    s.nearer_than_right = j + 1 >= n || range(j + 1) > range(j) + config_.jump_m;
+    if (!segments_.try_push_back(s)) break;  // a scan of more segments than beams/2 is noise
+    i = j + 1;
+  }
+  out.segments = static_cast<std::uint32_t>(segments_.size());
+
+  const auto close = [&](const Segment& s) { return s.range_m <= config_.max_range_m; };
+  const auto gap = [&](const Segment& a, const Segment& b) {
+    float ax = 0.0f, ay = 0.0f, bx = 0.0f, by = 0.0f;
+    point(a.last, ax, ay);
+    point(b.first, bx, by);
+    return std::hypot(bx - ax, by - ay);
+  };
+  const std::size_t count = segments_.size();
+  // LA: two legs, each standing out from what lies behind, side by side. Between them the scan
+  // sees past them: open space (no segment) or one piece of the background.
+  for (std::size_t k = 0; k + 1 < count; ++k) {
+    Segment& a = segments_[k];
+    if (a.used || !close(a) || !is_leg(a) || !a.nearer_than_left || !a.nearer_than_right) continue;
+    for (std::size_t next = k + 1; next <= k + 2 && next < count; ++next) {
+      Segment& b = segments_[next];
+      if (next == k + 2) {
+        const Segment& between = segments_[k + 1];
+        if (between.range_m <= a.range_m || between.range_m <= b.range_m) break;
+      }
+      if (b.used || !close(b) || !is_leg(b) || !b.nearer_than_left || !b.nearer_than_right) continue;
+      if (gap(a, b) > config_.legs_gap_max_m) break;
+      a.used = b.used = true;
+      add(out, 0.5f * (a.x_m + b.x_m), 0.5f * (a.y_m + b.y_m), LegPattern::kLegsApart, 1.0f);
+      break;
+    }
+  }
+  // FS: two legs touching in the scan, one nearer: the range steps down from the background to
+  // the far leg and down again to the near one (or the mirror image), then back up.
+  for (std::size_t k = 0; k + 1 < count; ++k) {
+    Segment& a = segments_[k];
+    Segment& b = segments_[k + 1];
+    if (a.used || b.used || !close(a) || !close(b)) continue;
+    // Adjacent beams (one occludes the other), and the pair stands out on both outer sides.
+    if (a.last + 1u != b.first || !a.nearer_than_left || !b.nearer_than_right) continue;
+    const Segment& near = a.range_m < b.range_m ? a : b;
+    const Segment& far = a.range_m < b.range_m ? b : a;
+    if (!is_leg(near) || far.width_m > config_.leg_width_max_m ||
+        far.range_m - near.range_m > config_.legs_gap_max_m) {
+      continue;
+    }
+    a.used = b.used = true;
+    add(out, 0.5f * (a.x_m + b.x_m), 0.5f * (a.y_m + b.y_m), LegPattern::kForwardStraddle, 1.0f);
+  }
+  // SL: one segment standing out on both sides, one leg to two legs wide.
+  for (std::size_t k = 0; k < count; ++k) {
+    Segment& s = segments_[k];
+    if (s.used || !close(s) || !s.nearer_than_left || !s.nearer_than_right) continue;
+    if (s.last - s.first + 1u < config_.min_beams || s.width_m < config_.leg_width_min_m ||
+        s.width_m > config_.together_width_max_m) {
+      continue;
+    }
+    s.used = true;
+    add(out, s.x_m, s.y_m, LegPattern::kSingleLeg, 0.5f);
+  }
+}
+
+}  // namespace socnav::perception
