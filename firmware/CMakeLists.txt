@@ -24,10 +24,10 @@ target_link_libraries(socnav_firmware
 # yaml-cpp reports errors by throwing: its one user is built with exceptions and RTTI.
 set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fexceptions;-frtti")
 
-add_library(socnav_cli STATIC app/cli.cpp)
-target_link_libraries(socnav_cli PRIVATE socnav_loop_options)
+add_library(socnav_cli STATIC app/cli.cpp app/scan_file.cpp)
+target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
 
-foreach(program socnav_sim socnav_fw despot_bench scip_probe)
+foreach(program socnav_sim socnav_fw despot_bench scip_probe laser_eval leg_train)
   add_executable(${program} app/${program}.cpp)
   target_link_libraries(${program} PRIVATE socnav::firmware socnav_cli socnav_loop_options)
 endforeach()

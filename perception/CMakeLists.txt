@@ -2,6 +2,11 @@
 # tracking, gaze and the awareness integrator. May include hal/, Eigen and (vision parts, behind
 # SOCNAV_WITH_OPENCV) OpenCV. Built so far: leg detection and tracking.
 socnav_add_library(perception
+  src/clear_mot.cpp
+  src/leg_classifier.cpp
+  src/leg_classifier_model.cpp
+  src/segment_features.cpp
+  src/laser_people.cpp
   src/leg_detector.cpp
   src/person_tracker.cpp)
 target_link_libraries(socnav_perception PUBLIC socnav::hal Eigen3::Eigen)

@@ -18,24 +18,27 @@ bool LegDetector::is_leg(const Segment& s) const {
          s.width_m <= config_.leg_width_max_m;
 }
 
+bool LegDetector::likely_pair(const Segment& a, const Segment& b) const {
+  return 0.5f * (a.leg_probability + b.leg_probability) >= config_.leg_probability_min;
+}
+
 void LegDetector::add(LegDetection& out, float x, float y, LegPattern pattern, float confidence) {
   if (!out.people.try_push_back(PersonCandidate{x, y, pattern, confidence})) ++out.dropped;
 }
 
-void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
-  out.people.clear();
-  out.dropped = 0;
+void LegDetector::split(const hal::LidarScan& scan) {
   segments_.clear();
   const std::uint32_t n = std::min(scan.beam_count, hal::LidarScan::kMaxBeams);
   // A beam without a return reads as far away, so a leg in front of open space still has edges.
   const auto range = [&](std::uint32_t i) {
     return scan.has_return(i) ? scan.ranges_m[i] : scan.range_max_m + 1.0f;
   };
-  const auto point = [&](std::uint32_t i, float& x, float& y) {
+  std::array<float, hal::LidarScan::kMaxBeams> px{}, py{};
+  for (std::uint32_t i = 0; i < n; ++i) {
     const float a = scan.angle_rad(i);
-    x = range(i) * std::cos(a);
-    y = range(i) * std::sin(a);
-  };
+    px[i] = range(i) * std::cos(a);
+    py[i] = range(i) * std::sin(a);
+  }
   // Segments: runs of beams with returns and no jump between neighbours.
   for (std::uint32_t i = 0; i < n;) {
     if (!scan.has_return(i)) {
@@ -47,27 +50,36 @@ void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
     Segment s;
     s.first = static_cast<std::uint16_t>(i);
     s.last = static_cast<std::uint16_t>(j);
+    const std::uint32_t count = j - i + 1;
+    s.features = segment_features(&px[i], &py[i], count);
     float sx = 0.0f, sy = 0.0f;
     for (std::uint32_t k = i; k <= j; ++k) {
-      float x = 0.0f, y = 0.0f;
-      point(k, x, y);
-      sx += x;
-      sy += y;
+      sx += px[k];
+      sy += py[k];
     }
-    const float count = static_cast<float>(j - i + 1);
-    s.x_m = sx / count;
-    s.y_m = sy / count;
+    s.x_m = sx / static_cast<float>(count);
+    s.y_m = sy / static_cast<float>(count);
     s.range_m = std::hypot(s.x_m, s.y_m);
-    float x0 = 0.0f, y0 = 0.0f, x1 = 0.0f, y1 = 0.0f;
-    point(i, x0, y0);
-    point(j, x1, y1);
-    s.width_m = std::hypot(x1 - x0, y1 - y0);
+    s.width_m = std::hypot(px[j] - px[i], py[j] - py[i]);
     s.nearer_than_left = i == 0 || range(i - 1) > range(i) + config_.jump_m;
     s.nearer_than_right = j + 1 >= n || range(j + 1) > range(j) + config_.jump_m;
+    s.leg_probability = config_.classifier != nullptr && count >= 2 ? config_.classifier->probability(s.features) : 1.0f;
     if (!segments_.try_push_back(s)) break;  // a scan of more segments than beams/2 is noise
     i = j + 1;
   }
+}
+
+void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
+  out.people.clear();
+  out.dropped = 0;
+  split(scan);
   out.segments = static_cast<std::uint32_t>(segments_.size());
+  const auto point = [&](std::uint32_t i, float& x, float& y) {
+    const float r = scan.has_return(i) ? scan.ranges_m[i] : scan.range_max_m + 1.0f;
+    const float a = scan.angle_rad(i);
+    x = r * std::cos(a);
+    y = r * std::sin(a);
+  };
 
   const auto close = [&](const Segment& s) { return s.range_m <= config_.max_range_m; };
   const auto gap = [&](const Segment& a, const Segment& b) {
@@ -89,7 +101,7 @@ void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
         if (between.range_m <= a.range_m || between.range_m <= b.range_m) break;
       }
       if (b.used || !close(b) || !is_leg(b) || !b.nearer_than_left || !b.nearer_than_right) continue;
-      if (gap(a, b) > config_.legs_gap_max_m) break;
+      if (gap(a, b) > config_.legs_gap_max_m || !likely_pair(a, b)) break;
       a.used = b.used = true;
       add(out, 0.5f * (a.x_m + b.x_m), 0.5f * (a.y_m + b.y_m), LegPattern::kLegsApart, 1.0f);
       break;
@@ -105,7 +117,7 @@ void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
     if (a.last + 1u != b.first || !a.nearer_than_left || !b.nearer_than_right) continue;
     const Segment& near = a.range_m < b.range_m ? a : b;
     const Segment& far = a.range_m < b.range_m ? b : a;
-    if (!is_leg(near) || far.width_m > config_.leg_width_max_m ||
+    if (!is_leg(near) || far.width_m > config_.leg_width_max_m || !likely_pair(a, b) ||
         far.range_m - near.range_m > config_.legs_gap_max_m) {
       continue;
     }
@@ -120,6 +132,7 @@ void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
         s.width_m > config_.together_width_max_m) {
       continue;
     }
+    if (s.leg_probability < config_.leg_probability_min) continue;
     s.used = true;
     add(out, s.x_m, s.y_m, LegPattern::kSingleLeg, 0.5f);
   }

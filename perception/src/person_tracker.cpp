@@ -99,6 +99,7 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
   const double v0 = config_.initial_speed_sigma_mps * config_.initial_speed_sigma_mps;
   for (int c = 0; c < cols; ++c) {
     if (detection_used_[static_cast<std::size_t>(c)]) continue;
+    if (detections[c].confidence < config_.birth_min_confidence) continue;
     Track t;
     t.id = next_id_;
     t.state << detections[c].x_m, detections[c].y_m, 0.0, 0.0;

@@ -101,11 +101,16 @@ TEST(PersonTracker, DropsAPersonNoLongerSeenAndNeverReusesAnId) {
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].id, 2u);
   // A one-off false detection starts a tentative track that dies at its first miss.
-  const Detection ghost{5.0, 5.0, 0.5};
+  const Detection ghost{5.0, 5.0, 1.0};
   const Detection both[2] = {d, ghost};
   tracker.step(18 * kScanNs, both, 2);
   EXPECT_EQ(tracker.tracks().size(), 2u);
   tracker.step(19 * kScanNs, &d, 1);
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  // A weak detection (one blob, not two legs) starts nothing.
+  const Detection blob{-3.0, 2.0, 0.5};
+  const Detection with_blob[2] = {d, blob};
+  tracker.step(20 * kScanNs, with_blob, 2);
   EXPECT_EQ(tracker.tracks().size(), 1u);
 }
 

@@ -10,8 +10,12 @@
 // person candidate. Positions are in the scan's frame (x forward, y left). Fixed capacities.
 #include <cstdint>
 
+#include <span>
+
 #include "socnav/hal/lidar_scan.hpp"
 #include "socnav/hal/static_vector.hpp"
+#include "socnav/perception/leg_classifier.hpp"
+#include "socnav/perception/segment_features.hpp"
 
 namespace socnav::perception {
 
@@ -26,6 +30,23 @@ struct LegDetectorConfig {
   float together_width_max_m = 0.45f;  // SL: two legs seen as one
   float max_range_m = 8.0f;        // farther segments have too few beams to judge
   std::uint32_t min_beams = 3;     // per leg segment
+  // With a classifier, a leg must also look like one: P(leg) at least this.
+  const LegClassifierModel* classifier = &trained_leg_classifier();
+  float leg_probability_min = 0.5f;
+};
+
+struct ScanSegment {
+  std::uint16_t first = 0;  // beams
+  std::uint16_t last = 0;
+  float x_m = 0.0f;  // centroid
+  float y_m = 0.0f;
+  float width_m = 0.0f;  // first to last point
+  float range_m = 0.0f;  // of the centroid
+  bool nearer_than_left = false;   // the range steps down into it from the previous beam
+  bool nearer_than_right = false;  // and up out of it to the next
+  SegmentFeatures features;
+  float leg_probability = 1.0f;  // from the classifier; 1 without one
+  bool used = false;
 };
 
 struct PersonCandidate {
@@ -49,22 +70,17 @@ class LegDetector {
 
   explicit LegDetector(const LegDetectorConfig& config = {}) : config_(config) {}
   void detect(const hal::LidarScan& scan, LegDetection& out);
+  // Only the segments (with their features and leg probability), as detect() sees them.
+  void split(const hal::LidarScan& scan);
+  std::span<const ScanSegment> segments() const { return {segments_.data(), segments_.size()}; }
   const LegDetectorConfig& config() const { return config_; }
 
  private:
-  struct Segment {
-    std::uint16_t first = 0;  // beams
-    std::uint16_t last = 0;
-    float x_m = 0.0f;  // centroid
-    float y_m = 0.0f;
-    float width_m = 0.0f;  // first to last point
-    float range_m = 0.0f;  // of the centroid
-    bool nearer_than_left = false;   // the range steps down into it from the previous beam
-    bool nearer_than_right = false;  // and up out of it to the next
-    bool used = false;
-  };
-
-  bool is_leg(const Segment& s) const;
+  using Segment = ScanSegment;
+  bool is_leg(const Segment& s) const;  // by its size
+  // Two legs by their shape: the classifier's mean belief in the pair (one leg of a pair is
+  // often half hidden or grazed, so each alone may look unsure).
+  bool likely_pair(const Segment& a, const Segment& b) const;
   void add(LegDetection& out, float x, float y, LegPattern pattern, float confidence);
 
   LegDetectorConfig config_;

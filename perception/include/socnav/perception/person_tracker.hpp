@@ -24,6 +24,9 @@ struct TrackerConfig {
   std::uint32_t confirm_hits = 3;
   double delete_after_s = 1.0;
   double max_position_sigma_m = 1.5;     // a track this unsure is dropped
+  // A track starts only from a detection at least this sure (two legs seen, not one blob);
+  // weaker ones only update tracks that exist.
+  double birth_min_confidence = 0.75;
 };
 
 struct Detection {
