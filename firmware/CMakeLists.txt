@@ -9,6 +9,7 @@ socnav_add_library(firmware
   src/memory_report.cpp
   src/navigation.cpp
   src/navigation_summary.cpp
+  src/people_stages.cpp
   src/report_file.cpp
   src/run_svg.cpp
   src/sim_lidar_link.cpp

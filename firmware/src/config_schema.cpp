@@ -32,6 +32,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("robot.max_speed_mps", c.robot.max_speed_mps, 0.01, 1.0, "linear speed limit");
   v.f64("robot.max_yaw_rate_radps", c.robot.max_yaw_rate_radps, 0.1, 3.0, "turn rate limit");
   v.f64("robot.radius_m", c.robot.radius_m, 0.05, 1.0, "radius of the base's footprint");
+  v.f64("robot.lidar_x_m", c.robot.lidar_x_m, -1.0, 1.0, "lidar position on the base, forward");
+  v.f64("robot.lidar_y_m", c.robot.lidar_y_m, -1.0, 1.0, "lidar position on the base, left");
+  v.f64("robot.lidar_yaw_rad", c.robot.lidar_yaw_rad, -3.1416, 3.1416, "lidar heading on the base");
 
   v.f64("planner.resolution_m", c.planner.resolution_m, 0.05, 5.0,
         "planning cell size (the paper: 0.75 m, one robot per cell)");

@@ -24,6 +24,8 @@ Firmware::Firmware(const RobotIo& io)
       supervisor_(*io.base, events_),
       executive_(*io.timing_clock),
       sense_(io_, snapshot_),
+      legs_(snapshot_, people_),
+      track_(snapshot_, people_),
       plan_(snapshot_, navigation_, motion_target_, events_),
       control_(io_, snapshot_, motion_target_, navigation_, supervisor_),
       report_(snapshot_, control_, supervisor_, telemetry_) {}
@@ -52,7 +54,10 @@ hal::Status Firmware::init(const Config& config) {
   navigation_.configure(navigation_options(config));
 
   executive_.configure(config.stage_table(), config.loop.period_us);
+  track_.set_lidar_mount({config.robot.lidar_x_m, config.robot.lidar_y_m, config.robot.lidar_yaw_rad});
   executive_.attach(StageId::kSense, sense_);
+  executive_.attach(StageId::kLegs, legs_);
+  executive_.attach(StageId::kTrack, track_);
   executive_.attach(StageId::kPlan, plan_);
   executive_.attach(StageId::kControl, control_);
   executive_.attach(StageId::kReport, report_);
@@ -66,6 +71,7 @@ void Firmware::begin_run() {
   snapshot_.status = SensorStatus{};
   snapshot_.scans_received = snapshot_.frames_received = 0;
   motion_target_ = MotionTarget{};
+  people_.reset();
   telemetry_.clear();
   events_.clear();
 }

@@ -25,8 +25,7 @@ void Pose2::to_local(double wx, double wy, double& lx, double& ly) const {
   ly = -s * dx + c * dy;
 }
 
-void LaserPeople::step(const hal::LidarScan& scan, const Pose2& sensor) {
-  detector_.detect(scan, legs_);
+void LaserPeople::track(hal::TimeNs stamp_ns, const Pose2& sensor) {
   std::size_t n = 0;
   for (const PersonCandidate& p : legs_.people) {
     if (n == detections_.size()) break;
@@ -34,7 +33,7 @@ void LaserPeople::step(const hal::LidarScan& scan, const Pose2& sensor) {
     sensor.to_world(p.x_m, p.y_m, d.x_m, d.y_m);
     d.confidence = p.confidence;
   }
-  tracker_.step(scan.stamp_ns, detections_.data(), n);
+  tracker_.step(stamp_ns, detections_.data(), n);
 }
 
 }  // namespace socnav::perception

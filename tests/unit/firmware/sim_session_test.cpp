@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "socnav/hal/alloc_counter.hpp"
@@ -116,6 +117,47 @@ TEST(SimSession, AStalledLidarMakesTheSupervisorHoldTheRobot) {
   }
   EXPECT_TRUE(firmware.supervisor().active(StopReason::kLidarStale));
   EXPECT_GE(firmware.supervisor().stopped_cycles(), 7u);
+}
+
+}  // namespace
+}  // namespace socnav::firmware
+
+namespace socnav::firmware {
+namespace {
+
+// The laser path in the loop: scans through the SCIP driver, legs, tracks in the odometry frame.
+// People the lidar can see (near, and no wall between) are tracked where they are.
+TEST(SimSession, TracksThePeopleTheLidarSees) {
+  auto session = std::make_unique<SimSession>();
+  ASSERT_TRUE(session->init(Config{}));
+  auto scenario = hal::sim::make_scenario("paper", 3);
+  ASSERT_TRUE(scenario);
+  SimRunResult result;
+  ASSERT_TRUE(session->begin_run(scenario.value(), 3));
+  int seen = 0, tracked = 0;
+  for (int block = 0; block < 80; ++block) {
+    session->run_cycles(5, result, /*stop_at_goal=*/false);
+    const auto& tracks = session->firmware().people().tracker().tracks();
+    const hal::sim::RobotPose& robot = session->world().robot().pose();
+    for (const hal::sim::SimPerson& person : session->world().people()) {
+      const hal::sim::Point2 p = person.position();
+      const double d = std::hypot(p.x_m - robot.x_m, p.y_m - robot.y_m);
+      const double bearing = std::atan2(p.y_m - robot.y_m, p.x_m - robot.x_m);
+      const double wall = session->world().map().cast_ray(robot.x_m, robot.y_m, bearing, d);
+      if (d > 5.0 || wall >= 0.0) continue;  // too far, or a wall before the person
+      ++seen;
+      for (const perception::Track& t : tracks) {
+        if (t.confirmed && std::hypot(t.state(0) - p.x_m, t.state(1) - p.y_m) < 0.5) {
+          ++tracked;
+          break;
+        }
+      }
+    }
+  }
+  ASSERT_GT(seen, 10);
+  EXPECT_GT(tracked, seen * 6 / 10) << tracked << " of " << seen;
+  EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kLegs).allocations(), 0u);
+  EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kTrack).allocations(), 0u);
 }
 
 }  // namespace

@@ -34,6 +34,10 @@ struct RobotConfig {
   double max_speed_mps = 0.22;      // the HSR's speed in the paper
   double max_yaw_rate_radps = 1.5;  // HSR navigation limit
   double radius_m = 0.215;          // HSR base, 0.43 m across
+  // Where the lidar sits on the base (HSR: base_range_sensor_link, 0.1675 m forward).
+  double lidar_x_m = 0.1675;
+  double lidar_y_m = 0.0;
+  double lidar_yaw_rad = 0.0;
 };
 
 struct PlannerConfig {

@@ -8,6 +8,7 @@
 #include "socnav/firmware/executive.hpp"
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/navigation.hpp"
+#include "socnav/firmware/people_stages.hpp"
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stages.hpp"
@@ -42,6 +43,7 @@ class Firmware {
   const SensorSnapshot& snapshot() const { return snapshot_; }
   const TelemetryHistory& telemetry() const { return telemetry_; }
   const hal::EventLog& events() const { return events_; }
+  const perception::LaserPeople& people() const { return people_; }
   // Maps and goals are set between runs (initialisation); planning happens in the plan stage.
   Navigation& navigation() { return navigation_; }
   const Navigation& navigation() const { return navigation_; }
@@ -58,7 +60,10 @@ class Firmware {
   MotionTarget motion_target_;
   TelemetryHistory telemetry_;
   Navigation navigation_;
+  perception::LaserPeople people_;
   SenseStage sense_;
+  LegsStage legs_;
+  TrackStage track_;
   PlanStage plan_;
   ControlStage control_;
   ReportStage report_;

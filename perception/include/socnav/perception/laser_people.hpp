@@ -25,8 +25,14 @@ class LaserPeople {
       : detector_(legs), tracker_(tracks) {}
 
   void reset() { tracker_.reset(); }
-  // One scan, taken with the sensor at `sensor` in the tracking frame.
-  void step(const hal::LidarScan& scan, const Pose2& sensor);
+  // One scan, taken with the sensor at `sensor` in the tracking frame: detect(), then track().
+  void step(const hal::LidarScan& scan, const Pose2& sensor) {
+    detect(scan);
+    track(scan.stamp_ns, sensor);
+  }
+  // The two halves, for a loop that runs them as separate stages.
+  void detect(const hal::LidarScan& scan) { detector_.detect(scan, legs_); }
+  void track(hal::TimeNs stamp_ns, const Pose2& sensor);
 
   const LegDetection& legs() const { return legs_; }
   const PersonTracker& tracker() const { return tracker_; }
