@@ -17,7 +17,8 @@ socnav_add_library(firmware
   src/stage_stats.cpp
   src/stages.cpp
   src/supervisor.cpp
-  src/timing_report.cpp)
+  src/timing_report.cpp
+  src/trajectory_eval.cpp)
 target_link_libraries(socnav_firmware
   PUBLIC socnav::hal socnav::hal_sim socnav::drivers socnav::scip_emulator socnav::perception
          socnav::planner
@@ -28,7 +29,7 @@ set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fex
 add_library(socnav_cli STATIC app/cli.cpp app/scan_file.cpp)
 target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
 
-foreach(program socnav_sim socnav_fw despot_bench scip_probe laser_eval leg_train)
+foreach(program socnav_sim socnav_fw despot_bench scip_probe laser_eval leg_train trajectory_eval)
   add_executable(${program} app/${program}.cpp)
   target_link_libraries(${program} PRIVATE socnav::firmware socnav_cli socnav_loop_options)
 endforeach()

@@ -70,6 +70,7 @@ socnav_add_test(firmware_tests
     unit/firmware/navigation_test.cpp
     unit/firmware/sim_session_test.cpp
     unit/firmware/supervisor_test.cpp
+    unit/firmware/trajectory_eval_test.cpp
   LIBS socnav::firmware)
 
 if(NOT CMAKE_CROSSCOMPILING)

@@ -30,23 +30,29 @@ void LegDetector::split(const hal::LidarScan& scan) {
   segments_.clear();
   const std::uint32_t n = std::min(scan.beam_count, hal::LidarScan::kMaxBeams);
   // A beam without a return reads as far away, so a leg in front of open space still has edges.
-  const auto range = [&](std::uint32_t i) {
-    return scan.has_return(i) ? scan.ranges_m[i] : scan.range_max_m + 1.0f;
-  };
-  std::array<float, hal::LidarScan::kMaxBeams> px{}, py{};
+  const float far = scan.range_max_m + 1.0f;
+  const auto raw = [&](std::uint32_t i) { return scan.has_return(i) ? scan.ranges_m[i] : far; };
+  // A median of three removes lone false returns (dust, a mixed pixel at an edge, clutter)
+  // and keeps every edge of two beams or more.
   for (std::uint32_t i = 0; i < n; ++i) {
-    const float a = scan.angle_rad(i);
-    px[i] = range(i) * std::cos(a);
-    py[i] = range(i) * std::sin(a);
+    const float a = raw(i > 0 ? i - 1 : i), b = raw(i), c = raw(i + 1 < n ? i + 1 : i);
+    range_[i] = config_.median_filter ? std::max(std::min(a, b), std::min(std::max(a, b), c)) : b;
+    const float angle = scan.angle_rad(i);
+    px_[i] = range_[i] * std::cos(angle);
+    py_[i] = range_[i] * std::sin(angle);
   }
+  const auto has_return = [&](std::uint32_t i) { return range_[i] < far; };
+  const auto range = [&](std::uint32_t i) { return range_[i]; };
+  auto& px = px_;
+  auto& py = py_;
   // Segments: runs of beams with returns and no jump between neighbours.
   for (std::uint32_t i = 0; i < n;) {
-    if (!scan.has_return(i)) {
+    if (!has_return(i)) {
       ++i;
       continue;
     }
     std::uint32_t j = i;
-    while (j + 1 < n && scan.has_return(j + 1) && std::fabs(range(j + 1) - range(j)) <= config_.jump_m) ++j;
+    while (j + 1 < n && has_return(j + 1) && std::fabs(range(j + 1) - range(j)) <= config_.jump_m) ++j;
     Segment s;
     s.first = static_cast<std::uint16_t>(i);
     s.last = static_cast<std::uint16_t>(j);
@@ -75,10 +81,8 @@ void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
   split(scan);
   out.segments = static_cast<std::uint32_t>(segments_.size());
   const auto point = [&](std::uint32_t i, float& x, float& y) {
-    const float r = scan.has_return(i) ? scan.ranges_m[i] : scan.range_max_m + 1.0f;
-    const float a = scan.angle_rad(i);
-    x = r * std::cos(a);
-    y = r * std::sin(a);
+    x = px_[i];
+    y = py_[i];
   };
 
   const auto close = [&](const Segment& s) { return s.range_m <= config_.max_range_m; };

@@ -77,10 +77,22 @@ void SimPerson::step(TimeNs dt_ns, const SimMap& map) {
     case WalkMode::kStand: velocity_ = {}; break;
     case WalkMode::kWaypoints: steer_waypoints(); break;
     case WalkMode::kRandom: steer_random(map, dt_s); break;
+    case WalkMode::kReplay: return;  // moved by move_to()
   }
   position_.x_m += velocity_.x_m * dt_s;
   position_.y_m += velocity_.y_m * dt_s;
   const double speed = std::hypot(velocity_.x_m, velocity_.y_m);
+  gait_phase_rad_ = std::fmod(gait_phase_rad_ + kTwoPi * speed / kGaitCycleLengthM * dt_s, kTwoPi);
+}
+
+void SimPerson::move_to(Point2 next, TimeNs dt_ns) {
+  const double dt_s = ns_to_s(dt_ns);
+  if (dt_s > 0.0) {
+    velocity_ = {(next.x_m - position_.x_m) / dt_s, (next.y_m - position_.y_m) / dt_s};
+  }
+  const double speed = std::hypot(velocity_.x_m, velocity_.y_m);
+  if (speed > 0.05) heading_rad_ = std::atan2(velocity_.y_m, velocity_.x_m);
+  position_ = next;
   gait_phase_rad_ = std::fmod(gait_phase_rad_ + kTwoPi * speed / kGaitCycleLengthM * dt_s, kTwoPi);
 }
 

@@ -30,6 +30,7 @@ struct LegDetectorConfig {
   float together_width_max_m = 0.45f;  // SL: two legs seen as one
   float max_range_m = 8.0f;        // farther segments have too few beams to judge
   std::uint32_t min_beams = 3;     // per leg segment
+  bool median_filter = true;       // of three beams, before anything else
   // With a classifier, a leg must also look like one: P(leg) at least this.
   const LegClassifierModel* classifier = &trained_leg_classifier();
   float leg_probability_min = 0.5f;
@@ -85,6 +86,8 @@ class LegDetector {
 
   LegDetectorConfig config_;
   hal::StaticVector<Segment, kMaxSegments> segments_;
+  // The scan as split: filtered ranges (no return: beyond the maximum) and their points.
+  std::array<float, hal::LidarScan::kMaxBeams> range_{}, px_{}, py_{};
 };
 
 }  // namespace socnav::perception

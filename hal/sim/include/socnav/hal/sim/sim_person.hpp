@@ -20,6 +20,7 @@ enum class WalkMode : std::uint8_t {
   kStand,      // stays where it is
   kWaypoints,  // walks the waypoints in order, then stands (or loops)
   kRandom,     // picks a heading, keeps it for a while, turns away from walls
+  kReplay,     // placed by move_to() (a recorded trajectory); step() leaves it alone
 };
 
 struct PersonSpec {
@@ -42,6 +43,9 @@ class SimPerson {
 
   void reset(std::uint16_t id, const PersonSpec& spec, std::uint64_t seed);
   void step(TimeNs dt_ns, const SimMap& map);
+  // Puts the person at `next`, reached in `dt_ns` from where it was: velocity, heading and gait
+  // follow (for people replayed from recorded trajectories).
+  void move_to(Point2 next, TimeNs dt_ns);
 
   std::uint16_t id() const { return id_; }
   Point2 position() const { return position_; }

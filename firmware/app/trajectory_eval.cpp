@@ -1,0 +1,101 @@
+// trajectory_eval: the laser path (simulated UST-20LX scans of people walking real recorded
+// trajectories, with clutter) scored with CLEAR MOT against where the people were, at 0 %, 5 % and
+// 20 % clutter. Trajectories in the ETH/UCY layout "frame person x y" (../shared/data/trajectories/).
+#include <cstdio>
+#include <cstdlib>
+
+#include "cli.hpp"
+#include "socnav/firmware/json_writer.hpp"
+#include "socnav/firmware/trajectory_eval.hpp"
+
+namespace {
+
+using socnav::app::Cli;
+using socnav::app::CliOption;
+namespace fw = socnav::firmware;
+
+constexpr CliOption kOptions[] = {
+    {"trajectories", "FILE", "frame person x y rows (e.g. ../shared/data/trajectories/crowds_zara01.txt)"},
+    {"frame-period", "S", "seconds per frame (default 0.04: 10 frames = 0.4 s)"},
+    {"duration", "S", "seconds of the file to replay (default 120)"},
+    {"seed", "N", "seed of the sensor noise and the clutter (default 1)"},
+    {"json", "FILE", "write the table to FILE"},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Cli cli("trajectory_eval", "Scores the laser path on recorded pedestrian trajectories.", kOptions);
+  if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
+  const char* path = cli.text("trajectories", nullptr);
+  if (path == nullptr) {
+    std::fprintf(stderr, "trajectory_eval: --trajectories FILE is required\n");
+    return 2;
+  }
+  std::uint64_t seed = 1;
+  if (!cli.number("seed", 1, 0, UINT32_MAX, seed)) return 2;
+  const double period = std::strtod(cli.text("frame-period", "0.04"), nullptr);
+  const double duration = std::strtod(cli.text("duration", "120"), nullptr);
+  if (!(period > 0.0) || !(duration > 0.0)) {
+    std::fprintf(stderr, "trajectory_eval: --frame-period and --duration must be positive\n");
+    return 2;
+  }
+  auto points = fw::load_trajectories(path, period);
+  if (!points) {
+    std::fprintf(stderr, "trajectory_eval: %s\n", points.error().message.c_str());
+    return 2;
+  }
+  std::FILE* json_file = nullptr;
+  if (const char* json_path = cli.text("json", nullptr)) {
+    json_file = std::fopen(json_path, "w");
+    if (json_file == nullptr) {
+      std::fprintf(stderr, "trajectory_eval: %s: cannot write\n", json_path);
+      return 1;
+    }
+  }
+  fw::JsonWriter json(json_file != nullptr ? json_file : stdout);
+  if (json_file != nullptr) {
+    json.begin_object();
+    json.value("trajectories", path);
+    json.value("duration_s", duration);
+    json.begin_array("clutter");
+  }
+  std::printf("clutter  people  gt-instants   MOTA    MOTP    recall  misses  false-pos  id-switches  "
+              "recall-of-visible\n");
+  for (double clutter : {0.0, 0.05, 0.20}) {
+    fw::TrajectoryEvalOptions o;
+    o.clutter = clutter;
+    o.duration_s = duration;
+    o.seed = seed;
+    const fw::TrajectoryEvalResult r = fw::evaluate_laser_path(points.value(), o);
+    const auto& c = r.counts;
+    std::printf("%5.0f %%  %6u  %11llu  %5.1f %%  %.3f m  %5.1f %%  %6llu  %9llu  %11llu  %5.1f %% of %llu\n",
+                clutter * 100,
+                r.people, static_cast<unsigned long long>(c.ground_truth), 100 * c.mota(), c.motp_m(),
+                100 * c.recall(), static_cast<unsigned long long>(c.misses),
+                static_cast<unsigned long long>(c.false_positives),
+                static_cast<unsigned long long>(c.id_switches), 100 * r.visible_recall(),
+                static_cast<unsigned long long>(r.visible));
+    if (json_file != nullptr) {
+      json.begin_object();
+      json.value("clutter", clutter);
+      json.value("mota", c.mota());
+      json.value("motp_m", c.motp_m());
+      json.value("recall", c.recall());
+      json.value("misses", c.misses);
+      json.value("false_positives", c.false_positives);
+      json.value("id_switches", c.id_switches);
+      json.value("ground_truth", c.ground_truth);
+      json.value("visible", r.visible);
+      json.value("visible_recall", r.visible_recall());
+      json.end_object();
+    }
+  }
+  if (json_file != nullptr) {
+    json.end_array();
+    json.end_object();
+    json.finish();
+    std::fclose(json_file);
+  }
+  return 0;
+}

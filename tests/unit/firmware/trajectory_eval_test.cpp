@@ -1,0 +1,46 @@
+#include "socnav/firmware/trajectory_eval.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string_view>
+
+namespace socnav::firmware {
+namespace {
+
+// Real pedestrians (UCY zara01, 40 s) walking past a standing lidar: the laser path tracks the
+// people the lidar can see, with and without clutter. Seeded: the figures repeat exactly.
+TEST(TrajectoryEval, TracksRealPedestriansTheLidarSees) {
+  auto points = load_trajectories(SOCNAV_SOURCE_DIR "/tests/data/trajectories/zara01_first40s.txt", 0.04);
+  ASSERT_TRUE(points) << points.error().message.c_str();
+  TrajectoryEvalOptions options;
+  options.duration_s = 40.0;
+  const TrajectoryEvalResult clean = evaluate_laser_path(points.value(), options);
+  EXPECT_GT(clean.people, 10u);
+  EXPECT_GT(clean.visible, 300u);
+  EXPECT_GT(clean.visible_recall(), 0.8);
+  EXPECT_GT(clean.counts.mota(), 0.2);
+  EXPECT_LT(clean.counts.motp_m(), 0.2);
+  options.clutter = 0.20;
+  const TrajectoryEvalResult cluttered = evaluate_laser_path(points.value(), options);
+  EXPECT_GT(cluttered.visible_recall(), 0.6);
+  EXPECT_LE(cluttered.counts.mota(), clean.counts.mota());
+  const TrajectoryEvalResult again = evaluate_laser_path(points.value(), options);
+  EXPECT_EQ(again.counts.false_positives, cluttered.counts.false_positives);
+  EXPECT_EQ(again.counts.matches, cluttered.counts.matches);
+}
+
+TEST(TrajectoryEval, ABrokenFileIsAnError) {
+  EXPECT_FALSE(load_trajectories("/nonexistent/trajectories.txt", 0.04));
+  const char* bad = "/tmp/socnav_bad_trajectories.txt";
+  std::FILE* f = std::fopen(bad, "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("0 1 2.0 3.0\nten 1 2 3\n", f);
+  std::fclose(f);
+  const auto loaded = load_trajectories(bad, 0.04);
+  ASSERT_FALSE(loaded);
+  EXPECT_NE(loaded.error().message.view().find(":2:"), std::string_view::npos);
+}
+
+}  // namespace
+}  // namespace socnav::firmware
