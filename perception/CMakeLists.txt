@@ -8,5 +8,6 @@ socnav_add_library(perception
   src/segment_features.cpp
   src/laser_people.cpp
   src/leg_detector.cpp
+  src/measurement_fusion.cpp
   src/person_tracker.cpp)
 target_link_libraries(socnav_perception PUBLIC socnav::hal Eigen3::Eigen)

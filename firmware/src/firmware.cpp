@@ -25,7 +25,7 @@ Firmware::Firmware(const RobotIo& io)
       executive_(*io.timing_clock),
       sense_(io_, snapshot_),
       legs_(snapshot_, people_),
-      track_(snapshot_, people_),
+      track_(snapshot_, camera_people_, people_),
       plan_(snapshot_, navigation_, motion_target_, events_),
       control_(io_, snapshot_, motion_target_, navigation_, supervisor_),
       report_(snapshot_, control_, supervisor_, telemetry_) {}

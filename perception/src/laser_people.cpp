@@ -25,9 +25,10 @@ void Pose2::to_local(double wx, double wy, double& lx, double& ly) const {
   ly = -s * dx + c * dy;
 }
 
-void LaserPeople::track(hal::TimeNs stamp_ns, const Pose2& sensor) {
+void LaserPeople::track(hal::TimeNs stamp_ns, const Pose2& sensor,
+                        std::span<const PersonCandidate> candidates) {
   std::size_t n = 0;
-  for (const PersonCandidate& p : legs_.people) {
+  for (const PersonCandidate& p : candidates) {
     if (n == detections_.size()) break;
     Detection& d = detections_[n++];
     sensor.to_world(p.x_m, p.y_m, d.x_m, d.y_m);

@@ -61,6 +61,7 @@ class Firmware {
   TelemetryHistory telemetry_;
   Navigation navigation_;
   perception::LaserPeople people_;
+  CameraPeople camera_people_;  // filled by the persons stage once a detector exists
   SenseStage sense_;
   LegsStage legs_;
   TrackStage track_;

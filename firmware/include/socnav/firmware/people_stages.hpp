@@ -1,10 +1,13 @@
 #pragma once
-// The laser path in the loop: `legs` finds leg patterns in the new scan, `track` carries them
-// into the odometry frame (odometry times the lidar's mount) and updates the Kalman tracks.
-// Both run only on a new scan; the tracks are what the planner will read.
+// The laser path in the loop: `legs` finds leg patterns in the new scan; `track` fuses them with
+// the camera's people (when a person detector delivers them: CameraPeople), carries them into the
+// odometry frame (odometry times the lidar's mount) and updates the Kalman tracks. Both run only
+// on a new scan; the tracks are what the planner will read.
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
+#include "socnav/hal/static_vector.hpp"
 #include "socnav/perception/laser_people.hpp"
+#include "socnav/perception/measurement_fusion.hpp"
 
 namespace socnav::firmware {
 
@@ -19,16 +22,27 @@ class LegsStage final : public StageHook {
   perception::LaserPeople& people_;
 };
 
+// The people the camera's detector found in the newest frame, in the lidar's frame. `valid` is
+// false while no detector runs or its frame is stale: the laser then works alone.
+struct CameraPeople {
+  hal::StaticVector<perception::CameraPerson, 16> people;
+  bool valid = false;
+};
+
 class TrackStage final : public StageHook {
  public:
-  TrackStage(const SensorSnapshot& snapshot, perception::LaserPeople& people)
-      : snapshot_(snapshot), people_(people) {}
+  TrackStage(const SensorSnapshot& snapshot, const CameraPeople& camera, perception::LaserPeople& people)
+      : snapshot_(snapshot), camera_(camera), people_(people) {}
   void set_lidar_mount(const perception::Pose2& mount) { mount_ = mount; }
   void run(const CycleContext& ctx) override;
+  const perception::FusionResult& fused() const { return fused_; }
 
  private:
   const SensorSnapshot& snapshot_;
+  const CameraPeople& camera_;
   perception::LaserPeople& people_;
+  perception::MeasurementFusion fusion_;
+  perception::FusionResult fused_;
   perception::Pose2 mount_;
 };
 

@@ -32,7 +32,9 @@ class LaserPeople {
   }
   // The two halves, for a loop that runs them as separate stages.
   void detect(const hal::LidarScan& scan) { detector_.detect(scan, legs_); }
-  void track(hal::TimeNs stamp_ns, const Pose2& sensor);
+  void track(hal::TimeNs stamp_ns, const Pose2& sensor) { track(stamp_ns, sensor, legs_.people.span()); }
+  // Tracks other candidates than the detector's own (the fused camera and laser people).
+  void track(hal::TimeNs stamp_ns, const Pose2& sensor, std::span<const PersonCandidate> candidates);
 
   const LegDetection& legs() const { return legs_; }
   const PersonTracker& tracker() const { return tracker_; }
