@@ -89,6 +89,7 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
   hal::Status planned = nav.plan(scenario.robot_start.x_m, scenario.robot_start.y_m);
   if (!planned) return planned;
   firmware_.begin_run();
+  camera_noise_ = hal::Random(seed * 31 + 7);
   for (PersonTrail& t : trails_) t.points.clear();
   return hal::Status::success();
 }
@@ -104,6 +105,7 @@ void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool
     if (p.looks_at_robot) ++result.people_looking;
   }
   for (std::uint64_t cycle = 0; cycle < max_cycles; ++cycle) {
+    report_camera_people();
     firmware_.run_cycle();
     const auto people = world_.people();
     for (std::size_t k = 0; k < people.size(); ++k) (void)trails_[k].points.push(people[k].position());
@@ -124,6 +126,30 @@ void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool
   result.path_length_m = world_.robot().distance_travelled_m();
   result.min_person_distance_m = stats.min_person_distance_m;
   result.stopped_cycles = firmware_.supervisor().stopped_cycles();
+}
+
+void SimSession::report_camera_people() {
+  CameraPeople& out = firmware_.camera_people();
+  out.people.clear();
+  const hal::sim::SimCamera& camera = world_.camera();
+  // Fresh only: the camera delivering, and its newest frame within the supervisor's timeout.
+  const hal::TimeNs age = world_.clock().now_ns() - camera.latest().stamp_ns;
+  out.valid = camera.health().ok() &&
+              age <= hal::ms_to_ns(firmware_.config().supervisor.camera_timeout_ms);
+  if (!out.valid) return;
+  const Config& c = firmware_.config();
+  for (const hal::sim::VisiblePerson& seen : camera.visible_people()) {
+    // A detector's error: a few degrees in bearing, depth worse with range.
+    const double bearing = seen.bearing_rad + 0.03 * camera_noise_.normal();
+    const double range = seen.range_m * (1.0 + 0.02 * camera_noise_.normal());
+    // The camera looks from the base's centre; the fusion works in the lidar's frame.
+    const double x = range * std::cos(bearing) - c.robot.lidar_x_m;
+    const double y = range * std::sin(bearing) - c.robot.lidar_y_m;
+    const double lx = std::cos(c.robot.lidar_yaw_rad) * x + std::sin(c.robot.lidar_yaw_rad) * y;
+    const double ly = -std::sin(c.robot.lidar_yaw_rad) * x + std::cos(c.robot.lidar_yaw_rad) * y;
+    (void)out.people.try_push_back(perception::CameraPerson{static_cast<float>(std::atan2(ly, lx)),
+                                                            static_cast<float>(std::hypot(lx, ly))});
+  }
 }
 
 hal::Status SimSession::run(const hal::sim::Scenario& scenario, std::uint64_t seed,

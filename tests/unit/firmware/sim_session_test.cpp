@@ -125,7 +125,8 @@ TEST(SimSession, AStalledLidarMakesTheSupervisorHoldTheRobot) {
 namespace socnav::firmware {
 namespace {
 
-// The laser path in the loop: scans through the SCIP driver, legs, tracks in the odometry frame.
+// The laser path in the loop: scans through the SCIP driver, legs fused with the camera's people,
+// tracks in the odometry frame.
 // People the lidar can see (near, and no wall between) are tracked where they are.
 TEST(SimSession, TracksThePeopleTheLidarSees) {
   auto session = std::make_unique<SimSession>();
@@ -135,8 +136,10 @@ TEST(SimSession, TracksThePeopleTheLidarSees) {
   SimRunResult result;
   ASSERT_TRUE(session->begin_run(scenario.value(), 3));
   int seen = 0, tracked = 0;
+  std::uint32_t confirmed_by_camera = 0;
   for (int block = 0; block < 80; ++block) {
     session->run_cycles(5, result, /*stop_at_goal=*/false);
+    confirmed_by_camera += session->firmware().track_stage().fused().matched;
     const auto& tracks = session->firmware().people().tracker().tracks();
     const hal::sim::RobotPose& robot = session->world().robot().pose();
     for (const hal::sim::SimPerson& person : session->world().people()) {
@@ -156,6 +159,7 @@ TEST(SimSession, TracksThePeopleTheLidarSees) {
   }
   ASSERT_GT(seen, 10);
   EXPECT_GT(tracked, seen * 6 / 10) << tracked << " of " << seen;
+  EXPECT_GT(confirmed_by_camera, 0u);  // the camera's people reached the fusion
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kLegs).allocations(), 0u);
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kTrack).allocations(), 0u);
 }

@@ -44,6 +44,10 @@ class Firmware {
   const TelemetryHistory& telemetry() const { return telemetry_; }
   const hal::EventLog& events() const { return events_; }
   const perception::LaserPeople& people() const { return people_; }
+  const TrackStage& track_stage() const { return track_; }
+  // The camera's people for the track stage. No person detector runs in the loop yet; in
+  // simulation the simulated camera's list of people in view stands in for it (SimSession).
+  CameraPeople& camera_people() { return camera_people_; }
   // Maps and goals are set between runs (initialisation); planning happens in the plan stage.
   Navigation& navigation() { return navigation_; }
   const Navigation& navigation() const { return navigation_; }
@@ -61,7 +65,7 @@ class Firmware {
   TelemetryHistory telemetry_;
   Navigation navigation_;
   perception::LaserPeople people_;
-  CameraPeople camera_people_;  // filled by the persons stage once a detector exists
+  CameraPeople camera_people_;
   SenseStage sense_;
   LegsStage legs_;
   TrackStage track_;

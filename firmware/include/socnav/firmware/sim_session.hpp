@@ -10,6 +10,7 @@
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sim_lidar_link.hpp"
 #include "socnav/hal/clock.hpp"
+#include "socnav/hal/random.hpp"
 #include "socnav/hal/ring_buffer.hpp"
 #include "socnav/hal/sim/sim_world.hpp"
 
@@ -81,6 +82,10 @@ class SimSession {
   std::uint64_t world_allocations_ = 0;
   hal::sim::Scenario scenario_;
   std::uint64_t seed_ = 0;
+  hal::Random camera_noise_;
+  // The simulated camera's people in view, with a detector's noise, as the track stage's camera
+  // input (in the lidar's frame), while no person detector runs on the images.
+  void report_camera_people();
   // The loaded map's cells for the simulated world (non-zero = wall), and the built-in map's
   // pixel states for the robot's map.
   std::array<std::uint8_t, hal::sim::SimMap::kMaxCells> map_cells_{};
