@@ -76,6 +76,12 @@ socnav_add_test(firmware_tests
 
 if(NOT CMAKE_CROSSCOMPILING)
   # The programs, as a user runs them (host only: they are the same code as above).
+  add_executable(scip_emulator_server programs/scip_emulator_server.cpp)
+  target_link_libraries(scip_emulator_server PRIVATE socnav::scip_emulator socnav_build_options)
+  add_test(NAME scip_probe_against_emulator
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:scip_probe>
+            -DEMULATOR=$<TARGET_FILE:scip_emulator_server> -DPORT=47921
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_scip_probe.cmake)
   add_test(NAME socnav_sim_paper_json
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper.json
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim.cmake)
