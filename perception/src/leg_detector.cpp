@@ -57,7 +57,9 @@ void LegDetector::split(const hal::LidarScan& scan) {
     s.first = static_cast<std::uint16_t>(i);
     s.last = static_cast<std::uint16_t>(j);
     const std::uint32_t count = j - i + 1;
-    s.features = segment_features(&px[i], &py[i], count);
+    const float before = i == 0 ? 3.0f : range(i - 1) - range(i);
+    const float after = j + 1 >= n ? 3.0f : range(j + 1) - range(j);
+    s.features = segment_features(&px[i], &py[i], count, before, after);
     float sx = 0.0f, sy = 0.0f;
     for (std::uint32_t k = i; k <= j; ++k) {
       sx += px[k];

@@ -5,7 +5,8 @@
 
 namespace socnav::perception {
 
-SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n) {
+SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n, float jump_before_m,
+                                 float jump_after_m) {
   SegmentFeatures f;
   auto& v = f.values;
   if (n < 2) return f;
@@ -75,6 +76,9 @@ SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n
   v[SegmentFeatures::kBoundaryRegularity] =
       static_cast<float>(std::sqrt(std::max(0.0, length_sq / chords - (length / chords) * (length / chords))));
   v[SegmentFeatures::kMeanCurvature] = n > 2 ? static_cast<float>(turn / (n - 2)) : 0.0f;
+  constexpr float kJumpCap = 3.0f;
+  v[SegmentFeatures::kJumpBefore] = std::clamp(jump_before_m, -kJumpCap, kJumpCap);
+  v[SegmentFeatures::kJumpAfter] = std::clamp(jump_after_m, -kJumpCap, kJumpCap);
   return f;
 }
 

@@ -10,7 +10,7 @@ namespace socnav::perception {
 struct SegmentFeatures {
   // The range is not among them: how far a leg is says nothing of whether it is one (and in the
   // training data every labelled leg is near), the number of points carries the scale.
-  static constexpr std::size_t kCount = 9;
+  static constexpr std::size_t kCount = 11;
   enum Index : std::uint8_t {
     kLogPoints,        // log of the number of points
     kWidth,            // first to last point
@@ -21,11 +21,15 @@ struct SegmentFeatures {
     kBoundaryLength,   // sum of the chords between neighbours
     kBoundaryRegularity,  // standard deviation of those chords
     kMeanCurvature,    // mean turn between successive chords (radians)
+    kJumpBefore,       // how far behind it the scan continues on its first side (capped at 3 m)
+    kJumpAfter,        // and on its last side: a leg stands in front of open space
   };
   std::array<float, kCount> values{};
 };
 
-// Features of the points (x[i], y[i]), i < n (n >= 2).
-SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n);
+// Features of the points (x[i], y[i]), i < n (n >= 2), with the range steps on either side
+// (the neighbour's range minus the segment's end; no neighbour: the cap).
+SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n, float jump_before_m,
+                                 float jump_after_m);
 
 }  // namespace socnav::perception
