@@ -16,7 +16,8 @@ namespace fw = socnav::firmware;
 
 constexpr CliOption kOptions[] = {
     {"trajectories", "FILE", "frame person x y rows (e.g. ../shared/data/trajectories/crowds_zara01.txt)"},
-    {"frame-period", "S", "seconds per frame (default 0.04: 10 frames = 0.4 s)"},
+    {"frame-period", "S", "seconds per frame (default 0.04: 10 frames = 0.4 s; obsmat: 0.0667)"},
+    {"obsmat", nullptr, "rows are BIWI/EWAP obsmat.txt: frame person x z y vx vz vy"},
     {"duration", "S", "seconds of the file to replay (default 120)"},
     {"seed", "N", "seed of the sensor noise and the clutter (default 1)"},
     {"json", "FILE", "write the table to FILE"},
@@ -34,13 +35,15 @@ int main(int argc, char** argv) {
   }
   std::uint64_t seed = 1;
   if (!cli.number("seed", 1, 0, UINT32_MAX, seed)) return 2;
-  const double period = std::strtod(cli.text("frame-period", "0.04"), nullptr);
+  const bool obsmat = cli.has("obsmat");
+  const double period = std::strtod(cli.text("frame-period", obsmat ? "0.0666667" : "0.04"), nullptr);
   const double duration = std::strtod(cli.text("duration", "120"), nullptr);
   if (!(period > 0.0) || !(duration > 0.0)) {
     std::fprintf(stderr, "trajectory_eval: --frame-period and --duration must be positive\n");
     return 2;
   }
-  auto points = fw::load_trajectories(path, period);
+  auto points = fw::load_trajectories(path, period,
+                                      obsmat ? fw::TrajectoryLayout::kObsmat : fw::TrajectoryLayout::kFramePersonXY);
   if (!points) {
     std::fprintf(stderr, "trajectory_eval: %s\n", points.error().message.c_str());
     return 2;

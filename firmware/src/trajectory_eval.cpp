@@ -14,7 +14,8 @@
 
 namespace socnav::firmware {
 
-hal::Result<std::vector<TrajectoryPoint>> load_trajectories(const char* path, double frame_period_s) {
+hal::Result<std::vector<TrajectoryPoint>> load_trajectories(const char* path, double frame_period_s,
+                                                            TrajectoryLayout layout) {
   std::FILE* in = std::fopen(path, "r");
   if (in == nullptr) return hal::Error::make(hal::ErrorCode::kNotFound, "%s: cannot open", path);
   std::vector<TrajectoryPoint> points;
@@ -22,11 +23,15 @@ hal::Result<std::vector<TrajectoryPoint>> load_trajectories(const char* path, do
   int row = 0;
   while (std::fgets(line, sizeof line, in)) {
     ++row;
-    double frame = 0.0, person = 0.0, x = 0.0, y = 0.0;
+    double frame = 0.0, person = 0.0, x = 0.0, y = 0.0, z = 0.0;
     if (line[0] == '#' || line[0] == '\n') continue;
-    if (std::sscanf(line, "%lf %lf %lf %lf", &frame, &person, &x, &y) != 4 || person < 0) {
+    const bool parsed = layout == TrajectoryLayout::kObsmat
+                            ? std::sscanf(line, "%lf %lf %lf %lf %lf", &frame, &person, &x, &z, &y) == 5
+                            : std::sscanf(line, "%lf %lf %lf %lf", &frame, &person, &x, &y) == 4;
+    if (!parsed || person < 0) {
       std::fclose(in);
-      return hal::Error::make(hal::ErrorCode::kParseError, "%s:%d: not 'frame person x y'", path, row);
+      return hal::Error::make(hal::ErrorCode::kParseError, "%s:%d: not '%s'", path, row,
+                              layout == TrajectoryLayout::kObsmat ? "frame person x z y ..." : "frame person x y");
     }
     points.push_back({frame * frame_period_s, static_cast<std::uint32_t>(person), x, y});
   }

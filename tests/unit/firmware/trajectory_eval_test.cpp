@@ -44,3 +44,24 @@ TEST(TrajectoryEval, ABrokenFileIsAnError) {
 
 }  // namespace
 }  // namespace socnav::firmware
+
+namespace socnav::firmware {
+namespace {
+
+TEST(TrajectoryEval, ReadsTheObsmatLayout) {
+  const char* path = "/tmp/socnav_obsmat.txt";
+  std::FILE* f = std::fopen(path, "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("   7.8e+02   1.0e+00   8.4568443e+00   0.0e+00   3.5880664e+00   1.67e+00   0.0e+00   1.76e-01\n"
+             "   7.86e+02  1.0e+00   9.1255301e+00   0.0e+00   3.6585832e+00   1.66e+00   0.0e+00   3.27e-01\n",
+             f);
+  std::fclose(f);
+  const auto loaded = load_trajectories(path, 1.0 / 15.0, TrajectoryLayout::kObsmat);
+  ASSERT_TRUE(loaded) << loaded.error().message.c_str();
+  ASSERT_EQ(loaded.value().size(), 2u);
+  EXPECT_DOUBLE_EQ(loaded.value()[1].y_m, 3.6585832);  // the fifth column, not the (zero) z
+  EXPECT_NEAR(loaded.value()[1].time_s - loaded.value()[0].time_s, 0.4, 1e-9);
+}
+
+}  // namespace
+}  // namespace socnav::firmware

@@ -20,8 +20,14 @@ struct TrajectoryPoint {
   double y_m = 0.0;
 };
 
-// Reads "frame person x y" rows (tabs or spaces); frame_period_s is the time of one frame.
-hal::Result<std::vector<TrajectoryPoint>> load_trajectories(const char* path, double frame_period_s);
+enum class TrajectoryLayout : std::uint8_t {
+  kFramePersonXY,  // "frame person x y" (the Social-GAN files)
+  kObsmat,         // "frame person x z y vx vz vy" (the original BIWI/EWAP obsmat.txt)
+};
+
+// Reads trajectory rows (tabs or spaces); frame_period_s is the time of one frame.
+hal::Result<std::vector<TrajectoryPoint>> load_trajectories(
+    const char* path, double frame_period_s, TrajectoryLayout layout = TrajectoryLayout::kFramePersonXY);
 
 struct TrajectoryEvalOptions {
   double clutter = 0.0;          // share of beams replaced by a false return
