@@ -142,8 +142,7 @@ void HokuyoLidar::start_connecting(hal::TimeNs now) {
     fail(DeviceState::kDisconnected, kCodeConnection, false, "%s", s.error().message.c_str());
     return;
   }
-  phase_ = Phase::kConnecting;
-  advance(now);  // a loopback connect may already be complete
+  phase_ = Phase::kConnecting;  // the next service() sees whether it completed
 }
 
 void HokuyoLidar::send_step(hal::TimeNs now) {
