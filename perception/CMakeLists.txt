@@ -2,6 +2,7 @@
 # tracking, gaze and the awareness integrator. May include hal/, Eigen and (vision parts, behind
 # SOCNAV_WITH_OPENCV) OpenCV. Built so far: leg detection and tracking.
 socnav_add_library(perception
+  src/awareness.cpp
   src/clear_mot.cpp
   src/leg_classifier.cpp
   src/leg_classifier_model.cpp

@@ -32,6 +32,7 @@ socnav_add_test(driver_tests
 
 socnav_add_test(perception_tests
   SOURCES
+    unit/perception/awareness_test.cpp
     unit/perception/clear_mot_test.cpp
     unit/perception/leg_detector_test.cpp
     unit/perception/measurement_fusion_test.cpp

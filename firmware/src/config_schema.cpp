@@ -66,6 +66,13 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.u32("devices.base.command_timeout_ms", c.devices.base_command_timeout_ms, 20, 2'000,
         "the base stops when no command arrived for this long");
 
+  v.f64("perception.awareness.epsilon_s", c.perception.awareness_epsilon_s, 0.1, 60.0,
+        "eye contact (integral of p_gaze) after which a person counts as aware");
+  v.choice("perception.awareness.mode", c.perception.awareness_mode, kAwarenessModes,
+           "latched: aware for good once reached; decaying: forgets while the person looks away");
+  v.f64("perception.awareness.decay_per_s", c.perception.awareness_decay_per_s, 0.0, 10.0,
+        "decaying mode: how fast the integral falls while the person looks away");
+
   v.choice("sim.scenario", c.sim.scenario, kSimScenarios,
            "simulated world for sim drivers (socnav_sim takes --scenario instead)");
   v.u32("sim.physics_step_us", c.sim.physics_step_us, 1'000, 50'000,

@@ -26,6 +26,7 @@ Firmware::Firmware(const RobotIo& io)
       sense_(io_, snapshot_),
       legs_(snapshot_, people_),
       track_(snapshot_, camera_people_, people_),
+      awareness_(camera_people_, people_, track_),
       plan_(snapshot_, navigation_, motion_target_, events_),
       control_(io_, snapshot_, motion_target_, navigation_, supervisor_),
       report_(snapshot_, control_, supervisor_, telemetry_) {}
@@ -58,6 +59,13 @@ hal::Status Firmware::init(const Config& config) {
   executive_.attach(StageId::kSense, sense_);
   executive_.attach(StageId::kLegs, legs_);
   executive_.attach(StageId::kTrack, track_);
+  perception::AwarenessConfig awareness;
+  awareness.epsilon_s = config.perception.awareness_epsilon_s;
+  awareness.mode = config.perception.awareness_mode == "decaying" ? perception::AwarenessMode::kDecaying
+                                                                    : perception::AwarenessMode::kLatched;
+  awareness.decay_per_s = config.perception.awareness_decay_per_s;
+  awareness_.configure(awareness, static_cast<double>(config.loop.period_us) * 1e-6);
+  executive_.attach(StageId::kAwareness, awareness_);
   executive_.attach(StageId::kPlan, plan_);
   executive_.attach(StageId::kControl, control_);
   executive_.attach(StageId::kReport, report_);
@@ -72,6 +80,7 @@ void Firmware::begin_run() {
   snapshot_.scans_received = snapshot_.frames_received = 0;
   motion_target_ = MotionTarget{};
   people_.reset();
+  awareness_.reset();
   telemetry_.clear();
   events_.clear();
 }

@@ -14,4 +14,26 @@ void TrackStage::run(const CycleContext&) {
   people_.track(snapshot_.scan.stamp_ns, base * mount_, fused_.people.span());
 }
 
+void AwarenessStage::configure(const perception::AwarenessConfig& config, double period_s) {
+  integrator_ = perception::AwarenessIntegrator(config);
+  period_s_ = period_s;
+}
+
+void AwarenessStage::run(const CycleContext&) {
+  samples_.clear();
+  const perception::FusionResult& fused = track_.fused();
+  for (const perception::Track& t : people_.tracker().tracks()) {
+    perception::GazeSample s{t.id, -1.0};
+    if (camera_.valid && t.updated && t.detection >= 0 &&
+        static_cast<std::size_t>(t.detection) < fused.people.size()) {
+      const int c = fused.camera_of[static_cast<std::size_t>(t.detection)];
+      if (c >= 0 && static_cast<std::size_t>(c) < camera_.people.size()) {
+        s.p_gaze = camera_.people[static_cast<std::size_t>(c)].p_gaze;
+      }
+    }
+    (void)samples_.try_push_back(s);
+  }
+  integrator_.update(samples_.span(), period_s_);
+}
+
 }  // namespace socnav::firmware

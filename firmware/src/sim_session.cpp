@@ -148,7 +148,8 @@ void SimSession::report_camera_people() {
     const double lx = std::cos(c.robot.lidar_yaw_rad) * x + std::sin(c.robot.lidar_yaw_rad) * y;
     const double ly = -std::sin(c.robot.lidar_yaw_rad) * x + std::cos(c.robot.lidar_yaw_rad) * y;
     (void)out.people.try_push_back(perception::CameraPerson{static_cast<float>(std::atan2(ly, lx)),
-                                                            static_cast<float>(std::hypot(lx, ly))});
+                                                            static_cast<float>(std::hypot(lx, ly)),
+                                                            static_cast<float>(seen.p_gaze)});
   }
 }
 

@@ -17,7 +17,7 @@ void MeasurementFusion::fuse(std::span<const PersonCandidate> laser, std::span<c
   if (!has_camera) {
     for (PersonCandidate p : laser) {
       p.confidence *= config_.laser_only_confidence;
-      (void)out.people.try_push_back(p);
+      if (out.people.try_push_back(p)) out.camera_of[out.people.size() - 1] = -1;
     }
     return;
   }
@@ -44,14 +44,20 @@ void MeasurementFusion::fuse(std::span<const PersonCandidate> laser, std::span<c
       PersonCandidate p = laser[static_cast<std::size_t>(l)];
       p.confidence = 1.0f;
       laser_used[static_cast<std::size_t>(l)] = true;
-      if (out.people.try_push_back(p)) ++out.matched;
+      if (out.people.try_push_back(p)) {
+        out.camera_of[out.people.size() - 1] = static_cast<std::int8_t>(c);
+        ++out.matched;
+      }
     } else {
       PersonCandidate p;
       p.x_m = camera[c].range_m * std::cos(camera[c].bearing_rad);
       p.y_m = camera[c].range_m * std::sin(camera[c].bearing_rad);
       p.pattern = LegPattern::kSingleLeg;
       p.confidence = config_.camera_only_confidence;
-      if (out.people.try_push_back(p)) ++out.camera_only;
+      if (out.people.try_push_back(p)) {
+        out.camera_of[out.people.size() - 1] = static_cast<std::int8_t>(c);
+        ++out.camera_only;
+      }
     }
   }
   for (std::size_t l = 0; l < laser.size(); ++l) {
@@ -62,7 +68,7 @@ void MeasurementFusion::fuse(std::span<const PersonCandidate> laser, std::span<c
     }
     PersonCandidate p = laser[l];
     p.confidence *= config_.laser_only_confidence;
-    (void)out.people.try_push_back(p);
+    if (out.people.try_push_back(p)) out.camera_of[out.people.size() - 1] = -1;
   }
 }
 

@@ -64,6 +64,7 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
   for (Track& t : tracks_) {
     predict(t, dt);
     t.updated = false;
+    t.detection = -1;
   }
   // Global nearest neighbour among the gated pairs.
   const int rows = static_cast<int>(tracks_.size());
@@ -78,6 +79,7 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
     const int c = row_to_col[static_cast<std::size_t>(r)];
     if (c == Assignment<kMaxDetections>::kUnassigned) continue;
     correct(tracks_[static_cast<std::size_t>(r)], detections[c], stamp_ns);
+    tracks_[static_cast<std::size_t>(r)].detection = static_cast<std::int16_t>(c);
     detection_used_[static_cast<std::size_t>(c)] = true;
   }
   // Drop tracks out of sight for too long, tentative ones at their first miss, and any that has
@@ -107,6 +109,7 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
     t.last_update_ns = stamp_ns;
     t.hits = 1;
     t.updated = true;
+    t.detection = static_cast<std::int16_t>(c);
     t.confirmed = config_.confirm_hits <= 1;
     if (!tracks_.try_push_back(t)) {
       ++births_refused_;

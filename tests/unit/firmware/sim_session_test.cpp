@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "socnav/hal/alloc_counter.hpp"
 #include "socnav/hal/sim/scenario.hpp"
@@ -162,6 +163,50 @@ TEST(SimSession, TracksThePeopleTheLidarSees) {
   EXPECT_GT(confirmed_by_camera, 0u);  // the camera's people reached the fusion
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kLegs).allocations(), 0u);
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kTrack).allocations(), 0u);
+}
+
+}  // namespace
+}  // namespace socnav::firmware
+
+namespace socnav::firmware {
+namespace {
+
+// Eye contact in the loop: the simulated camera's p_gaze reaches each track through the fusion;
+// people who look at the robot become aware (G = +1) once in view for epsilon, the others never.
+TEST(SimSession, PeopleWhoLookAtTheRobotBecomeAware) {
+  auto session = std::make_unique<SimSession>();
+  ASSERT_TRUE(session->init(Config{}));
+  int lookers_aware = 0, others_aware = 0, lookers = 0, others = 0;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    auto scenario = hal::sim::make_scenario("paper", seed);
+    ASSERT_TRUE(scenario);
+    SimRunResult result;
+    ASSERT_TRUE(session->begin_run(scenario.value(), seed));
+    const auto people = session->world().people();
+    std::vector<bool> became_aware(people.size(), false);
+    for (int cycle = 0; cycle < 500; ++cycle) {
+      session->run_cycles(1, result, /*stop_at_goal=*/false);
+      const auto& tracks = session->firmware().people().tracker().tracks();
+      for (std::size_t k = 0; k < people.size(); ++k) {
+        const hal::sim::Point2 p = session->world().people()[k].position();
+        for (const perception::Track& t : tracks) {
+          if (std::hypot(t.state(0) - p.x_m, t.state(1) - p.y_m) < 0.4 &&
+              session->firmware().awareness().awareness(t.id) == 1) {
+            became_aware[k] = true;
+          }
+        }
+      }
+    }
+    for (std::size_t k = 0; k < people.size(); ++k) {
+      const bool looks = session->world().people()[k].looks_at_robot();
+      (looks ? lookers : others) += 1;
+      (looks ? lookers_aware : others_aware) += became_aware[k] ? 1 : 0;
+    }
+  }
+  ASSERT_GT(lookers, 0);
+  ASSERT_GT(others, 0);
+  EXPECT_GT(lookers_aware, 0) << "of " << lookers << " who look";
+  EXPECT_EQ(others_aware, 0) << "of " << others << " who do not";
 }
 
 }  // namespace

@@ -53,6 +53,17 @@ struct ControllerConfig {
   double goal_tolerance_m = 0.10;
 };
 
+inline constexpr std::string_view kAwarenessModes[] = {"latched", "decaying"};
+
+struct PerceptionConfig {
+  // G(t) turns +1 once the integral of p_gaze exceeds this (the paper's epsilon).
+  double awareness_epsilon_s = 5.0;
+  // latched: aware for the rest of the track once reached (the paper's experiment); decaying:
+  // the integral falls back while the person looks away.
+  hal::FixedString<32> awareness_mode{"latched"};
+  double awareness_decay_per_s = 1.0;
+};
+
 inline constexpr std::string_view kLidarDrivers[] = {"hokuyo_scip", "sim"};
 inline constexpr std::string_view kCameraDrivers[] = {"none", "openni2", "sim"};
 inline constexpr std::string_view kBaseDrivers[] = {"canopen", "sim"};
@@ -91,6 +102,7 @@ struct Config {
   RobotConfig robot;
   PlannerConfig planner;
   ControllerConfig controller;
+  PerceptionConfig perception;
   DeviceConfig devices;
   SimConfig sim;
 

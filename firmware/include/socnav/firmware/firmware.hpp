@@ -45,6 +45,7 @@ class Firmware {
   const hal::EventLog& events() const { return events_; }
   const perception::LaserPeople& people() const { return people_; }
   const TrackStage& track_stage() const { return track_; }
+  const perception::AwarenessIntegrator& awareness() const { return awareness_.integrator(); }
   // The camera's people for the track stage. No person detector runs in the loop yet; in
   // simulation the simulated camera's list of people in view stands in for it (SimSession).
   CameraPeople& camera_people() { return camera_people_; }
@@ -69,6 +70,7 @@ class Firmware {
   SenseStage sense_;
   LegsStage legs_;
   TrackStage track_;
+  AwarenessStage awareness_;
   PlanStage plan_;
   ControlStage control_;
   ReportStage report_;

@@ -6,6 +6,7 @@
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
 #include "socnav/hal/static_vector.hpp"
+#include "socnav/perception/awareness.hpp"
 #include "socnav/perception/laser_people.hpp"
 #include "socnav/perception/measurement_fusion.hpp"
 
@@ -44,6 +45,26 @@ class TrackStage final : public StageHook {
   perception::MeasurementFusion fusion_;
   perception::FusionResult fused_;
   perception::Pose2 mount_;
+};
+
+// awareness: each track's eye contact, from the camera person it was fused with this cycle
+// (none: out of the camera's view, the integral keeps), integrated into G(t).
+class AwarenessStage final : public StageHook {
+ public:
+  AwarenessStage(const CameraPeople& camera, const perception::LaserPeople& people, const TrackStage& track)
+      : camera_(camera), people_(people), track_(track) {}
+  void configure(const perception::AwarenessConfig& config, double period_s);
+  void reset() { integrator_.reset(); }
+  void run(const CycleContext& ctx) override;
+  const perception::AwarenessIntegrator& integrator() const { return integrator_; }
+
+ private:
+  const CameraPeople& camera_;
+  const perception::LaserPeople& people_;
+  const TrackStage& track_;
+  perception::AwarenessIntegrator integrator_;
+  double period_s_ = 0.1;
+  hal::StaticVector<perception::GazeSample, perception::PersonTracker::kMaxTracks> samples_;
 };
 
 }  // namespace socnav::firmware

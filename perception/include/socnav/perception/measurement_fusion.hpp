@@ -19,6 +19,7 @@ namespace socnav::perception {
 struct CameraPerson {
   float bearing_rad = 0.0f;  // in the lidar's frame (the caller maps camera to lidar)
   float range_m = 0.0f;
+  float p_gaze = -1.0f;      // eye contact in this frame, 0..1; negative: not judged
 };
 
 struct FusionConfig {
@@ -37,6 +38,7 @@ struct FusionConfig {
 struct FusionResult {
   static constexpr std::size_t kMax = LegDetection::kMaxCandidates;
   hal::StaticVector<PersonCandidate, kMax> people;  // in the lidar's frame
+  std::array<std::int8_t, kMax> camera_of{};        // per person: the camera's index, or -1
   std::uint32_t matched = 0;
   std::uint32_t camera_only = 0;
   std::uint32_t dropped_in_view = 0;

@@ -43,6 +43,7 @@ struct Track {
   std::uint32_t hits = 0;
   bool confirmed = false;
   bool updated = false;  // in the last step
+  std::int16_t detection = -1;  // which of the last step's detections updated it (-1: none)
 };
 
 class PersonTracker {

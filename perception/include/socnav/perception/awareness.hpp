@@ -1,0 +1,58 @@
+#pragma once
+// Whether each tracked person is aware of the robot, from eye contact (the paper's section
+// III-C.5): the time integral of p_gaze, the probability that both eyes rest in the camera's
+// centre rectangle, against a threshold epsilon (5 s):
+//   G(t) = +1 (aware) once the integral exceeds epsilon, -1 otherwise.
+// Two behaviours, as the paper describes both: `latched` keeps G = +1 for the rest of the track
+// once reached (the experiment's choice); `decaying` lets the integral fall back while the person
+// looks away (at `decay_per_s` times the share of the time not looking), so G returns to -1.
+// A person the camera does not see this cycle keeps their integral: out of view is not looking
+// away. Keyed by track id; tracks that end are forgotten; fixed capacity.
+#include <cstdint>
+#include <span>
+
+#include "socnav/hal/static_vector.hpp"
+
+namespace socnav::perception {
+
+enum class AwarenessMode : std::uint8_t { kLatched, kDecaying };
+
+struct AwarenessConfig {
+  double epsilon_s = 5.0;
+  AwarenessMode mode = AwarenessMode::kLatched;
+  double decay_per_s = 1.0;
+};
+
+// One tracked person this cycle: their id, and p_gaze when the camera saw them (negative: not seen).
+struct GazeSample {
+  std::uint32_t track_id = 0;
+  double p_gaze = -1.0;
+};
+
+class AwarenessIntegrator {
+ public:
+  static constexpr std::size_t kMaxPeople = 48;
+
+  explicit AwarenessIntegrator(const AwarenessConfig& config = {}) : config_(config) {}
+  void reset() { people_.clear(); }
+  // The tracks that exist now (others are forgotten) and what the camera saw of them over dt_s.
+  void update(std::span<const GazeSample> samples, double dt_s);
+  // +1 aware, -1 not (and for an unknown id).
+  int awareness(std::uint32_t track_id) const;
+  double integral_s(std::uint32_t track_id) const;
+  std::uint64_t overflows() const { return overflows_; }
+
+ private:
+  struct Person {
+    std::uint32_t track_id = 0;
+    double integral_s = 0.0;
+    bool latched = false;
+  };
+  int index_of(std::uint32_t track_id) const;  // -1: not known
+
+  AwarenessConfig config_;
+  hal::StaticVector<Person, kMaxPeople> people_;
+  std::uint64_t overflows_ = 0;
+};
+
+}  // namespace socnav::perception
