@@ -15,5 +15,6 @@ socnav_add_library(planner
   src/path_follower.cpp
   src/path_smoother.cpp
   src/pgm_image.cpp
-  src/planning_grid.cpp)
+  src/planning_grid.cpp
+  src/social_model.cpp)
 target_link_libraries(socnav_planner PUBLIC socnav::hal)

@@ -1,0 +1,130 @@
+#include "socnav/planner/social_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "socnav/planner/despot/despot_solver.hpp"
+
+namespace socnav::planner {
+namespace {
+
+using despot::Observation;
+using despot::StepRandom;
+
+// A straight corridor of 14 cells along +i from (0, 0).
+std::vector<GridCell> straight_path() {
+  std::vector<GridCell> cells;
+  for (int i = 0; i < 14; ++i) cells.push_back({i, 0});
+  return cells;
+}
+
+SocialModel::State with_person(int i, int j, bool aware, int vi = 0, int vj = 0) {
+  SocialModel::State s;
+  s.people[0] = {static_cast<std::int16_t>(i), static_cast<std::int16_t>(j), static_cast<std::int8_t>(vi),
+                 static_cast<std::int8_t>(vj), static_cast<std::uint8_t>(aware), 1};
+  return s;
+}
+
+// The action DESPOT chooses from a certain belief, with a fixed number of trials.
+int plan(const SocialModel& model, const SocialModel::State& start) {
+  despot::SolverConfig config;
+  config.scenarios = 100;  // the authors' prototype
+  config.max_vnodes = config.max_qnodes = 60'000;
+  config.max_tree_particles = 400'000;
+  auto solver = std::make_unique<despot::Solver<SocialModel>>();
+  EXPECT_TRUE(solver->init(model, config));
+  std::vector<SocialModel::State> starts(config.scenarios, start);
+  despot::SearchLimits limits;
+  limits.max_trials = 300;
+  despot::SearchStats stats;
+  const int action = solver->search(starts, 11, limits, stats).action;
+  EXPECT_TRUE(solver->bounds_consistent());
+  return action;
+}
+
+class SocialModelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto path = straight_path();
+    ASSERT_TRUE(model_.set_path(path));
+  }
+  SocialModel model_;
+};
+
+TEST_F(SocialModelTest, RewardsFollowThePaper) {
+  StepRandom rng(1);
+  double reward = 0.0;
+  Observation obs = 0;
+  SocialModel::State s;
+  EXPECT_FALSE(model_.step(s, rng, SocialModel::kGo, reward, obs));
+  EXPECT_EQ(s.index, 1);
+  EXPECT_DOUBLE_EQ(reward, -2.0);
+  EXPECT_FALSE(model_.step(s, rng, SocialModel::kWait, reward, obs));
+  EXPECT_EQ(s.index, 1);
+  EXPECT_DOUBLE_EQ(reward, -102.0);
+  s.index = 12;
+  EXPECT_TRUE(model_.step(s, rng, SocialModel::kGo, reward, obs));
+  EXPECT_DOUBLE_EQ(reward, 1998.0);
+  // Within R_non_aware (1.5 m) of an unaware person, but not of an aware one (R_aware 0.75 m).
+  EXPECT_TRUE(model_.collides(with_person(2, 1, false), 1));   // 1.06 m
+  EXPECT_FALSE(model_.collides(with_person(2, 1, true), 1));
+  EXPECT_TRUE(model_.collides(with_person(1, 0, true), 1));    // the same cell
+  EXPECT_FALSE(model_.collides(with_person(3, 0, false), 1));  // 1.5 m: not closer than rho
+}
+
+TEST_F(SocialModelTest, AnAwarePersonYieldsTheRobotsCell) {
+  int entered = 0;
+  for (std::uint64_t k = 0; k < 2000; ++k) {
+    StepRandom rng(k);
+    SocialModel::State s = with_person(2, 0, true, -1, 0);  // walking into the robot's next cell
+    double reward = 0.0;
+    Observation obs = 0;
+    model_.step(s, rng, SocialModel::kGo, reward, obs);
+    if (s.people[0].i == 1 && s.people[0].j == 0) ++entered;
+  }
+  EXPECT_EQ(entered, 0);
+  int unaware_entered = 0;
+  for (std::uint64_t k = 0; k < 2000; ++k) {
+    StepRandom rng(k);
+    SocialModel::State s = with_person(2, 0, false, -1, 0);
+    double reward = 0.0;
+    Observation obs = 0;
+    model_.step(s, rng, SocialModel::kGo, reward, obs);
+    if (s.people[0].i == 1 && s.people[0].j == 0) ++unaware_entered;
+  }
+  EXPECT_GT(unaware_entered, 1500);  // walks on, 80 % plus deviations that land there
+}
+
+TEST_F(SocialModelTest, ObservationsMatchTheirProbability) {
+  const SocialModel::State s = with_person(3, 1, false);
+  const Observation exact = model_.exact_observation(s);
+  EXPECT_NEAR(model_.observation_probability(s, SocialModel::kGo, exact), 0.95 * 0.8 * 0.9, 1e-12);
+  // Nobody reported for a person who is there: the miss rate; a report of nobody for nobody: 1.
+  Observation none = 0;
+  for (int k = 0; k < SocialModel::kMaxPeople; ++k) none |= Observation{127} << (8 * k);
+  EXPECT_NEAR(model_.observation_probability(s, SocialModel::kGo, none), 0.05, 1e-12);
+  EXPECT_DOUBLE_EQ(model_.observation_probability(SocialModel::State{}, SocialModel::kGo, none), 1.0);
+  // People who walk out of the 10 x 10 window are gone.
+  StepRandom rng(3);
+  SocialModel::State leaving = with_person(5, 0, false, 0, 3);
+  double reward = 0.0;
+  Observation obs = 0;
+  for (int t = 0; t < 4; ++t) model_.step(leaving, rng, SocialModel::kWait, reward, obs);
+  EXPECT_EQ(leaving.people[0].present, 0);
+}
+
+// The scripted situations of the paper's planner.
+TEST_F(SocialModelTest, NobodyNearGivesGo) { EXPECT_EQ(plan(model_, SocialModel::State{}), SocialModel::kGo); }
+
+TEST_F(SocialModelTest, AnUnawarePersonAheadGivesWait) {
+  EXPECT_EQ(plan(model_, with_person(2, 0, false)), SocialModel::kWait);
+}
+
+TEST_F(SocialModelTest, TheSamePersonAwareGivesGo) {
+  EXPECT_EQ(plan(model_, with_person(2, 0, true)), SocialModel::kGo);
+}
+
+}  // namespace
+}  // namespace socnav::planner
