@@ -13,6 +13,7 @@ socnav_add_library(firmware
   src/report_file.cpp
   src/run_svg.cpp
   src/sim_lidar_link.cpp
+  src/social_planner.cpp
   src/sim_session.cpp
   src/stage_stats.cpp
   src/stages.cpp

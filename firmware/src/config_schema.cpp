@@ -44,6 +44,22 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "spacing of the smoothed path's samples");
   v.f64("planner.person_radius_m", c.planner.person_radius_m, 0.0, 3.0,
         "cells within this distance of a tracked person count as taken");
+  v.boolean("planner.social.enabled", c.planner.social,
+            "choose Go, Wait or Avoid among people with DESPOT (off: follow the path whoever is there)");
+  v.u32("planner.social.scenarios", c.planner.social_scenarios, 10, 2'000, "DESPOT's K sampled scenarios");
+  v.u32("planner.social.max_trials", c.planner.social_max_trials, 0, 1'000'000,
+        "trials per cycle at most (0: the cycle's remaining time decides; a number repeats exactly)");
+  v.f64("planner.social.block_time_s", c.planner.block_time_s, 0.5, 120.0,
+        "waiting this long makes the robot replan round the people (Avoid)");
+  v.f64("planner.social.aware_radius_m", c.planner.aware_radius_m, 0.1, 5.0,
+        "R_aware: the collision penalty's reach round a person who is aware of the robot");
+  v.f64("planner.social.non_aware_radius_m", c.planner.non_aware_radius_m, 0.1, 5.0,
+        "R_non_aware: its reach round a person who is not (larger)");
+  v.f64("planner.social.goal_reward", c.planner.goal_reward, 0.0, 1e6, "reward for reaching the goal");
+  v.f64("planner.social.step_reward", c.planner.step_reward, -1e4, 0.0, "reward of each step (time)");
+  v.f64("planner.social.wait_reward", c.planner.wait_reward, -1e5, 0.0, "reward of each wait, on top");
+  v.f64("planner.social.collision_reward", c.planner.collision_reward, -1e6, 0.0,
+        "reward of a step that ends within R of a person");
   v.u32("planner.replan_window_cells", c.planner.replan_window_cells, 3, 32,
         "side of the local window the Avoid replan searches");
   v.f64("controller.lookahead_m", c.controller.lookahead_m, 0.1, 3.0,
@@ -93,6 +109,10 @@ hal::FixedString<256> cross_check(const Config& c) {
   if (budgets_us > c.loop.period_us) {
     problem.format("stages: the budgets add up to %llu us, more than loop.period_us = %u",
                    static_cast<unsigned long long>(budgets_us), c.loop.period_us);
+  } else if (c.planner.aware_radius_m > c.planner.non_aware_radius_m) {
+    problem.format("planner.social.aware_radius_m = %.2f must not exceed non_aware_radius_m = %.2f "
+                   "(an unaware person is the one to keep away from)",
+                   c.planner.aware_radius_m, c.planner.non_aware_radius_m);
   } else if (c.loop.plan_margin_us >= c.loop.period_us) {
     problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
                    c.loop.plan_margin_us, c.loop.period_us);

@@ -27,7 +27,8 @@ Firmware::Firmware(const RobotIo& io)
       legs_(snapshot_, people_),
       track_(snapshot_, camera_people_, people_),
       awareness_(camera_people_, people_, track_),
-      plan_(snapshot_, navigation_, motion_target_, events_),
+      belief_(snapshot_, navigation_, people_, awareness_, social_),
+      plan_(snapshot_, navigation_, motion_target_, events_, social_, people_, awareness_),
       control_(io_, snapshot_, motion_target_, navigation_, supervisor_),
       report_(snapshot_, control_, supervisor_, telemetry_) {}
 
@@ -66,6 +67,24 @@ hal::Status Firmware::init(const Config& config) {
   awareness.decay_per_s = config.perception.awareness_decay_per_s;
   awareness_.configure(awareness, static_cast<double>(config.loop.period_us) * 1e-6);
   executive_.attach(StageId::kAwareness, awareness_);
+  if (config.planner.social) {
+    SocialPlannerConfig sp;
+    sp.model.cell_m = config.planner.resolution_m;
+    sp.model.goal_reward = config.planner.goal_reward;
+    sp.model.step_reward = config.planner.step_reward;
+    sp.model.wait_reward = config.planner.wait_reward;
+    sp.model.collision_reward = config.planner.collision_reward;
+    sp.model.aware_radius_m = config.planner.aware_radius_m;
+    sp.model.non_aware_radius_m = config.planner.non_aware_radius_m;
+    sp.scenarios = config.planner.social_scenarios;
+    sp.max_trials = config.planner.social_max_trials;
+    sp.robot_speed_mps = config.robot.max_speed_mps;
+    sp.block_time_s = config.planner.block_time_s;
+    if (auto s = social_.init(sp); !s) return s;
+    executive_.attach(StageId::kBelief, belief_);
+  }
+  plan_.configure(config.planner.social, hal::us_to_ns(config.loop.plan_margin_us),
+                  hal::us_to_ns(config.stages[static_cast<std::size_t>(StageId::kPlan)].budget_us));
   executive_.attach(StageId::kPlan, plan_);
   executive_.attach(StageId::kControl, control_);
   executive_.attach(StageId::kReport, report_);
@@ -81,6 +100,8 @@ void Firmware::begin_run() {
   motion_target_ = MotionTarget{};
   people_.reset();
   awareness_.reset();
+  social_.reset();
+  plan_.reset();
   telemetry_.clear();
   events_.clear();
 }

@@ -77,6 +77,7 @@ hal::Status Navigation::plan(double x_m, double y_m) {
 }
 
 hal::Status Navigation::smooth_and_follow(double x_m, double y_m) {
+  ++path_version_;
   const planner::PathEnds ends{x_m, y_m, goal_x_m_, goal_y_m_};
   hal::Status smoothed =
       smoother_.smooth(grid_, map_, grid_path_, options_.smoothing, path_, &ends);
@@ -97,7 +98,7 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
   for (const PersonPosition& p : people) {
     // A full layer (thousands of cells) leaves the remaining people unmarked: counted, so the
     // caller can report it, and the replan goes on with the people it has.
-    if (!grid_.mark_person(p.x_m, p.y_m, options_.person_radius_m)) {
+    if (!grid_.mark_person(p.x_m, p.y_m, p.radius_m > 0.0 ? p.radius_m : options_.person_radius_m)) {
       ++person_layer_overflows_;
       break;
     }

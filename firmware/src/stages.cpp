@@ -35,11 +35,20 @@ namespace {
 // Event ids of the plan stage.
 constexpr std::uint16_t kEventPlanned = 300;
 constexpr std::uint16_t kEventPlanFailed = 301;
+constexpr std::uint16_t kEventAvoid = 302;
+constexpr std::uint16_t kEventAvoidFailed = 303;
 constexpr std::uint16_t kEventArrived = 302;
 
 }  // namespace
 
+void BeliefStage::run(const CycleContext&) {
+  if (navigation_.state() != NavigationState::kFollowing) return;
+  social_.build_belief(navigation_.grid(), navigation_.grid_path(), navigation_.path_version(), snapshot_.odometry,
+                       people_.tracker().tracks().span(), awareness_.integrator());
+}
+
 void PlanStage::run(const CycleContext& ctx) {
+  const hal::TimeNs started_ns = ctx.timing_clock->now_ns();
   const hal::Odometry& pose = snapshot_.odometry;
   if (navigation_.state() == NavigationState::kPlanPending) {
     const hal::Status planned = navigation_.plan(pose.x_m, pose.y_m);
@@ -53,10 +62,40 @@ void PlanStage::run(const CycleContext& ctx) {
                      planned.error().message.c_str());
     }
   }
-  target_.mode = navigation_.state() == NavigationState::kFollowing ? MotionMode::kFollowPath
-                                                                     : MotionMode::kHold;
+  bool go = navigation_.state() == NavigationState::kFollowing;
+  if (go && social_enabled_) {
+    const hal::TimeNs deadline =
+        std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
+    decision_ = social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns);
+    ++counts_[static_cast<int>(decision_.action)];
+    if (decision_.action == SocialAction::kAvoid) avoid(ctx);
+    go = decision_.action == SocialAction::kGo ||
+         (decision_.action == SocialAction::kAvoid && navigation_.state() == NavigationState::kFollowing);
+  }
+  target_.mode = go ? MotionMode::kFollowPath : MotionMode::kHold;
   target_.cycle = ctx.cycle;
   target_.written = true;
+}
+
+void PlanStage::avoid(const CycleContext& ctx) {
+  std::array<PersonPosition, perception::PersonTracker::kMaxTracks> people{};
+  std::size_t n = 0;
+  // Round each person by their own collision radius, so the new path passes politely.
+  const planner::SocialModelConfig& m = social_.model().config();
+  for (const perception::Track& t : people_.tracker().tracks()) {
+    if (!t.confirmed) continue;
+    const bool aware = awareness_.integrator().awareness(t.id) == 1;
+    people[n++] = {t.state(0), t.state(1), aware ? m.aware_radius_m : m.non_aware_radius_m};
+  }
+  const hal::Odometry& pose = snapshot_.odometry;
+  const hal::Status replanned = navigation_.avoid(std::span<const PersonPosition>(people.data(), n), pose.x_m, pose.y_m);
+  if (replanned) {
+    events_.record(ctx.world_now_ns, hal::Severity::kInfo, kEventAvoid, "blocked: replanned round %zu people (%s)",
+                   n, navigation_.last_avoid_was_local() ? "local window" : "whole map");
+  } else {
+    events_.record(ctx.world_now_ns, hal::Severity::kWarning, kEventAvoidFailed, "blocked, no way round: %s",
+                   replanned.error().message.c_str());
+  }
 }
 
 void ControlStage::run(const CycleContext& ctx) {

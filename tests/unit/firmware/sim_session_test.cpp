@@ -211,3 +211,47 @@ TEST(SimSession, PeopleWhoLookAtTheRobotBecomeAware) {
 
 }  // namespace
 }  // namespace socnav::firmware
+
+namespace socnav::firmware {
+namespace {
+
+// The social planner in the loop: someone who stands on the path and does not look at the robot
+// makes it wait at a distance; after the block time it replans round them (Avoid), keeping
+// R_non_aware from them, and reaches the goal without touching them. An open hall, so that
+// there is a polite way round.
+TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
+  static constexpr std::string_view kHall[] = {
+      "################", "#..............#", "#..............#", "#..............#",
+      "#..............#", "#..............#", "#..............#", "################"};
+  auto session = std::make_unique<SimSession>();
+  Config config;
+  config.planner.social_max_trials = 100;  // repeatable, and quick under qemu
+  ASSERT_TRUE(session->init(config));
+  auto scenario = hal::sim::make_scenario("empty", 1);
+  ASSERT_TRUE(scenario);
+  hal::sim::Scenario& hall = scenario.value();
+  hall.map_rows.clear();
+  for (std::string_view row : kHall) ASSERT_TRUE(hall.map_rows.try_push_back(row));
+  hall.robot_start = {1.5 * 0.75, 4.5 * 0.75, 0.0};  // row 3 from the bottom, the hall's middle
+  hall.goal = {13.5 * 0.75, 4.5 * 0.75};
+  hal::sim::PersonSpec standing;
+  standing.start = {7.5 * 0.75, 4.5 * 0.75};  // on the straight path, halfway
+  standing.mode = hal::sim::WalkMode::kStand;
+  standing.looks_at_robot = false;
+  ASSERT_TRUE(hall.people.try_push_back(standing));
+  const hal::Status begun = session->begin_run(hall, 1);
+  ASSERT_TRUE(begun) << begun.error().message.c_str();
+  const std::uint32_t paths_before = session->firmware().navigation().path_version();
+  SimRunResult result;
+  session->run_cycles(3000, result);
+  const PlanStage& plan = session->firmware().plan_stage();
+  EXPECT_GT(plan.decisions(SocialAction::kWait), 10u);
+  EXPECT_GE(plan.decisions(SocialAction::kAvoid), 1u);
+  EXPECT_GT(session->firmware().navigation().path_version(), paths_before);  // a new path round them
+  EXPECT_TRUE(result.reached_goal);
+  EXPECT_EQ(result.person_collisions, 0u);
+  EXPECT_GT(result.min_person_distance_m, 0.5);
+}
+
+}  // namespace
+}  // namespace socnav::firmware

@@ -46,6 +46,17 @@ struct PlannerConfig {
   double path_step_m = 0.05;      // spacing of the smoothed path's samples
   double person_radius_m = 0.5;   // cells within this of a tracked person are marked 2
   std::uint32_t replan_window_cells = 10;  // the paper's local window
+  // The social local planner (DESPOT on the paper's POMDP): Go, Wait, Avoid among people.
+  bool social = true;
+  std::uint32_t social_scenarios = 100;   // K, the authors' prototype
+  std::uint32_t social_max_trials = 0;    // 0: as many as the cycle's time allows
+  double block_time_s = 5.0;              // waiting this long leads to Avoid
+  double aware_radius_m = 0.75;           // R_aware: an aware person lets the robot pass a cell away
+  double non_aware_radius_m = 1.5;        // R_non_aware: two cells from someone who has not seen it
+  double goal_reward = 2000.0;            // the authors' prototype's weights
+  double step_reward = -2.0;
+  double wait_reward = -100.0;
+  double collision_reward = -4000.0;
 };
 
 struct ControllerConfig {

@@ -46,6 +46,7 @@ class Firmware {
   const perception::LaserPeople& people() const { return people_; }
   const TrackStage& track_stage() const { return track_; }
   const perception::AwarenessIntegrator& awareness() const { return awareness_.integrator(); }
+  const PlanStage& plan_stage() const { return plan_; }
   // The camera's people for the track stage. No person detector runs in the loop yet; in
   // simulation the simulated camera's list of people in view stands in for it (SimSession).
   CameraPeople& camera_people() { return camera_people_; }
@@ -67,10 +68,12 @@ class Firmware {
   Navigation navigation_;
   perception::LaserPeople people_;
   CameraPeople camera_people_;
+  SocialPlanner social_;
   SenseStage sense_;
   LegsStage legs_;
   TrackStage track_;
   AwarenessStage awareness_;
+  BeliefStage belief_;
   PlanStage plan_;
   ControlStage control_;
   ReportStage report_;

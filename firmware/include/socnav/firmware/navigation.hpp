@@ -32,6 +32,7 @@ const char* to_string(NavigationState state);
 struct PersonPosition {
   double x_m = 0.0;
   double y_m = 0.0;
+  double radius_m = 0.0;  // the cells to keep clear round them; 0: the configured person_radius_m
 };
 
 struct NavigationOptions {
@@ -77,6 +78,8 @@ class Navigation {
   double goal_x_m() const { return goal_x_m_; }
   double goal_y_m() const { return goal_y_m_; }
   std::uint32_t plans() const { return plans_; }
+  // Changes whenever the grid path does (a plan, or an Avoid replan).
+  std::uint32_t path_version() const { return path_version_; }
 
  private:
   planner::GridCell start_cell(planner::GridCell cell, double x_m, double y_m) const;
@@ -87,6 +90,7 @@ class Navigation {
   double goal_x_m_ = 0.0;
   double goal_y_m_ = 0.0;
   std::uint32_t plans_ = 0;
+  std::uint32_t path_version_ = 0;
   planner::ObstacleMap map_;
   planner::PlanningGrid grid_;
   planner::MdpPlanner mdp_;

@@ -3,7 +3,9 @@
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/robot_io.hpp"
+#include "socnav/firmware/people_stages.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
+#include "socnav/firmware/social_planner.hpp"
 #include "socnav/firmware/stage_hook.hpp"
 #include "socnav/firmware/supervisor.hpp"
 #include "socnav/firmware/telemetry.hpp"
@@ -21,20 +23,62 @@ class SenseStage final : public StageHook {
   SensorSnapshot& snapshot_;
 };
 
-// plan: plans the global path when a new goal arrives, and says whether to follow it. (The social
-// local planner takes this stage over: it will choose Go, Wait or Avoid.)
-class PlanStage final : public StageHook {
+// belief: the social planner's scenarios from this cycle's tracks and awareness.
+class BeliefStage final : public StageHook {
  public:
-  PlanStage(const SensorSnapshot& snapshot, Navigation& navigation, MotionTarget& target,
-            hal::EventLog& events)
-      : snapshot_(snapshot), navigation_(navigation), target_(target), events_(events) {}
+  BeliefStage(const SensorSnapshot& snapshot, const Navigation& navigation,
+              const perception::LaserPeople& people, const AwarenessStage& awareness, SocialPlanner& social)
+      : snapshot_(snapshot), navigation_(navigation), people_(people), awareness_(awareness), social_(social) {}
   void run(const CycleContext& ctx) override;
 
  private:
   const SensorSnapshot& snapshot_;
+  const Navigation& navigation_;
+  const perception::LaserPeople& people_;
+  const AwarenessStage& awareness_;
+  SocialPlanner& social_;
+};
+
+// plan: plans the global path when a new goal arrives; then, each cycle, the social planner
+// chooses Go (follow the path), Wait (hold) or Avoid (replan round the people, then go) with
+// what is left of the cycle minus the margin. Without the social planner: follow the path.
+class PlanStage final : public StageHook {
+ public:
+  PlanStage(const SensorSnapshot& snapshot, Navigation& navigation, MotionTarget& target,
+            hal::EventLog& events, SocialPlanner& social, const perception::LaserPeople& people,
+            const AwarenessStage& awareness)
+      : snapshot_(snapshot), navigation_(navigation), target_(target), events_(events), social_(social),
+        people_(people), awareness_(awareness) {}
+  // The search ends at the earlier of the cycle's deadline less `margin_ns` and the stage's
+  // own `budget_ns` (less a millisecond for an Avoid replan and the target).
+  void configure(bool social, hal::TimeNs margin_ns, hal::TimeNs budget_ns) {
+    social_enabled_ = social;
+    margin_ns_ = margin_ns;
+    budget_ns_ = budget_ns;
+  }
+  void run(const CycleContext& ctx) override;
+  const SocialDecision& last_decision() const { return decision_; }
+  std::uint64_t decisions(SocialAction a) const { return counts_[static_cast<int>(a)]; }
+  void reset() {
+    decision_ = SocialDecision{};
+    counts_ = {};
+  }
+
+ private:
+  void avoid(const CycleContext& ctx);
+
+  const SensorSnapshot& snapshot_;
   Navigation& navigation_;
   MotionTarget& target_;
   hal::EventLog& events_;
+  SocialPlanner& social_;
+  const perception::LaserPeople& people_;
+  const AwarenessStage& awareness_;
+  bool social_enabled_ = false;
+  hal::TimeNs margin_ns_ = 0;
+  hal::TimeNs budget_ns_ = 0;
+  SocialDecision decision_;
+  std::array<std::uint64_t, 3> counts_{};
 };
 
 // control: asks the supervisor whether motion is allowed, runs the path follower when the plan

@@ -1,0 +1,80 @@
+#pragma once
+// The social local planner in the loop. Each cycle the `belief` stage turns the tracks (and each
+// one's awareness G) into the scenarios DESPOT plans from: the robot's index on the grid path,
+// and for the nearest people in the 10 x 10 window their cell (drawn from the track's position
+// covariance), their course in cells per step (the track's velocity over one step's time: a
+// cell at the robot's speed) and their awareness (G = +1 aware with the estimator's reliability).
+// The `plan` stage searches with what is left of the cycle minus the margin and chooses Go or
+// Wait; after waiting for `block_time_s` the executive takes Avoid: the global path is replanned
+// round the people. Anything wrong (no path, no time, an empty belief) gives Wait, never a blind
+// Go. Storage is fixed at init (the solver's pools).
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "socnav/hal/base.hpp"
+#include "socnav/hal/clock.hpp"
+#include "socnav/hal/random.hpp"
+#include "socnav/hal/result.hpp"
+#include "socnav/perception/awareness.hpp"
+#include "socnav/perception/person_tracker.hpp"
+#include "socnav/planner/despot/despot_solver.hpp"
+#include "socnav/planner/grid_path.hpp"
+#include "socnav/planner/planning_grid.hpp"
+#include "socnav/planner/social_model.hpp"
+
+namespace socnav::firmware {
+
+struct SocialPlannerConfig {
+  planner::SocialModelConfig model;
+  std::uint32_t scenarios = 100;   // K, the authors' prototype
+  std::uint32_t search_depth = 90;
+  double robot_speed_mps = 0.22;   // one step = one cell at this speed
+  double block_time_s = 5.0;       // waiting this long leads to Avoid
+  std::uint32_t max_trials = 0;    // per decision at most; 0: the deadline decides
+  std::uint32_t max_vnodes = 60'000;
+  std::uint32_t max_tree_particles = 400'000;
+};
+
+enum class SocialAction : std::uint8_t { kGo, kWait, kAvoid };
+const char* to_string(SocialAction action);
+
+struct SocialDecision {
+  SocialAction action = SocialAction::kWait;
+  std::uint32_t trials = 0;
+  std::uint32_t people = 0;  // in the window, planned for
+  bool deadline_reached = false;
+  bool no_path = false;
+};
+
+class SocialPlanner {
+ public:
+  hal::Status init(const SocialPlannerConfig& config);
+  void reset();
+
+  // belief: the scenarios from the tracks, for the robot at `pose` on `path` (`path_version`
+  // changes when the path does).
+  void build_belief(const planner::PlanningGrid& grid, const planner::GridPath& path, std::uint32_t path_version,
+                    const hal::Odometry& pose, std::span<const perception::Track> tracks,
+                    const perception::AwarenessIntegrator& awareness);
+  // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`.
+  SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns);
+
+  const planner::SocialModel& model() const { return *model_; }
+  int path_index() const { return path_index_; }
+
+ private:
+  SocialPlannerConfig config_;
+  std::unique_ptr<planner::SocialModel> model_;
+  std::unique_ptr<planner::despot::Solver<planner::SocialModel>> solver_;
+  std::unique_ptr<planner::SocialModel::State[]> scenarios_;
+  std::uint32_t scenario_count_ = 0;
+  hal::Random rng_{0x50C1A1};
+  std::uint32_t plan_id_ = 0xFFFFFFFF;
+  int path_index_ = 0;
+  bool have_path_ = false;
+  hal::TimeNs waiting_since_ns_ = -1;
+  std::uint32_t people_ = 0;
+};
+
+}  // namespace socnav::firmware
