@@ -70,6 +70,7 @@ socnav_add_test(firmware_tests
     unit/firmware/executive_test.cpp
     unit/firmware/json_writer_test.cpp
     unit/firmware/latency_histogram_test.cpp
+    unit/firmware/navigation_summary_test.cpp
     unit/firmware/navigation_test.cpp
     unit/firmware/sim_session_test.cpp
     unit/firmware/supervisor_test.cpp

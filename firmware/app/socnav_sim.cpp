@@ -170,6 +170,8 @@ int main(int argc, char** argv) {
               ", wall contacts %" PRIu64,
               nav.reached_goal, nav.runs, nav.collisions, nav.wall_contacts);
   if (nav.runs_with_steps > 0) {
+    std::printf(", waiting %.2f m from aware and %.2f m from unaware people", nav.wait_distance_aware_mean_m,
+                nav.wait_distance_non_aware_mean_m);
     std::printf(", steps %.2f +/- %.2f (%.1f s)\n", nav.steps_mean, nav.steps_std,
                 nav.time_to_goal_mean_s);
   } else {

@@ -10,8 +10,14 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
   double sum = 0.0;
   double sum_sq = 0.0;
   double time_sum = 0.0;
+  double aware_sum = 0.0, non_aware_sum = 0.0;
+  std::uint64_t aware_n = 0, non_aware_n = 0;
   for (const SimRunResult& r : runs) {
     ++s.runs;
+    aware_sum += r.wait_distance_aware_sum_m;
+    aware_n += r.wait_cycles_aware;
+    non_aware_sum += r.wait_distance_non_aware_sum_m;
+    non_aware_n += r.wait_cycles_non_aware;
     s.collisions += r.person_collisions;
     s.wall_contacts += r.wall_contacts;
     if (!r.reached_goal) continue;
@@ -32,6 +38,9 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
   } else {
     s.steps_mean = s.steps_std = s.time_to_goal_mean_s = std::nan("");
   }
+  // Per cycle of waiting, so that a long wait weighs as much as it lasts.
+  if (aware_n > 0) s.wait_distance_aware_mean_m = aware_sum / static_cast<double>(aware_n);
+  if (non_aware_n > 0) s.wait_distance_non_aware_mean_m = non_aware_sum / static_cast<double>(non_aware_n);
   return s;
 }
 

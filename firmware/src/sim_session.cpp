@@ -1,6 +1,7 @@
 #include "socnav/firmware/sim_session.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "socnav/hal/alloc_counter.hpp"
 
@@ -107,6 +108,7 @@ void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool
   for (std::uint64_t cycle = 0; cycle < max_cycles; ++cycle) {
     report_camera_people();
     firmware_.run_cycle();
+    record_wait(result);
     const auto people = world_.people();
     for (std::size_t k = 0; k < people.size(); ++k) (void)trails_[k].points.push(people[k].position());
     const hal::alloc::Scope step_allocations;
@@ -126,6 +128,29 @@ void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool
   result.path_length_m = world_.robot().distance_travelled_m();
   result.min_person_distance_m = stats.min_person_distance_m;
   result.stopped_cycles = firmware_.supervisor().stopped_cycles();
+}
+
+void SimSession::record_wait(SimRunResult& result) const {
+  const SocialDecision& d = firmware_.plan_stage().last_decision();
+  if (d.action != SocialAction::kWait || d.no_path || !firmware_.config().planner.social) return;
+  const hal::sim::RobotPose& robot = world_.robot().pose();
+  double closest = std::numeric_limits<double>::infinity();
+  bool aware = false;
+  for (const hal::sim::SimPerson& p : world_.people()) {
+    const double dist = std::hypot(p.position().x_m - robot.x_m, p.position().y_m - robot.y_m);
+    if (dist < closest) {
+      closest = dist;
+      aware = p.looks_at_robot();
+    }
+  }
+  if (!std::isfinite(closest)) return;
+  if (aware) {
+    result.wait_distance_aware_sum_m += closest;
+    ++result.wait_cycles_aware;
+  } else {
+    result.wait_distance_non_aware_sum_m += closest;
+    ++result.wait_cycles_non_aware;
+  }
 }
 
 void SimSession::report_camera_people() {

@@ -32,6 +32,12 @@ struct SimRunResult {
   std::uint64_t stopped_cycles = 0;  // cycles in which the supervisor held the robot
   std::uint32_t people = 0;
   std::uint32_t people_looking = 0;
+  // While the social planner chose Wait: the distance to the closest person, summed, split by
+  // whether that person is aware of the robot (in simulation: looks at it, constant per run).
+  double wait_distance_aware_sum_m = 0.0;
+  std::uint64_t wait_cycles_aware = 0;
+  double wait_distance_non_aware_sum_m = 0.0;
+  std::uint64_t wait_cycles_non_aware = 0;
 };
 
 // Where each person was at each cycle of the current run, for the pictures.
@@ -86,6 +92,8 @@ class SimSession {
   // The simulated camera's people in view, with a detector's noise, as the track stage's camera
   // input (in the lidar's frame), while no person detector runs on the images.
   void report_camera_people();
+  // The wait-distance figures of the paper, from this cycle's decision and the world's truth.
+  void record_wait(SimRunResult& result) const;
   // The loaded map's cells for the simulated world (non-zero = wall), and the built-in map's
   // pixel states for the robot's map.
   std::array<std::uint8_t, hal::sim::SimMap::kMaxCells> map_cells_{};

@@ -1,0 +1,41 @@
+#include "socnav/firmware/navigation_summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace socnav::firmware {
+namespace {
+
+TEST(NavigationSummary, AveragesStepsOverArrivalsAndWaitDistancesPerCycle) {
+  std::vector<SimRunResult> runs(3);
+  runs[0].reached_goal = true;
+  runs[0].steps_to_goal = 14.0;
+  runs[0].goal_time_s = 48.0;
+  runs[0].wait_distance_aware_sum_m = 3.0;  // two cycles at 1.5 m
+  runs[0].wait_cycles_aware = 2;
+  runs[1].reached_goal = true;
+  runs[1].steps_to_goal = 16.0;
+  runs[1].goal_time_s = 55.0;
+  runs[1].person_collisions = 1;
+  runs[1].wait_distance_non_aware_sum_m = 9.0;  // four cycles at 2.25 m
+  runs[1].wait_cycles_non_aware = 4;
+  runs[2].reached_goal = false;  // not in the steps
+  runs[2].wait_distance_aware_sum_m = 1.8;  // one cycle at 1.8 m
+  runs[2].wait_cycles_aware = 1;
+  const NavigationSummary s = summarise(runs);
+  EXPECT_EQ(s.runs, 3u);
+  EXPECT_EQ(s.reached_goal, 2u);
+  EXPECT_EQ(s.collisions, 1u);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 15.0);
+  EXPECT_NEAR(s.steps_std, std::sqrt(2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 4.8 / 3.0);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.25);
+  // No waiting at all: the figures stay undefined (null in the JSON).
+  const NavigationSummary none = summarise(std::vector<SimRunResult>(1));
+  EXPECT_TRUE(std::isnan(none.wait_distance_aware_mean_m));
+}
+
+}  // namespace
+}  // namespace socnav::firmware
