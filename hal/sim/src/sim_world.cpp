@@ -7,6 +7,9 @@
 namespace socnav::hal::sim {
 namespace {
 
+// How far short of touching the robot an aware person stops.
+constexpr double kAwareClearanceM = 0.15;
+
 // Sub-seeds, so that adding a person does not change what the lidar noise draws.
 constexpr std::uint64_t kLidarSeedSalt = 0x6C696461;   // "lida"
 constexpr std::uint64_t kPersonSeedSalt = 0x70657273;  // "pers"
@@ -71,7 +74,17 @@ void SimWorld::step(TimeNs dt_ns) {
 
 void SimWorld::step_physics(TimeNs dt_ns) {
   base_.apply(clock_.now_ns());
-  for (SimPerson& person : people_) person.step(dt_ns, map_);
+  const RobotPose& robot = robot_.pose();
+  const double keep_m = settings_.robot.radius_m + SimPerson::kBodyRadiusM + kAwareClearanceM;
+  for (SimPerson& person : people_) {
+    const Point2 before = person.position();
+    person.step(dt_ns, map_);
+    // A person aware of the robot (here: one who looks at it) does not walk into it: they stop
+    // short and let it pass, as the planner's model expects. The unaware walk on.
+    if (!person.looks_at_robot()) continue;
+    const auto gap = [&](Point2 p) { return std::hypot(p.x_m - robot.x_m, p.y_m - robot.y_m); };
+    if (gap(person.position()) < keep_m && gap(person.position()) < gap(before)) person.hold_at(before);
+  }
   move_robot(dt_ns);
   clock_.advance(dt_ns);
   const RobotPose& pose = robot_.pose();

@@ -46,6 +46,11 @@ class SimPerson {
   // Puts the person at `next`, reached in `dt_ns` from where it was: velocity, heading and gait
   // follow (for people replayed from recorded trajectories).
   void move_to(Point2 next, TimeNs dt_ns);
+  // Stops at `p` for this step (yielding), keeping its intentions: the next step chooses again.
+  void hold_at(Point2 p) {
+    position_ = p;
+    velocity_ = {};
+  }
 
   std::uint16_t id() const { return id_; }
   Point2 position() const { return position_; }
