@@ -48,7 +48,8 @@ void visit_config(Config& c, ConfigVisitor& v) {
             "choose Go, Wait or Avoid among people with DESPOT (off: follow the path whoever is there)");
   v.u32("planner.social.scenarios", c.planner.social_scenarios, 10, 2'000, "DESPOT's K sampled scenarios");
   v.u32("planner.social.max_trials", c.planner.social_max_trials, 0, 1'000'000,
-        "trials per cycle at most (0: the cycle's remaining time decides; a number repeats exactly)");
+        "0: as many trials as the cycle's remaining time allows (the robot); N: exactly N trials, "
+        "whatever the time (repeatable simulation and tests)");
   v.f64("planner.social.block_time_s", c.planner.block_time_s, 0.5, 120.0,
         "waiting this long makes the robot replan round the people (Avoid)");
   v.f64("planner.social.aware_radius_m", c.planner.aware_radius_m, 0.1, 5.0,

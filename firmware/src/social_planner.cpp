@@ -124,15 +124,20 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
     return d;  // Wait
   }
   planner::despot::SearchLimits limits;
-  limits.clock = &clock;
-  limits.deadline_ns = deadline_ns;
-  if (config_.max_trials > 0) limits.max_trials = config_.max_trials;
+  if (config_.max_trials > 0) {
+    // A fixed number of trials and no clock: the same decisions on any machine (tests and
+    // repeatable simulation; the executive's deadline still guards the cycle).
+    limits.max_trials = config_.max_trials;
+  } else {
+    limits.clock = &clock;
+    limits.deadline_ns = deadline_ns;
+  }
   planner::despot::SearchStats stats;
   const auto chosen = solver_->search(std::span<const planner::SocialModel::State>(scenarios_.get(), scenario_count_),
                                       rng_.next_u64(), limits, stats);
   d.trials = stats.trials;
   d.deadline_reached = stats.deadline_reached;
-  if (stats.trials == 0 && clock.now_ns() >= deadline_ns) return d;  // no time at all: Wait
+  if (stats.trials == 0 && limits.clock != nullptr && clock.now_ns() >= deadline_ns) return d;  // no time: Wait
   d.action = chosen.action == planner::SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
   // Blocked: Wait chosen without a break for the block time.
   if (d.action == SocialAction::kWait) {

@@ -49,7 +49,7 @@ struct PlannerConfig {
   // The social local planner (DESPOT on the paper's POMDP): Go, Wait, Avoid among people.
   bool social = true;
   std::uint32_t social_scenarios = 100;   // K, the authors' prototype
-  std::uint32_t social_max_trials = 0;    // 0: as many as the cycle's time allows
+  std::uint32_t social_max_trials = 0;    // 0: as many as the cycle's time allows; N: exactly N
   double block_time_s = 5.0;              // waiting this long leads to Avoid
   double aware_radius_m = 0.75;           // R_aware: an aware person lets the robot pass a cell away
   double non_aware_radius_m = 1.5;        // R_non_aware: two cells from someone who has not seen it

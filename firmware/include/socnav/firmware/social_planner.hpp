@@ -31,7 +31,7 @@ struct SocialPlannerConfig {
   std::uint32_t search_depth = 90;
   double robot_speed_mps = 0.22;   // one step = one cell at this speed
   double block_time_s = 5.0;       // waiting this long leads to Avoid
-  std::uint32_t max_trials = 0;    // per decision at most; 0: the deadline decides
+  std::uint32_t max_trials = 0;    // N: exactly N trials per decision, no clock; 0: the deadline decides
   std::uint32_t max_vnodes = 60'000;
   std::uint32_t max_tree_particles = 400'000;
 };
