@@ -12,12 +12,20 @@
 namespace socnav::firmware {
 namespace {
 
+// The social planner with a fixed number of trials: the same decisions on any machine, the
+// emulated ones included (with the clock, a slow machine plans less).
+Config repeatable_config() {
+  Config config;
+  config.planner.social_max_trials = 50;
+  return config;
+}
+
 // The loop (sense, plan, control, report: the robot drives to the goal and stays there) on the
 // simulated HAL touches no heap after the run's set-up: the firmware counts its own cycles, the
 // session counts the world's steps, and the test counts both at once.
 TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   auto session = std::make_unique<SimSession>();
-  Config config;
+  Config config = repeatable_config();
   config.sim.render_camera = false;  // the people list is still made; keeps qemu runs short
   config.sim.lidar_link.assign("direct");  // the SCIP path has its own test below, shorter
   ASSERT_TRUE(session->init(config));
@@ -49,7 +57,7 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
 // The same through the SCIP 2.0 emulator and the Hokuyo driver: every scan crosses loopback TCP.
 TEST(SimSession, ScansThroughTheScipDriverWithoutAHeapAllocation) {
   auto session = std::make_unique<SimSession>();
-  Config config;
+  Config config = repeatable_config();
   ASSERT_EQ(config.sim.lidar_link, "scip");  // the default
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("paper", 7);
@@ -74,7 +82,7 @@ TEST(SimSession, ScansThroughTheScipDriverWithoutAHeapAllocation) {
 
 TEST(SimSession, FollowsTheFourteenMovePathToTheGoal) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(Config{}));
+  ASSERT_TRUE(session->init(repeatable_config()));
   auto scenario = hal::sim::make_scenario("empty", 3);
   SimRunResult result;
   ASSERT_TRUE(session->run(scenario.value(), 3, 0, result));
@@ -90,7 +98,7 @@ TEST(SimSession, FollowsTheFourteenMovePathToTheGoal) {
 
 TEST(SimSession, AnUnreachableGoalIsReportedBeforeTheRobotMoves) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(Config{}));
+  ASSERT_TRUE(session->init(repeatable_config()));
   auto scenario = hal::sim::make_scenario("empty", 1);
   scenario.value().goal = hal::sim::cell_centre(scenario.value(), 6, 5);  // inside the wall
   SimRunResult result;
@@ -101,7 +109,7 @@ TEST(SimSession, AnUnreachableGoalIsReportedBeforeTheRobotMoves) {
 
 TEST(SimSession, AStalledLidarMakesTheSupervisorHoldTheRobot) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(Config{}));
+  ASSERT_TRUE(session->init(repeatable_config()));
   auto scenario = hal::sim::make_scenario("empty", 1);
   SimRunResult result;
   ASSERT_TRUE(session->run(scenario.value(), 1, 5, result));
@@ -131,7 +139,7 @@ namespace {
 // People the lidar can see (near, and no wall between) are tracked where they are.
 TEST(SimSession, TracksThePeopleTheLidarSees) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(Config{}));
+  ASSERT_TRUE(session->init(repeatable_config()));
   auto scenario = hal::sim::make_scenario("paper", 3);
   ASSERT_TRUE(scenario);
   SimRunResult result;
@@ -175,7 +183,7 @@ namespace {
 // people who look at the robot become aware (G = +1) once in view for epsilon, the others never.
 TEST(SimSession, PeopleWhoLookAtTheRobotBecomeAware) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(Config{}));
+  ASSERT_TRUE(session->init(repeatable_config()));
   int lookers_aware = 0, others_aware = 0, lookers = 0, others = 0;
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     auto scenario = hal::sim::make_scenario("paper", seed);
@@ -224,7 +232,7 @@ TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
       "################", "#..............#", "#..............#", "#..............#",
       "#..............#", "#..............#", "#..............#", "################"};
   auto session = std::make_unique<SimSession>();
-  Config config;
+  Config config = repeatable_config();
   config.planner.social_max_trials = 100;  // repeatable, and quick under qemu
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("empty", 1);
