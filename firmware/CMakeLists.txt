@@ -10,6 +10,7 @@ socnav_add_library(firmware
   src/navigation.cpp
   src/navigation_summary.cpp
   src/people_stages.cpp
+  src/protective_field.cpp
   src/report_file.cpp
   src/run_svg.cpp
   src/sim_lidar_link.cpp

@@ -167,8 +167,8 @@ int main(int argc, char** argv) {
 
   const fw::NavigationSummary nav = fw::summarise({g_results.data(), static_cast<std::size_t>(runs)});
   std::printf("\nnavigation: reached goal %" PRIu64 "/%" PRIu64 ", person collisions %" PRIu64
-              ", wall contacts %" PRIu64,
-              nav.reached_goal, nav.runs, nav.collisions, nav.wall_contacts);
+              " (%" PRIu64 " driven into by the robot), wall contacts %" PRIu64,
+              nav.reached_goal, nav.runs, nav.collisions, nav.collisions_driven, nav.wall_contacts);
   if (nav.runs_with_steps > 0) {
     std::printf(", waiting %.2f m from aware and %.2f m from unaware people", nav.wait_distance_aware_mean_m,
                 nav.wait_distance_non_aware_mean_m);

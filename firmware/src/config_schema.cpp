@@ -67,6 +67,10 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "pure-pursuit look-ahead distance");
   v.f64("controller.goal_tolerance_m", c.controller.goal_tolerance_m, 0.01, 1.0,
         "distance from the path's end at which the robot has arrived");
+  v.boolean("controller.protective_field", c.controller.protective_field,
+            "stop forward motion when the lidar sees something the map does not know just ahead");
+  v.f64("controller.protective_margin_m", c.controller.protective_margin_m, 0.0, 2.0,
+        "free space the protective field keeps ahead of the base, beyond its stopping distance");
 
   v.choice("devices.lidar.driver", c.devices.lidar_driver, kLidarDrivers,
            "lidar driver: Hokuyo SCIP 2.0 over TCP, or the simulated world");

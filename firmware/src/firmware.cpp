@@ -56,7 +56,13 @@ hal::Status Firmware::init(const Config& config) {
   navigation_.configure(navigation_options(config));
 
   executive_.configure(config.stage_table(), config.loop.period_us);
-  track_.set_lidar_mount({config.robot.lidar_x_m, config.robot.lidar_y_m, config.robot.lidar_yaw_rad});
+  const perception::Pose2 lidar_mount{config.robot.lidar_x_m, config.robot.lidar_y_m, config.robot.lidar_yaw_rad};
+  track_.set_lidar_mount(lidar_mount);
+  ProtectiveFieldConfig field;
+  field.enabled = config.controller.protective_field;
+  field.robot_radius_m = config.robot.radius_m;
+  field.front_margin_m = config.controller.protective_margin_m;
+  control_.set_protective_field(field, lidar_mount);
   executive_.attach(StageId::kSense, sense_);
   executive_.attach(StageId::kLegs, legs_);
   executive_.attach(StageId::kTrack, track_);

@@ -116,11 +116,15 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
     break;
   }
   ++plans_;
-  state_ = NavigationState::kFailed;
+  // No way round (people fill a corridor): the robot keeps its path and waits; the executive
+  // tries again after the next block time, when the people may have moved on.
   hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
-  if (!solved) return solved;
-  hal::Status extracted = planner::extract_path(mdp_, grid_, start_cell(robot, x_m, y_m), grid_path_);
-  if (!extracted) return extracted;
+  if (solved) solved = planner::extract_path(mdp_, grid_, start_cell(robot, x_m, y_m), replanned_);
+  if (!solved) {
+    grid_.clear_people();
+    return solved;
+  }
+  grid_path_ = replanned_;
   return smooth_and_follow(x_m, y_m);
 }
 

@@ -19,6 +19,7 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
     non_aware_sum += r.wait_distance_non_aware_sum_m;
     non_aware_n += r.wait_cycles_non_aware;
     s.collisions += r.person_collisions;
+    s.collisions_driven += r.person_collisions_driven;
     s.wall_contacts += r.wall_contacts;
     if (!r.reached_goal) continue;
     ++s.reached_goal;
@@ -49,6 +50,7 @@ void write_navigation_json(const NavigationSummary& s, JsonWriter& json) {
   json.value("runs", s.runs);
   json.value("reached_goal", s.reached_goal);
   json.value("collisions", s.collisions);
+  json.value("collisions_driven", s.collisions_driven);
   json.value("wall_contacts", s.wall_contacts);
   json.value("steps_mean", s.steps_mean);
   json.value("steps_std", s.steps_std);

@@ -124,6 +124,7 @@ void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool
   const double step_s = firmware_.config().planner.resolution_m / firmware_.config().robot.max_speed_mps;
   result.steps_to_goal = stats.reached_goal ? result.goal_time_s / step_s : 0.0;
   result.person_collisions = stats.person_collisions;
+  result.person_collisions_driven = stats.person_collisions_driven;
   result.wall_contacts = stats.wall_contacts;
   result.path_length_m = world_.robot().distance_travelled_m();
   result.min_person_distance_m = stats.min_person_distance_m;

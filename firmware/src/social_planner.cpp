@@ -116,7 +116,8 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, const planne
   scenario_count_ = config_.scenarios;
 }
 
-SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns) {
+SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
+                                     bool held) {
   SocialDecision d;
   d.people = people_;
   if (!have_path_ || scenario_count_ == 0) {
@@ -139,8 +140,8 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
   d.deadline_reached = stats.deadline_reached;
   if (stats.trials == 0 && limits.clock != nullptr && clock.now_ns() >= deadline_ns) return d;  // no time: Wait
   d.action = chosen.action == planner::SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
-  // Blocked: Wait chosen without a break for the block time.
-  if (d.action == SocialAction::kWait) {
+  // Blocked: Wait chosen (or Go held by the protective field) without a break for the block time.
+  if (d.action == SocialAction::kWait || held) {
     if (waiting_since_ns_ < 0) waiting_since_ns_ = world_now_ns;
     if (hal::ns_to_s(world_now_ns - waiting_since_ns_) >= config_.block_time_s) {
       d.action = SocialAction::kAvoid;

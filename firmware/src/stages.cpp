@@ -66,18 +66,17 @@ void PlanStage::run(const CycleContext& ctx) {
   if (go && social_enabled_) {
     const hal::TimeNs deadline =
         std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
-    decision_ = social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns);
+    decision_ = social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns, target_.held_by_field);
     ++counts_[static_cast<int>(decision_.action)];
-    if (decision_.action == SocialAction::kAvoid) avoid(ctx);
-    go = decision_.action == SocialAction::kGo ||
-         (decision_.action == SocialAction::kAvoid && navigation_.state() == NavigationState::kFollowing);
+    // Avoid goes on along the new path; with no way round the robot goes on waiting.
+    go = decision_.action == SocialAction::kGo || (decision_.action == SocialAction::kAvoid && avoid(ctx));
   }
   target_.mode = go ? MotionMode::kFollowPath : MotionMode::kHold;
   target_.cycle = ctx.cycle;
   target_.written = true;
 }
 
-void PlanStage::avoid(const CycleContext& ctx) {
+bool PlanStage::avoid(const CycleContext& ctx) {
   std::array<PersonPosition, perception::PersonTracker::kMaxTracks> people{};
   std::size_t n = 0;
   // Round each person by their own collision radius, so the new path passes politely.
@@ -92,10 +91,11 @@ void PlanStage::avoid(const CycleContext& ctx) {
   if (replanned) {
     events_.record(ctx.world_now_ns, hal::Severity::kInfo, kEventAvoid, "blocked: replanned round %zu people (%s)",
                    n, navigation_.last_avoid_was_local() ? "local window" : "whole map");
-  } else {
-    events_.record(ctx.world_now_ns, hal::Severity::kWarning, kEventAvoidFailed, "blocked, no way round: %s",
-                   replanned.error().message.c_str());
+    return true;
   }
+  events_.record(ctx.world_now_ns, hal::Severity::kWarning, kEventAvoidFailed, "blocked, no way round: %s",
+                 replanned.error().message.c_str());
+  return false;
 }
 
 void ControlStage::run(const CycleContext& ctx) {
@@ -104,11 +104,18 @@ void ControlStage::run(const CycleContext& ctx) {
   // Only this cycle's target counts: a planner that did not run this cycle gets no motion.
   const bool go = target_.written && target_.cycle == ctx.cycle &&
                   target_.mode == MotionMode::kFollowPath;
+  target_.held_by_field = false;
   if (allowed && go) {
     const hal::Odometry& pose = snapshot_.odometry;
     const planner::FollowerCommand follow = navigation_.follow(pose.x_m, pose.y_m, pose.yaw_rad);
     cmd.vx_mps = std::clamp(static_cast<float>(follow.v_mps), -limits_.max_speed_mps,
                             limits_.max_speed_mps);
+    if (cmd.vx_mps > 0.0f && protective_field_blocked(snapshot_.scan, lidar_mount_, {pose.x_m, pose.y_m, pose.yaw_rad},
+                                                      cmd.vx_mps, navigation_.map(), field_)) {
+      cmd.vx_mps = 0.0f;
+      target_.held_by_field = true;
+      ++protective_stops_;
+    }
     cmd.wz_radps = std::clamp(static_cast<float>(follow.w_radps), -limits_.max_yaw_rate_radps,
                               limits_.max_yaw_rate_radps);
   }

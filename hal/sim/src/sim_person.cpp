@@ -50,7 +50,7 @@ void SimPerson::steer_waypoints() {
   velocity_ = {spec_.speed_mps * dx / distance, spec_.speed_mps * dy / distance};
 }
 
-void SimPerson::steer_random(const SimMap& map, double dt_s) {
+void SimPerson::steer_random(const SimMap& map, const Disc* robot, double dt_s) {
   time_to_turn_s_ -= dt_s;
   if (time_to_turn_s_ <= 0.0) {
     heading_rad_ = rng_.uniform(-std::numbers::pi, std::numbers::pi);
@@ -61,7 +61,13 @@ void SimPerson::steer_random(const SimMap& map, double dt_s) {
     const double ahead = spec_.speed_mps * dt_s + kBodyRadiusM;
     const double ax = position_.x_m + ahead * std::cos(heading_rad_);
     const double ay = position_.y_m + ahead * std::sin(heading_rad_);
-    if (!map.disc_collides(ax, ay, kBodyRadiusM)) {
+    // Into the robot only when moving away from it (a wanderer already too close backs off).
+    const bool towards_robot =
+        robot != nullptr &&
+        std::hypot(ax - robot->centre.x_m, ay - robot->centre.y_m) < robot->radius_m + kBodyRadiusM &&
+        std::hypot(ax - robot->centre.x_m, ay - robot->centre.y_m) <
+            std::hypot(position_.x_m - robot->centre.x_m, position_.y_m - robot->centre.y_m);
+    if (!map.disc_collides(ax, ay, kBodyRadiusM) && !towards_robot) {
       velocity_ = {spec_.speed_mps * std::cos(heading_rad_),
                    spec_.speed_mps * std::sin(heading_rad_)};
       return;
@@ -71,12 +77,12 @@ void SimPerson::steer_random(const SimMap& map, double dt_s) {
   velocity_ = {};
 }
 
-void SimPerson::step(TimeNs dt_ns, const SimMap& map) {
+void SimPerson::step(TimeNs dt_ns, const SimMap& map, const Disc* robot) {
   const double dt_s = ns_to_s(dt_ns);
   switch (spec_.mode) {
     case WalkMode::kStand: velocity_ = {}; break;
     case WalkMode::kWaypoints: steer_waypoints(); break;
-    case WalkMode::kRandom: steer_random(map, dt_s); break;
+    case WalkMode::kRandom: steer_random(map, robot, dt_s); break;
     case WalkMode::kReplay: return;  // moved by move_to()
   }
   position_.x_m += velocity_.x_m * dt_s;

@@ -1,7 +1,6 @@
 #include "socnav/hal/sim/sim_world.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 namespace socnav::hal::sim {
@@ -9,6 +8,10 @@ namespace {
 
 // How far short of touching the robot an aware person stops.
 constexpr double kAwareClearanceM = 0.15;
+// How far from the robot's base a wanderer turns away, as from a wall.
+constexpr double kWandererClearanceM = 0.10;
+// The robot's speed towards a person above which a contact counts as the robot's doing.
+constexpr double kDrivenSpeedMps = 0.02;
 
 // Sub-seeds, so that adding a person does not change what the lidar noise draws.
 constexpr std::uint64_t kLidarSeedSalt = 0x6C696461;   // "lida"
@@ -76,9 +79,10 @@ void SimWorld::step_physics(TimeNs dt_ns) {
   base_.apply(clock_.now_ns());
   const RobotPose& robot = robot_.pose();
   const double keep_m = settings_.robot.radius_m + SimPerson::kBodyRadiusM + kAwareClearanceM;
+  const Disc robot_body{{robot.x_m, robot.y_m}, settings_.robot.radius_m + kWandererClearanceM};
   for (SimPerson& person : people_) {
     const Point2 before = person.position();
-    person.step(dt_ns, map_);
+    person.step(dt_ns, map_, &robot_body);
     // A person aware of the robot (here: one who looks at it) does not walk into it: they stop
     // short and let it pass, as the planner's model expects. The unaware walk on.
     if (!person.looks_at_robot()) continue;
@@ -111,10 +115,15 @@ void SimWorld::move_robot(TimeNs dt_ns) {
     const Point2 p = people_[k].position();
     const double d = std::hypot(p.x_m - pose.x_m, p.y_m - pose.y_m);
     stats_.min_person_distance_m = std::min(stats_.min_person_distance_m, d);
-    if (d < radius + SimPerson::kBodyRadiusM) touching |= 1u << k;
+    if (d >= radius + SimPerson::kBodyRadiusM) continue;
+    touching |= 1u << k;
+    // A collision is the start of a contact, not every step of it.
+    if ((touching_mask_ & (1u << k)) != 0) continue;
+    ++stats_.person_collisions;
+    const double towards = robot_.v_mps() * (std::cos(pose.yaw_rad) * (p.x_m - pose.x_m) +
+                                             std::sin(pose.yaw_rad) * (p.y_m - pose.y_m));
+    if (towards > kDrivenSpeedMps * d) ++stats_.person_collisions_driven;
   }
-  // A collision is the start of a contact, not every step of it.
-  stats_.person_collisions += static_cast<std::uint32_t>(std::popcount(touching & ~touching_mask_));
   if (touching != 0) robot_.halt();
   touching_mask_ = touching;
 }

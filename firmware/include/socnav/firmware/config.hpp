@@ -62,6 +62,11 @@ struct PlannerConfig {
 struct ControllerConfig {
   double lookahead_m = 0.6;
   double goal_tolerance_m = 0.10;
+  // A lidar return this far ahead of the base (beyond its stopping distance) that the map does
+  // not explain stops forward motion, whatever the planner chose: the last guard against
+  // driving into a leg the 0.75 m cells or a lagging track let through.
+  bool protective_field = true;
+  double protective_margin_m = 0.25;
 };
 
 inline constexpr std::string_view kAwarenessModes[] = {"latched", "decaying"};

@@ -14,6 +14,9 @@ struct MotionTarget {
   MotionMode mode = MotionMode::kHold;
   std::uint64_t cycle = 0;  // the cycle that wrote it
   bool written = false;
+  // Written back by the control stage: its protective field held the last Go. The plan stage
+  // counts such cycles as waiting, so a robot held by someone standing close still reaches Avoid.
+  bool held_by_field = false;
 };
 
 }  // namespace socnav::firmware

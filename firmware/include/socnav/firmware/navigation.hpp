@@ -60,7 +60,7 @@ class Navigation {
   hal::Status plan(double x_m, double y_m);
   // The Avoid action: marks `people` in the grid's dynamic layer and replans round them from the
   // robot's pose, on the local window first and on the whole map when the window has no way.
-  // Fixed memory. On failure the robot has no path (state kFailed) and holds.
+  // Fixed memory. On failure the robot keeps the path it had (and the caller holds it).
   hal::Status avoid(std::span<const PersonPosition> people, double x_m, double y_m);
   bool last_avoid_was_local() const { return last_avoid_local_; }
   // Avoid calls whose people did not all fit the grid's person layer.

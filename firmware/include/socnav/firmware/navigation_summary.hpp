@@ -13,6 +13,7 @@ struct NavigationSummary {
   std::uint64_t runs = 0;
   std::uint64_t reached_goal = 0;
   std::uint64_t collisions = 0;       // robot-person contacts
+  std::uint64_t collisions_driven = 0;  // of those, the robot moving into the person
   std::uint64_t wall_contacts = 0;
   std::uint64_t runs_with_steps = 0;  // runs that reached the goal: steps are counted over these
   double steps_mean = 0.0;  // navigation time in the paper's steps (SimRunResult::steps_to_goal)

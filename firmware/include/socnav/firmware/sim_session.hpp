@@ -26,6 +26,7 @@ struct SimRunResult {
   // (planner.resolution_m / robot.max_speed_mps: 0.75 m / 0.22 m/s = 3.4 s by default).
   double steps_to_goal = 0.0;
   std::uint32_t person_collisions = 0;
+  std::uint32_t person_collisions_driven = 0;  // of those, the robot moving into the person
   std::uint32_t wall_contacts = 0;
   double path_length_m = 0.0;
   double min_person_distance_m = 0.0;

@@ -57,8 +57,10 @@ class SocialPlanner {
   void build_belief(const planner::PlanningGrid& grid, const planner::GridPath& path, std::uint32_t path_version,
                     const hal::Odometry& pose, std::span<const perception::Track> tracks,
                     const perception::AwarenessIntegrator& awareness);
-  // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`.
-  SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns);
+  // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
+  // was not carried out (the protective field stopped the base): it counts as waiting.
+  SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
+                        bool held = false);
 
   const planner::SocialModel& model() const { return *model_; }
   int path_index() const { return path_index_; }

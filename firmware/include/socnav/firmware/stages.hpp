@@ -4,6 +4,7 @@
 #include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/people_stages.hpp"
+#include "socnav/firmware/protective_field.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/social_planner.hpp"
 #include "socnav/firmware/stage_hook.hpp"
@@ -65,7 +66,7 @@ class PlanStage final : public StageHook {
   }
 
  private:
-  void avoid(const CycleContext& ctx);
+  bool avoid(const CycleContext& ctx);
 
   const SensorSnapshot& snapshot_;
   Navigation& navigation_;
@@ -91,7 +92,7 @@ class ControlStage final : public StageHook {
     float max_yaw_rate_radps = 1.5f;
   };
 
-  ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, const MotionTarget& target,
+  ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, MotionTarget& target,
                Navigation& navigation, Supervisor& supervisor)
       : io_(io),
         snapshot_(snapshot),
@@ -99,17 +100,26 @@ class ControlStage final : public StageHook {
         navigation_(navigation),
         supervisor_(supervisor) {}
   void set_limits(const Limits& limits) { limits_ = limits; }
+  void set_protective_field(const ProtectiveFieldConfig& field, const perception::Pose2& lidar_mount) {
+    field_ = field;
+    lidar_mount_ = lidar_mount;
+  }
   void run(const CycleContext& ctx) override;
 
   const hal::VelocityCommand& last_command() const { return last_command_; }
+  // Cycles in which the protective field held the base against the planner's Go.
+  std::uint64_t protective_stops() const { return protective_stops_; }
 
  private:
   const RobotIo& io_;
   const SensorSnapshot& snapshot_;
-  const MotionTarget& target_;
+  MotionTarget& target_;
   Navigation& navigation_;
   Supervisor& supervisor_;
   Limits limits_;
+  ProtectiveFieldConfig field_;
+  perception::Pose2 lidar_mount_;
+  std::uint64_t protective_stops_ = 0;
   hal::VelocityCommand last_command_;
 };
 

@@ -16,10 +16,16 @@ struct Point2 {
   double y_m = 0.0;
 };
 
+// Something round a wanderer steps round as it does round walls (the robot's base).
+struct Disc {
+  Point2 centre;
+  double radius_m = 0.0;
+};
+
 enum class WalkMode : std::uint8_t {
   kStand,      // stays where it is
   kWaypoints,  // walks the waypoints in order, then stands (or loops)
-  kRandom,     // picks a heading, keeps it for a while, turns away from walls
+  kRandom,     // picks a heading, keeps it for a while, turns away from walls and the robot
   kReplay,     // placed by move_to() (a recorded trajectory); step() leaves it alone
 };
 
@@ -42,7 +48,9 @@ class SimPerson {
   static constexpr double kHeightM = 1.70;
 
   void reset(std::uint16_t id, const PersonSpec& spec, std::uint64_t seed);
-  void step(TimeNs dt_ns, const SimMap& map);
+  // One step. A wanderer moves only into free space (the paper's pedestrians "move randomly to
+  // collision-free space"): clear of walls and of `robot`, when given.
+  void step(TimeNs dt_ns, const SimMap& map, const Disc* robot = nullptr);
   // Puts the person at `next`, reached in `dt_ns` from where it was: velocity, heading and gait
   // follow (for people replayed from recorded trajectories).
   void move_to(Point2 next, TimeNs dt_ns);
@@ -60,7 +68,7 @@ class SimPerson {
   void legs(Point2& left, Point2& right) const;
 
  private:
-  void steer_random(const SimMap& map, double dt_s);
+  void steer_random(const SimMap& map, const Disc* robot, double dt_s);
   void steer_waypoints();
 
   std::uint16_t id_ = 0;

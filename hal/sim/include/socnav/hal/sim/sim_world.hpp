@@ -30,6 +30,9 @@ struct WorldSettings {
 struct WorldStats {
   std::uint32_t wall_contacts = 0;    // physics steps in which the robot was stopped by a wall
   std::uint32_t person_collisions = 0;  // distinct contacts between the robot and a person
+  // Of those, the ones the robot drove into (it was moving towards the person as the contact
+  // began); the rest are people walking into a robot that stood or turned on the spot.
+  std::uint32_t person_collisions_driven = 0;
   bool reached_goal = false;
   TimeNs goal_time_ns = 0;
   double min_person_distance_m = 1e9;  // closest approach, centre to centre
