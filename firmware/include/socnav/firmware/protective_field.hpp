@@ -3,10 +3,9 @@
 // robot, as wide as the base plus a side margin and as long as the stopping distance at the
 // commanded speed plus a margin. A lidar return inside it stops forward motion for this cycle,
 // whatever the planners decided: the social planner reasons on 0.75 m cells and tracks that lag
-// the people by a cycle or two, and neither may drive the base into a leg. Returns that fall in a
-// static obstacle cell of the planning grid are the map's walls, which the global path already
+// the people by a cycle or two, and neither may drive the base into a leg. Returns that fall
+// within `map_tolerance_m` of an obstacle of the map are its walls, which the global path already
 // keeps clear of; only what the map does not know (people, things left about) stops the base.
-// Returns that fall within `map_tolerance_m` of an obstacle of the map
 // Turning on the spot stays allowed, so a robot that waits can still turn onto an Avoid path.
 #include "socnav/hal/lidar_scan.hpp"
 #include "socnav/perception/laser_people.hpp"
