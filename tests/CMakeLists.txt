@@ -72,6 +72,7 @@ socnav_add_test(firmware_tests
     unit/firmware/latency_histogram_test.cpp
     unit/firmware/navigation_summary_test.cpp
     unit/firmware/navigation_test.cpp
+    unit/firmware/protective_field_test.cpp
     unit/firmware/sim_session_test.cpp
     unit/firmware/supervisor_test.cpp
     unit/firmware/trajectory_eval_test.cpp

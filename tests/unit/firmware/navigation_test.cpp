@@ -62,6 +62,20 @@ TEST_F(NavigationTest, AvoidFallsBackToTheWholeMapWhenTheWindowHasNoWay) {
   EXPECT_TRUE(over_the_top);
 }
 
+TEST_F(NavigationTest, AvoidWithNoWayRoundKeepsThePath) {
+  // People across the whole room: no way to the goal. The robot keeps its path and waits.
+  const std::vector<planner::GridCell> before(nav_->grid_path().begin(), nav_->grid_path().end());
+  const std::uint32_t version = nav_->path_version();
+  std::vector<PersonPosition> wall;
+  for (int j = 0; j < 8; ++j) wall.push_back({6.5 * 0.75, (j + 0.5) * 0.75});
+  EXPECT_FALSE(nav_->avoid(wall, 1.5 * 0.75, 4.5 * 0.75));
+  EXPECT_EQ(nav_->state(), NavigationState::kFollowing);
+  EXPECT_EQ(nav_->path_version(), version);
+  ASSERT_EQ(nav_->grid_path().size(), before.size());
+  for (std::size_t k = 0; k < before.size(); ++k) EXPECT_EQ(nav_->grid_path()[k], before[k]);
+  EXPECT_EQ(nav_->grid().person_cells(), 0u);  // the people layer is not left behind
+}
+
 TEST_F(NavigationTest, AGoalInsideAWallIsRefused) {
   std::vector<std::uint8_t> states(12 * 8, 0);
   states[3 * 12 + 5] = 1;
