@@ -14,6 +14,7 @@ socnav_add_library(planner
   src/obstacle_map.cpp
   src/path_follower.cpp
   src/path_smoother.cpp
+  src/people_belief.cpp
   src/pgm_image.cpp
   src/planning_grid.cpp
   src/social_model.cpp)

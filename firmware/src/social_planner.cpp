@@ -4,6 +4,12 @@
 #include <cmath>
 
 namespace socnav::firmware {
+namespace {
+
+// Slower than this, a person is standing (people walk at 0.4 m/s and more).
+constexpr double kStandingSpeedMps = 0.2;
+
+}  // namespace
 
 const char* to_string(SocialAction action) {
   switch (action) {
@@ -26,6 +32,9 @@ hal::Status SocialPlanner::init(const SocialPlannerConfig& config) {
   hal::Status ready = solver_->init(*model_, sc);
   if (!ready) return ready;
   scenarios_ = std::make_unique<planner::SocialModel::State[]>(config.scenarios);
+  belief_ = std::make_unique<planner::PeopleBelief>();
+  if (hal::Status b = belief_->init(config.belief); !b) return b;
+  drawn_ = std::make_unique<planner::PeopleBelief::Hypothesis[]>(config.scenarios);
   reset();
   return hal::Status::success();
 }
@@ -36,38 +45,20 @@ void SocialPlanner::reset() {
   have_path_ = false;
   waiting_since_ns_ = -1;
   scenario_count_ = 0;
+  belief_time_ns_ = -1;
+  belief_stats_ = {};
+  if (belief_ != nullptr) belief_->reset();
 }
 
-void SocialPlanner::build_belief(const planner::PlanningGrid& grid, const planner::GridPath& path,
+void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path,
                                  std::uint32_t plan_id, const hal::Odometry& pose,
                                  std::span<const perception::Track> tracks,
-                                 const perception::AwarenessIntegrator& awareness) {
+                                 const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns) {
   scenario_count_ = 0;
   people_ = 0;
-  if (path.size() < 2 || model_ == nullptr) {
-    have_path_ = false;
-    return;
-  }
+  have_path_ = false;
+  if (model_ == nullptr || grid.cell_count() == 0) return;
   const planner::GridCell robot = grid.cell_at(pose.x_m, pose.y_m);
-  const auto distance = [&](std::size_t k) {
-    return std::hypot(path[k].i - robot.i, path[k].j - robot.j);
-  };
-  // A new path (a plan, or an Avoid replan): find the robot on it again.
-  if (plan_id != plan_id_) {
-    plan_id_ = plan_id;
-    path_index_ = 0;
-    for (std::size_t k = 1; k < path.size(); ++k) {
-      if (distance(k) < distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
-    }
-  }
-  // Move the index on while the robot is nearer a later cell (the path only goes forward).
-  for (std::size_t k = static_cast<std::size_t>(path_index_) + 1; k < path.size() && k < static_cast<std::size_t>(path_index_) + 8; ++k) {
-    if (distance(k) <= distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
-  }
-  const std::size_t ahead = std::min(path.size() - static_cast<std::size_t>(path_index_), planner::SocialModel::kMaxPath);
-  have_path_ = model_->set_path(std::span<const planner::GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead)) &&
-               ahead >= 2;
-  if (!have_path_) return;
 
   // The nearest tracked people in the window, nearest first.
   struct Near {
@@ -91,26 +82,64 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, const planne
   n = std::min<std::size_t>(n, planner::SocialModel::kMaxPeople);
   people_ = static_cast<std::uint32_t>(n);
 
+  // Correct the belief with this cycle's reports.
+  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople> reports{};
+  for (std::size_t p = 0; p < n; ++p) {
+    const perception::Track& t = *near[p].track;
+    reports[p] = {t.id,
+                  t.state(0), t.state(1), t.state(2), t.state(3),
+                  t.covariance(0, 0), t.covariance(0, 1), t.covariance(1, 1),
+                  t.covariance(2, 2), t.covariance(2, 3), t.covariance(3, 3),
+                  awareness.awareness(t.id) == 1};
+  }
+  const double dt_s = belief_time_ns_ < 0 ? 0.0 : hal::ns_to_s(world_now_ns - belief_time_ns_);
+  belief_time_ns_ = world_now_ns;
+  belief_stats_ = belief_->update(std::span<const planner::PersonReport>(reports.data(), n), dt_s, rng_);
+
+  if (path.size() < 2) return;
+  const auto distance = [&](std::size_t k) {
+    return std::hypot(path[k].i - robot.i, path[k].j - robot.j);
+  };
+  // A new path (a plan, or an Avoid replan): find the robot on it again.
+  if (plan_id != plan_id_) {
+    plan_id_ = plan_id;
+    path_index_ = 0;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      if (distance(k) < distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
+    }
+  }
+  // Move the index on while the robot is nearer a later cell (the path only goes forward).
+  for (std::size_t k = static_cast<std::size_t>(path_index_) + 1; k < path.size() && k < static_cast<std::size_t>(path_index_) + 8; ++k) {
+    if (distance(k) <= distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
+  }
+  const std::size_t ahead = std::min(path.size() - static_cast<std::size_t>(path_index_), planner::SocialModel::kMaxPath);
+  // In the goal's own cell the path is that one cell: the model ends there, and Go (the final
+  // approach) is chosen unless someone is within reach.
+  have_path_ = model_->set_path(std::span<const planner::GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead));
+  if (!have_path_) return;
+
+  // The scenarios: draws from the belief, in the model's cells.
   const double cell = grid.resolution_m();
   const double step_s = cell / std::max(0.05, config_.robot_speed_mps);
-  const double reliable = 1.0 - config_.model.awareness_error;
+  const auto course = [&](double v) {
+    return static_cast<std::int8_t>(std::clamp<long>(std::lround(v * step_s / cell), -3, 3));
+  };
+  // Below walking pace a hypothesis stands (the model then lets it shuffle at random): a track's
+  // velocity spread round a person standing still is not a course.
+  const double standing2 = kStandingSpeedMps * kStandingSpeedMps;
+  belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios), rng_);
   for (std::uint32_t k = 0; k < config_.scenarios; ++k) {
     planner::SocialModel::State& s = scenarios_[k];
     s = planner::SocialModel::State{};
     s.index = 0;
-    for (std::size_t p = 0; p < n; ++p) {
-      const perception::Track& t = *near[p].track;
-      // A draw from the track's position estimate.
-      const double sx = std::sqrt(std::max(0.0, t.covariance(0, 0)));
-      const double sy = std::sqrt(std::max(0.0, t.covariance(1, 1)));
-      const planner::GridCell c = grid.cell_at(t.state(0) + sx * rng_.normal(), t.state(1) + sy * rng_.normal());
-      const auto course = [&](double v) {
-        return static_cast<std::int8_t>(std::clamp<long>(std::lround(v * step_s / cell), -3, 3));
-      };
-      const bool g_aware = awareness.awareness(t.id) == 1;
-      const bool aware = (rng_.uniform() < reliable) == g_aware;
-      s.people[p] = {static_cast<std::int16_t>(c.i), static_cast<std::int16_t>(c.j), course(t.state(2)),
-                     course(t.state(3)), static_cast<std::uint8_t>(aware), 1};
+    int m = 0;
+    for (const planner::PersonHypothesis& h : drawn_[k]) {
+      if (!h.present) continue;
+      const planner::GridCell c = grid.cell_at(h.x_m, h.y_m);
+      const bool walking = h.vx_mps * h.vx_mps + h.vy_mps * h.vy_mps >= standing2;
+      s.people[static_cast<std::size_t>(m++)] = {static_cast<std::int16_t>(c.i), static_cast<std::int16_t>(c.j),
+                                                  walking ? course(h.vx_mps) : std::int8_t{0},
+                                                  walking ? course(h.vy_mps) : std::int8_t{0}, h.aware, 1};
     }
   }
   scenario_count_ = config_.scenarios;

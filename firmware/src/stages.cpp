@@ -41,10 +41,12 @@ constexpr std::uint16_t kEventArrived = 302;
 
 }  // namespace
 
-void BeliefStage::run(const CycleContext&) {
-  if (navigation_.state() != NavigationState::kFollowing) return;
-  social_.build_belief(navigation_.grid(), navigation_.grid_path(), navigation_.path_version(), snapshot_.odometry,
-                       people_.tracker().tracks().span(), awareness_.integrator());
+void BeliefStage::run(const CycleContext& ctx) {
+  // The belief follows the people whether or not the robot has somewhere to go.
+  const bool following = navigation_.state() == NavigationState::kFollowing;
+  social_.build_belief(navigation_.grid(), following ? navigation_.grid_path().span() : std::span<const planner::GridCell>{},
+                       navigation_.path_version(),
+                       snapshot_.odometry, people_.tracker().tracks().span(), awareness_.integrator(), ctx.world_now_ns);
 }
 
 void PlanStage::run(const CycleContext& ctx) {

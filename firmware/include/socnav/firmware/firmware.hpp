@@ -47,6 +47,8 @@ class Firmware {
   const TrackStage& track_stage() const { return track_; }
   const perception::AwarenessIntegrator& awareness() const { return awareness_.integrator(); }
   const PlanStage& plan_stage() const { return plan_; }
+  const ControlStage& control_stage() const { return control_; }
+  const SocialPlanner& social_planner() const { return social_; }
   // The camera's people for the track stage. No person detector runs in the loop yet; in
   // simulation the simulated camera's list of people in view stands in for it (SimSession).
   CameraPeople& camera_people() { return camera_people_; }

@@ -1,9 +1,10 @@
 #pragma once
-// The social local planner in the loop. Each cycle the `belief` stage turns the tracks (and each
-// one's awareness G) into the scenarios DESPOT plans from: the robot's index on the grid path,
-// and for the nearest people in the 10 x 10 window their cell (drawn from the track's position
-// covariance), their course in cells per step (the track's velocity over one step's time: a
-// cell at the robot's speed) and their awareness (G = +1 aware with the estimator's reliability).
+// The social local planner in the loop. Each cycle the `belief` stage corrects the particle
+// belief over the people (planner/people_belief.hpp, K_b = 5000) with the tracks of the nearest
+// people in the 10 x 10 window and each one's awareness G, and draws from it the scenarios DESPOT
+// plans from: the robot's index on the grid path, and per person the cell of its position, its
+// course in cells per step (its velocity over one step's time: a cell at the robot's speed) and
+// its awareness.
 // The `plan` stage searches with what is left of the cycle minus the margin and chooses Go or
 // Wait; after waiting for `block_time_s` the executive takes Avoid: the global path is replanned
 // round the people. Anything wrong (no path, no time, an empty belief) gives Wait, never a blind
@@ -20,6 +21,7 @@
 #include "socnav/perception/person_tracker.hpp"
 #include "socnav/planner/despot/despot_solver.hpp"
 #include "socnav/planner/grid_path.hpp"
+#include "socnav/planner/people_belief.hpp"
 #include "socnav/planner/planning_grid.hpp"
 #include "socnav/planner/social_model.hpp"
 
@@ -34,6 +36,7 @@ struct SocialPlannerConfig {
   std::uint32_t max_trials = 0;    // N: exactly N trials per decision, no clock; 0: the deadline decides
   std::uint32_t max_vnodes = 60'000;
   std::uint32_t max_tree_particles = 400'000;
+  planner::PeopleBeliefConfig belief;
 };
 
 enum class SocialAction : std::uint8_t { kGo, kWait, kAvoid };
@@ -54,15 +57,18 @@ class SocialPlanner {
 
   // belief: the scenarios from the tracks, for the robot at `pose` on `path` (`path_version`
   // changes when the path does).
-  void build_belief(const planner::PlanningGrid& grid, const planner::GridPath& path, std::uint32_t path_version,
+  // `world_now_ns` is the cycle's time, for the belief's prediction.
+  void build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path, std::uint32_t path_version,
                     const hal::Odometry& pose, std::span<const perception::Track> tracks,
-                    const perception::AwarenessIntegrator& awareness);
+                    const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns);
   // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
   // was not carried out (the protective field stopped the base): it counts as waiting.
   SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
                         bool held = false);
 
   const planner::SocialModel& model() const { return *model_; }
+  const planner::PeopleBelief& belief() const { return *belief_; }
+  const planner::PeopleBelief::UpdateStats& last_belief_update() const { return belief_stats_; }
   int path_index() const { return path_index_; }
 
  private:
@@ -70,6 +76,10 @@ class SocialPlanner {
   std::unique_ptr<planner::SocialModel> model_;
   std::unique_ptr<planner::despot::Solver<planner::SocialModel>> solver_;
   std::unique_ptr<planner::SocialModel::State[]> scenarios_;
+  std::unique_ptr<planner::PeopleBelief> belief_;
+  std::unique_ptr<planner::PeopleBelief::Hypothesis[]> drawn_;
+  planner::PeopleBelief::UpdateStats belief_stats_;
+  hal::TimeNs belief_time_ns_ = -1;
   std::uint32_t scenario_count_ = 0;
   hal::Random rng_{0x50C1A1};
   std::uint32_t plan_id_ = 0xFFFFFFFF;

@@ -12,6 +12,7 @@
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/planner/despot/despot_model.hpp"
+#include "socnav/planner/systematic_resampling.hpp"
 
 namespace socnav::planner::despot {
 
@@ -94,16 +95,9 @@ class ParticleBelief {
   // Systematic resampling: `count` evenly spaced draws along the cumulative weights.
   template <typename Emit>
   void systematic(std::size_t count, hal::Random& rng, Emit&& emit) const {
-    if (count == 0) return;
-    const double step = 1.0 / static_cast<double>(count);
-    double u = rng.uniform() * step;
-    double cumulative = particles_[0].weight;
-    std::uint32_t i = 0;
-    for (std::size_t n = 0; n < count; ++n) {
-      while (u > cumulative && i + 1 < size_) cumulative += particles_[++i].weight;
-      emit(n, particles_[i]);
-      u += step;
-    }
+    systematic_resample(
+        size_, count, rng, [&](std::size_t i) { return particles_[i].weight; },
+        [&](std::size_t n, std::size_t i) { emit(n, particles_[i]); });
   }
 
   void resample(std::uint32_t count, hal::Random& rng) {
