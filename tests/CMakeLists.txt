@@ -61,6 +61,7 @@ socnav_add_test(planner_tests
     unit/planner/path_follower_test.cpp
     unit/planner/path_smoother_test.cpp
     unit/planner/pgm_image_test.cpp
+    unit/planner/people_belief_test.cpp
     unit/planner/social_model_test.cpp
   LIBS socnav::planner)
 

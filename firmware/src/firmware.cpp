@@ -83,6 +83,10 @@ hal::Status Firmware::init(const Config& config) {
     sp.model.aware_radius_m = config.planner.aware_radius_m;
     sp.model.non_aware_radius_m = config.planner.non_aware_radius_m;
     sp.scenarios = config.planner.social_scenarios;
+    sp.belief.particles = config.planner.belief_particles;
+    sp.belief.awareness_error = sp.model.awareness_error;
+    // G is evidence once per planning step: one cell at the robot's speed.
+    sp.belief.evidence_time_s = config.planner.resolution_m / std::max(0.05, config.robot.max_speed_mps);
     sp.max_trials = config.planner.social_max_trials;
     sp.robot_speed_mps = config.robot.max_speed_mps;
     sp.block_time_s = config.planner.block_time_s;

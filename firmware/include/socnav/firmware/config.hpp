@@ -49,6 +49,7 @@ struct PlannerConfig {
   // The social local planner (DESPOT on the paper's POMDP): Go, Wait, Avoid among people.
   bool social = true;
   std::uint32_t social_scenarios = 100;   // K, the authors' prototype
+  std::uint32_t belief_particles = 5000;  // K_b, the authors' prototype
   std::uint32_t social_max_trials = 0;    // 0: as many as the cycle's time allows; N: exactly N
   double block_time_s = 5.0;              // waiting this long leads to Avoid
   double aware_radius_m = 0.75;           // R_aware: an aware person lets the robot pass a cell away
