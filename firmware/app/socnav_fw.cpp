@@ -171,7 +171,8 @@ int main(int argc, char** argv) {
   }
   (void)g_world.base().stop(g_world.clock().now_ns());
 
-  fw::print_timing_report(firmware.executive(), stdout);
+  const fw::PlannerReport planner = firmware.planner_report();
+  fw::print_timing_report(firmware.executive(), stdout, &planner);
   if (const char* json_path = cli.text("json", nullptr)) {
     fw::ReportContents report;
     report.program = "socnav_fw";

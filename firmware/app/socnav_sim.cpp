@@ -193,7 +193,8 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("\n");
-  fw::print_timing_report(g_session.firmware().executive(), stdout);
+  const fw::PlannerReport planner = g_session.firmware().planner_report();
+  fw::print_timing_report(g_session.firmware().executive(), stdout, &planner);
 
   if (const char* json_path = cli.text("json", nullptr)) {
     fw::ReportContents report;

@@ -120,4 +120,20 @@ bool Firmware::run_cycle(hal::TimeNs scheduled_start_ns) {
   return executive_.run_cycle(io_.world_clock->now_ns(), scheduled_start_ns);
 }
 
+PlannerReport Firmware::planner_report() const {
+  PlannerReport r;
+  r.wired = config_.planner.social;
+  r.go = plan_.decisions(SocialAction::kGo);
+  r.wait = plan_.decisions(SocialAction::kWait);
+  r.avoid = plan_.decisions(SocialAction::kAvoid);
+  r.trials_total = plan_.trials_total();
+  r.trials_min = r.decisions() > 0 ? plan_.trials_min() : 0;
+  r.trials_max = plan_.trials_max();
+  r.deadline_cut = plan_.deadline_cuts();
+  r.belief_particles = config_.planner.belief_particles;
+  r.belief_redraws = social_.belief_redraws();
+  r.protective_stops = control_.protective_stops();
+  return r;
+}
+
 }  // namespace socnav::firmware

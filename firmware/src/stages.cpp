@@ -70,6 +70,10 @@ void PlanStage::run(const CycleContext& ctx) {
         std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
     decision_ = social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns, target_.held_by_field);
     ++counts_[static_cast<int>(decision_.action)];
+    trials_total_ += decision_.trials;
+    trials_min_ = std::min(trials_min_, decision_.trials);
+    trials_max_ = std::max(trials_max_, decision_.trials);
+    if (decision_.deadline_reached) ++deadline_cuts_;
     // Avoid goes on along the new path; with no way round the robot goes on waiting.
     go = decision_.action == SocialAction::kGo || (decision_.action == SocialAction::kAvoid && avoid(ctx));
   }

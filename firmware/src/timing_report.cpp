@@ -27,7 +27,7 @@ const char* kind_name(StageKind kind) {
 
 }  // namespace
 
-void print_timing_report(const Executive& e, std::FILE* out) {
+void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport* planner) {
   const LoopStats& loop = e.loop_stats();
   const StageStats& c = loop.cycle;
   std::fprintf(out, "%s target=%.*s period_us=%u clock=monotonic\n", kTimingReportVersion,
@@ -66,6 +66,15 @@ void print_timing_report(const Executive& e, std::FILE* out) {
                  s.skips(), s.cpu_mean_us(), 100.0 * share_of_cycle(e, s), s.allocations());
   }
 
+  if (planner != nullptr && planner->wired) {
+    const PlannerReport& p = *planner;
+    std::fprintf(out,
+                 "planner decisions=%" PRIu64 " go=%" PRIu64 " wait=%" PRIu64 " avoid=%" PRIu64
+                 " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
+                 " belief_particles=%u belief_redraws=%" PRIu64 " protective_stops=%" PRIu64 "\n",
+                 p.decisions(), p.go, p.wait, p.avoid, p.trials_mean(), p.trials_min, p.trials_max, p.deadline_cut,
+                 p.belief_particles, p.belief_redraws, p.protective_stops);
+  }
   std::fputs("cycle/period", out);
   for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
     if (b < kCycleShareBinEdges.size()) {
@@ -77,7 +86,7 @@ void print_timing_report(const Executive& e, std::FILE* out) {
   std::fputs("\nEND\n", out);
 }
 
-void write_timing_json(const Executive& e, JsonWriter& json) {
+void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport* planner) {
   const LoopStats& loop = e.loop_stats();
   json.begin_object("timing");
   json.value("version", kTimingReportVersion);
@@ -137,6 +146,22 @@ void write_timing_json(const Executive& e, JsonWriter& json) {
     json.end_object();
   }
   json.end_array();
+  if (planner != nullptr && planner->wired) {
+    const PlannerReport& p = *planner;
+    json.begin_object("planner");
+    json.value("decisions", p.decisions());
+    json.value("go", p.go);
+    json.value("wait", p.wait);
+    json.value("avoid", p.avoid);
+    json.value("trials_mean", p.trials_mean());
+    json.value("trials_min", p.trials_min);
+    json.value("trials_max", p.trials_max);
+    json.value("deadline_cut", p.deadline_cut);
+    json.value("belief_particles", p.belief_particles);
+    json.value("belief_redraws", p.belief_redraws);
+    json.value("protective_stops", p.protective_stops);
+    json.end_object();
+  }
   json.end_object();
 }
 

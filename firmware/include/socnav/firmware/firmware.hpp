@@ -9,6 +9,7 @@
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/people_stages.hpp"
+#include "socnav/firmware/planner_report.hpp"
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stages.hpp"
@@ -49,6 +50,8 @@ class Firmware {
   const PlanStage& plan_stage() const { return plan_; }
   const ControlStage& control_stage() const { return control_; }
   const SocialPlanner& social_planner() const { return social_; }
+  // The social planner's figures for the timing report (not wired without the social planner).
+  PlannerReport planner_report() const;
   // The camera's people for the track stage. No person detector runs in the loop yet; in
   // simulation the simulated camera's list of people in view stands in for it (SimSession).
   CameraPeople& camera_people() { return camera_people_; }

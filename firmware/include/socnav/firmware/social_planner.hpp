@@ -68,6 +68,7 @@ class SocialPlanner {
 
   const planner::SocialModel& model() const { return *model_; }
   const planner::PeopleBelief& belief() const { return *belief_; }
+  std::uint64_t belief_redraws() const { return belief_ != nullptr ? belief_->depletions() : 0; }
   const planner::PeopleBelief::UpdateStats& last_belief_update() const { return belief_stats_; }
   int path_index() const { return path_index_; }
 

@@ -60,9 +60,16 @@ class PlanStage final : public StageHook {
   void run(const CycleContext& ctx) override;
   const SocialDecision& last_decision() const { return decision_; }
   std::uint64_t decisions(SocialAction a) const { return counts_[static_cast<int>(a)]; }
+  std::uint64_t trials_total() const { return trials_total_; }
+  std::uint32_t trials_min() const { return trials_min_; }
+  std::uint32_t trials_max() const { return trials_max_; }
+  std::uint64_t deadline_cuts() const { return deadline_cuts_; }
   void reset() {
     decision_ = SocialDecision{};
     counts_ = {};
+    trials_total_ = deadline_cuts_ = 0;
+    trials_min_ = UINT32_MAX;
+    trials_max_ = 0;
   }
 
  private:
@@ -80,6 +87,10 @@ class PlanStage final : public StageHook {
   hal::TimeNs budget_ns_ = 0;
   SocialDecision decision_;
   std::array<std::uint64_t, 3> counts_{};
+  std::uint64_t trials_total_ = 0;
+  std::uint32_t trials_min_ = UINT32_MAX;
+  std::uint32_t trials_max_ = 0;
+  std::uint64_t deadline_cuts_ = 0;
 };
 
 // control: asks the supervisor whether motion is allowed, runs the path follower when the plan

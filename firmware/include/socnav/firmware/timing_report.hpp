@@ -6,13 +6,15 @@
 
 #include "socnav/firmware/executive.hpp"
 #include "socnav/firmware/json_writer.hpp"
+#include "socnav/firmware/planner_report.hpp"
 
 namespace socnav::firmware {
 
 inline constexpr const char* kTimingReportVersion = "socnav-timing v1";
 
-void print_timing_report(const Executive& executive, std::FILE* out);
+// With `planner`, a "planner" line (and object) after the stages.
+void print_timing_report(const Executive& executive, std::FILE* out, const PlannerReport* planner = nullptr);
 // Writes the "timing" object.
-void write_timing_json(const Executive& executive, JsonWriter& json);
+void write_timing_json(const Executive& executive, JsonWriter& json, const PlannerReport* planner = nullptr);
 
 }  // namespace socnav::firmware

@@ -1,0 +1,26 @@
+#pragma once
+// The social planner's line of the timing-budget report: what it decided, how many DESPOT trials
+// each decision had (the anytime search's depth of thought within the cycle), how often the
+// search was cut by the deadline, and the health of the belief and the protective field.
+#include <cstdint>
+
+namespace socnav::firmware {
+
+struct PlannerReport {
+  bool wired = false;
+  std::uint64_t go = 0, wait = 0, avoid = 0;
+  std::uint64_t trials_total = 0;
+  std::uint32_t trials_max = 0;
+  std::uint32_t trials_min = 0;
+  std::uint64_t deadline_cut = 0;        // searches ended by the deadline
+  std::uint32_t belief_particles = 0;
+  std::uint64_t belief_redraws = 0;      // people no particle explained, drawn anew
+  std::uint64_t protective_stops = 0;    // cycles the protective field held a Go
+
+  std::uint64_t decisions() const { return go + wait + avoid; }
+  double trials_mean() const {
+    return decisions() == 0 ? 0.0 : static_cast<double>(trials_total) / static_cast<double>(decisions());
+  }
+};
+
+}  // namespace socnav::firmware
