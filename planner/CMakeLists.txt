@@ -2,6 +2,7 @@
 # local replan, and (with the issues that follow) DESPOT, the social POMDP and the path follower.
 # May include hal/ and Eigen only.
 socnav_add_library(planner
+  src/continuous_social_model.cpp
   src/despot/laser_tag.cpp
   src/despot/rock_sample.cpp
   src/despot/tag.cpp

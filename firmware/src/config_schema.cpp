@@ -47,6 +47,8 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.boolean("planner.social.enabled", c.planner.social,
             "choose Go, Wait or Avoid among people with DESPOT (off: follow the path whoever is there)");
   v.u32("planner.social.scenarios", c.planner.social_scenarios, 10, 2'000, "DESPOT's K sampled scenarios");
+  v.choice("planner.social.model", c.planner.social_model, kSocialModels,
+           "grid: the paper's POMDP on 0.75 m cells; continuous: metres, with Slow and side-steps");
   v.u32("planner.social.belief_particles", c.planner.belief_particles, 100, 50'000,
         "K_b, the particles of the belief over the people, corrected from the tracks each cycle");
   v.u32("planner.social.max_trials", c.planner.social_max_trials, 0, 1'000'000,

@@ -16,6 +16,7 @@ NavigationOptions navigation_options(const Config& config) {
   o.follower.goal_tolerance_m = config.controller.goal_tolerance_m;
   o.follower.max_speed_mps = config.robot.max_speed_mps;
   o.follower.max_yaw_rate_radps = config.robot.max_yaw_rate_radps;
+  o.follower.offset_clearance_m = config.robot.radius_m + 0.05;
   return o;
 }
 
@@ -84,11 +85,13 @@ hal::Status Firmware::init(const Config& config) {
     sp.model.non_aware_radius_m = config.planner.non_aware_radius_m;
     sp.scenarios = config.planner.social_scenarios;
     sp.belief.particles = config.planner.belief_particles;
+    sp.continuous = config.planner.social_model == "continuous";
     sp.belief.awareness_error = sp.model.awareness_error;
     // G is evidence once per planning step: one cell at the robot's speed.
     sp.belief.evidence_time_s = config.planner.resolution_m / std::max(0.05, config.robot.max_speed_mps);
     sp.max_trials = config.planner.social_max_trials;
     sp.robot_speed_mps = config.robot.max_speed_mps;
+    sp.robot_radius_m = config.robot.radius_m;
     sp.block_time_s = config.planner.block_time_s;
     if (auto s = social_.init(sp); !s) return s;
     executive_.attach(StageId::kBelief, belief_);
@@ -126,6 +129,8 @@ PlannerReport Firmware::planner_report() const {
   r.go = plan_.decisions(SocialAction::kGo);
   r.wait = plan_.decisions(SocialAction::kWait);
   r.avoid = plan_.decisions(SocialAction::kAvoid);
+  r.slow = plan_.decisions(SocialAction::kSlow);
+  r.side_step = plan_.decisions(SocialAction::kSideLeft) + plan_.decisions(SocialAction::kSideRight);
   r.trials_total = plan_.trials_total();
   r.trials_min = r.decisions() > 0 ? plan_.trials_min() : 0;
   r.trials_max = plan_.trials_max();

@@ -149,10 +149,11 @@ planner::GridCell Navigation::start_cell(planner::GridCell cell, double x_m, dou
   return best;
 }
 
-planner::FollowerCommand Navigation::follow(double x_m, double y_m, double yaw_rad) {
+planner::FollowerCommand Navigation::follow(double x_m, double y_m, double yaw_rad,
+                                            const planner::FollowerTarget& target) {
   if (state_ != NavigationState::kFollowing) return {};
   const planner::FollowerCommand cmd =
-      follower_.follow(path_, map_, x_m, y_m, yaw_rad, options_.follower);
+      follower_.follow(path_, map_, x_m, y_m, yaw_rad, options_.follower, target);
   if (cmd.arrived) state_ = NavigationState::kArrived;
   return cmd;
 }

@@ -8,6 +8,8 @@ namespace {
 
 // Slower than this, a person is standing (people walk at 0.4 m/s and more).
 constexpr double kStandingSpeedMps = 0.2;
+// Kept between the base and a wall when it steps aside.
+constexpr double kSideClearanceM = 0.05;
 
 }  // namespace
 
@@ -16,6 +18,9 @@ const char* to_string(SocialAction action) {
     case SocialAction::kGo: return "go";
     case SocialAction::kWait: return "wait";
     case SocialAction::kAvoid: return "avoid";
+    case SocialAction::kSlow: return "slow";
+    case SocialAction::kSideLeft: return "side-left";
+    case SocialAction::kSideRight: return "side-right";
   }
   return "?";
 }
@@ -31,6 +36,17 @@ hal::Status SocialPlanner::init(const SocialPlannerConfig& config) {
   sc.max_tree_particles = config.max_tree_particles;
   hal::Status ready = solver_->init(*model_, sc);
   if (!ready) return ready;
+  if (config.continuous) {
+    planner::ContinuousModelConfig cm = config.continuous_model;
+    cm.social = config.model;
+    cm.speed_mps = config.robot_speed_mps;
+    cm.grid_step_s = config.model.cell_m / std::max(0.05, config.robot_speed_mps);
+    cmodel_ = std::make_unique<planner::ContinuousSocialModel>(cm);
+    csolver_ = std::make_unique<planner::despot::Solver<planner::ContinuousSocialModel>>();
+    if (hal::Status c = csolver_->init(*cmodel_, sc); !c) return c;
+    cscenarios_ = std::make_unique<planner::ContinuousSocialModel::State[]>(config.scenarios);
+    samples_ = std::make_unique<planner::ContinuousSocialModel::PathSample[]>(kMaxSamples);
+  }
   scenarios_ = std::make_unique<planner::SocialModel::State[]>(config.scenarios);
   belief_ = std::make_unique<planner::PeopleBelief>();
   if (hal::Status b = belief_->init(config.belief); !b) return b;
@@ -47,13 +63,16 @@ void SocialPlanner::reset() {
   scenario_count_ = 0;
   belief_time_ns_ = -1;
   belief_stats_ = {};
+  sample_count_ = sample_index_ = 0;
+  offset_m_ = offset_target_m_ = 0.0;
   if (belief_ != nullptr) belief_->reset();
 }
 
 void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path,
                                  std::uint32_t plan_id, const hal::Odometry& pose,
                                  std::span<const perception::Track> tracks,
-                                 const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns) {
+                                 const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns,
+                                 const planner::SmoothPath* smooth, const planner::ObstacleMap* map) {
   scenario_count_ = 0;
   people_ = 0;
   have_path_ = false;
@@ -97,27 +116,39 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
   belief_stats_ = belief_->update(std::span<const planner::PersonReport>(reports.data(), n), dt_s, rng_);
 
   if (path.size() < 2) return;
-  const auto distance = [&](std::size_t k) {
-    return std::hypot(path[k].i - robot.i, path[k].j - robot.j);
-  };
-  // A new path (a plan, or an Avoid replan): find the robot on it again.
-  if (plan_id != plan_id_) {
+  const bool new_path = plan_id != plan_id_;
+  belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios), rng_);
+  if (config_.continuous) {
     plan_id_ = plan_id;
-    path_index_ = 0;
-    for (std::size_t k = 1; k < path.size(); ++k) {
-      if (distance(k) < distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
+    if (smooth == nullptr || map == nullptr || smooth->points.empty()) return;
+    build_continuous_scenarios(*smooth, *map, new_path, pose);
+  } else {
+    const auto distance = [&](std::size_t k) {
+      return std::hypot(path[k].i - robot.i, path[k].j - robot.j);
+    };
+    // A new path (a plan, or an Avoid replan): find the robot on it again.
+    if (new_path) {
+      plan_id_ = plan_id;
+      path_index_ = 0;
+      for (std::size_t k = 1; k < path.size(); ++k) {
+        if (distance(k) < distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
+      }
     }
+    // Move the index on while the robot is nearer a later cell (the path only goes forward).
+    for (std::size_t k = static_cast<std::size_t>(path_index_) + 1; k < path.size() && k < static_cast<std::size_t>(path_index_) + 8; ++k) {
+      if (distance(k) <= distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
+    }
+    const std::size_t ahead = std::min(path.size() - static_cast<std::size_t>(path_index_), planner::SocialModel::kMaxPath);
+    // In the goal's own cell the path is that one cell: the model ends there, and Go (the final
+    // approach) is chosen unless someone is within reach.
+    have_path_ = model_->set_path(std::span<const planner::GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead));
+    if (!have_path_) return;
+    build_grid_scenarios(grid);
   }
-  // Move the index on while the robot is nearer a later cell (the path only goes forward).
-  for (std::size_t k = static_cast<std::size_t>(path_index_) + 1; k < path.size() && k < static_cast<std::size_t>(path_index_) + 8; ++k) {
-    if (distance(k) <= distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
-  }
-  const std::size_t ahead = std::min(path.size() - static_cast<std::size_t>(path_index_), planner::SocialModel::kMaxPath);
-  // In the goal's own cell the path is that one cell: the model ends there, and Go (the final
-  // approach) is chosen unless someone is within reach.
-  have_path_ = model_->set_path(std::span<const planner::GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead));
-  if (!have_path_) return;
+  scenario_count_ = have_path_ ? config_.scenarios : 0;
+}
 
+void SocialPlanner::build_grid_scenarios(const planner::PlanningGrid& grid) {
   // The scenarios: draws from the belief, in the model's cells.
   const double cell = grid.resolution_m();
   const double step_s = cell / std::max(0.05, config_.robot_speed_mps);
@@ -127,7 +158,6 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
   // Below walking pace a hypothesis stands (the model then lets it shuffle at random): a track's
   // velocity spread round a person standing still is not a course.
   const double standing2 = kStandingSpeedMps * kStandingSpeedMps;
-  belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios), rng_);
   for (std::uint32_t k = 0; k < config_.scenarios; ++k) {
     planner::SocialModel::State& s = scenarios_[k];
     s = planner::SocialModel::State{};
@@ -142,17 +172,79 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
                                                   walking ? course(h.vy_mps) : std::int8_t{0}, h.aware, 1};
     }
   }
-  scenario_count_ = config_.scenarios;
 }
 
-SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
-                                     bool held) {
-  SocialDecision d;
-  d.people = people_;
-  if (!have_path_ || scenario_count_ == 0) {
-    d.no_path = true;
-    return d;  // Wait
+void SocialPlanner::build_continuous_scenarios(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
+                                               bool new_path, const hal::Odometry& pose) {
+  using planner::ContinuousSocialModel;
+  const auto& pts = smooth.points;
+  if (new_path) {
+    // The path every kSampleSpacingM, with the room the map leaves on either side for the base
+    // (checked against the map's obstacles at the base's radius: a coarse map's inflation may be
+    // less than that).
+    const double total = pts.back().s_m;
+    sample_count_ = std::min<std::size_t>(kMaxSamples, static_cast<std::size_t>(total / ContinuousSocialModel::kSampleSpacingM) + 1);
+    std::size_t k = 0;
+    const double max_offset = config_.continuous_model.max_offset_m;
+    const double clearance = config_.robot_radius_m + kSideClearanceM;
+    for (std::size_t n = 0; n < sample_count_; ++n) {
+      const double s_m = std::min(total, static_cast<double>(n) * ContinuousSocialModel::kSampleSpacingM);
+      while (k + 1 < pts.size() && pts[k + 1].s_m <= s_m) ++k;
+      const planner::PathPoint& p = pts[k];
+      ContinuousSocialModel::PathSample& out = samples_[n];
+      out.x_m = static_cast<float>(p.x_m);
+      out.y_m = static_cast<float>(p.y_m);
+      out.heading_rad = static_cast<float>(p.heading_rad);
+      const auto room = [&](double side) {
+        double free = 0.0;
+        for (double r = 0.05; r <= max_offset + 1e-9; r += 0.05) {
+          if (map.obstacle_near(p.x_m - side * r * std::sin(p.heading_rad), p.y_m + side * r * std::cos(p.heading_rad),
+                                clearance)) {
+            break;
+          }
+          free = r;
+        }
+        return static_cast<float>(free);
+      };
+      out.room_left_m = room(1.0);
+      out.room_right_m = room(-1.0);
+    }
+    if (sample_count_ > 0) {  // the last sample is the goal itself
+      samples_[sample_count_ - 1].x_m = static_cast<float>(pts.back().x_m);
+      samples_[sample_count_ - 1].y_m = static_cast<float>(pts.back().y_m);
+    }
+    sample_index_ = 0;
+    offset_target_m_ = 0.0;
   }
+  if (sample_count_ == 0) return;
+  // The robot's place on the path: the nearest sample a little ahead of the last (forward only),
+  // and its signed offset to the left.
+  const auto gap = [&](std::size_t n) { return std::hypot(samples_[n].x_m - pose.x_m, samples_[n].y_m - pose.y_m); };
+  const std::size_t window = new_path ? sample_count_ : 40;
+  for (std::size_t n = sample_index_ + 1; n < sample_count_ && n < sample_index_ + window; ++n) {
+    if (gap(n) < gap(sample_index_)) sample_index_ = n;
+  }
+  const ContinuousSocialModel::PathSample& here = samples_[sample_index_];
+  offset_m_ = -std::sin(here.heading_rad) * (pose.x_m - here.x_m) + std::cos(here.heading_rad) * (pose.y_m - here.y_m);
+  have_path_ = cmodel_->set_path(
+      std::span<const ContinuousSocialModel::PathSample>(&samples_[sample_index_], sample_count_ - sample_index_));
+  if (!have_path_) return;
+  const double d = std::clamp(offset_m_, -static_cast<double>(here.room_right_m), static_cast<double>(here.room_left_m));
+  for (std::uint32_t k = 0; k < config_.scenarios; ++k) {
+    ContinuousSocialModel::State& s = cscenarios_[k];
+    s = ContinuousSocialModel::State{};
+    s.d_m = static_cast<float>(d);
+    int m = 0;
+    for (const planner::PersonHypothesis& h : drawn_[k]) {
+      if (!h.present) continue;
+      s.people[static_cast<std::size_t>(m++)] = {h.x_m, h.y_m, h.vx_mps, h.vy_mps, h.aware, 1};
+    }
+  }
+}
+
+template <typename Model>
+int SocialPlanner::search(planner::despot::Solver<Model>& solver, std::span<const typename Model::State> scenarios,
+                          const hal::Clock& clock, hal::TimeNs deadline_ns, SocialDecision& d) {
   planner::despot::SearchLimits limits;
   if (config_.max_trials > 0) {
     // A fixed number of trials and no clock: the same decisions on any machine (tests and
@@ -163,12 +255,52 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
     limits.deadline_ns = deadline_ns;
   }
   planner::despot::SearchStats stats;
-  const auto chosen = solver_->search(std::span<const planner::SocialModel::State>(scenarios_.get(), scenario_count_),
-                                      rng_.next_u64(), limits, stats);
+  const auto chosen = solver.search(scenarios, rng_.next_u64(), limits, stats);
   d.trials = stats.trials;
   d.deadline_reached = stats.deadline_reached;
-  if (stats.trials == 0 && limits.clock != nullptr && clock.now_ns() >= deadline_ns) return d;  // no time: Wait
-  d.action = chosen.action == planner::SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
+  if (stats.trials == 0 && limits.clock != nullptr && clock.now_ns() >= deadline_ns) return -1;  // no time
+  return chosen.action;
+}
+
+SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
+                                     bool held) {
+  SocialDecision d;
+  d.people = people_;
+  if (!have_path_ || scenario_count_ == 0) {
+    d.no_path = true;
+    return d;  // Wait
+  }
+  if (config_.continuous) {
+    using planner::ContinuousSocialModel;
+    const int a = search(*csolver_, std::span<const ContinuousSocialModel::State>(cscenarios_.get(), scenario_count_),
+                         clock, deadline_ns, d);
+    if (a < 0) return d;  // no time: Wait
+    const ContinuousSocialModel::PathSample& here = samples_[sample_index_];
+    const double side = config_.continuous_model.side_step_m;
+    const double left = std::min<double>(here.room_left_m, config_.continuous_model.max_offset_m);
+    const double right = std::min<double>(here.room_right_m, config_.continuous_model.max_offset_m);
+    switch (a) {
+      case ContinuousSocialModel::kGo: d.action = SocialAction::kGo; break;
+      case ContinuousSocialModel::kSlow: d.action = SocialAction::kSlow; d.speed_scale = 0.5; break;
+      case ContinuousSocialModel::kSideLeft:
+        d.action = SocialAction::kSideLeft;
+        d.speed_scale = 0.5;
+        offset_target_m_ = std::clamp(offset_m_ + side, -right, left);
+        break;
+      case ContinuousSocialModel::kSideRight:
+        d.action = SocialAction::kSideRight;
+        d.speed_scale = 0.5;
+        offset_target_m_ = std::clamp(offset_m_ - side, -right, left);
+        break;
+      default: d.action = SocialAction::kWait; break;
+    }
+    d.lateral_offset_m = offset_target_m_;
+  } else {
+    const int a = search(*solver_, std::span<const planner::SocialModel::State>(scenarios_.get(), scenario_count_),
+                         clock, deadline_ns, d);
+    if (a < 0) return d;  // no time: Wait
+    d.action = a == planner::SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
+  }
   // Blocked: Wait chosen (or Go held by the protective field) without a break for the block time.
   if (d.action == SocialAction::kWait || held) {
     if (waiting_since_ns_ < 0) waiting_since_ns_ = world_now_ns;

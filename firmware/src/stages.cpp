@@ -46,7 +46,8 @@ void BeliefStage::run(const CycleContext& ctx) {
   const bool following = navigation_.state() == NavigationState::kFollowing;
   social_.build_belief(navigation_.grid(), following ? navigation_.grid_path().span() : std::span<const planner::GridCell>{},
                        navigation_.path_version(),
-                       snapshot_.odometry, people_.tracker().tracks().span(), awareness_.integrator(), ctx.world_now_ns);
+                       snapshot_.odometry, people_.tracker().tracks().span(), awareness_.integrator(), ctx.world_now_ns,
+                       &navigation_.path(), &navigation_.map());
 }
 
 void PlanStage::run(const CycleContext& ctx) {
@@ -75,7 +76,14 @@ void PlanStage::run(const CycleContext& ctx) {
     trials_max_ = std::max(trials_max_, decision_.trials);
     if (decision_.deadline_reached) ++deadline_cuts_;
     // Avoid goes on along the new path; with no way round the robot goes on waiting.
-    go = decision_.action == SocialAction::kGo || (decision_.action == SocialAction::kAvoid && avoid(ctx));
+    const SocialAction a = decision_.action;
+    go = a == SocialAction::kGo || a == SocialAction::kSlow || a == SocialAction::kSideLeft ||
+         a == SocialAction::kSideRight || (a == SocialAction::kAvoid && avoid(ctx));
+    target_.speed_scale = a == SocialAction::kAvoid ? 1.0 : decision_.speed_scale;
+    target_.lateral_offset_m = a == SocialAction::kAvoid ? 0.0 : decision_.lateral_offset_m;
+  } else {
+    target_.speed_scale = 1.0;
+    target_.lateral_offset_m = 0.0;
   }
   target_.mode = go ? MotionMode::kFollowPath : MotionMode::kHold;
   target_.cycle = ctx.cycle;
@@ -113,7 +121,8 @@ void ControlStage::run(const CycleContext& ctx) {
   target_.held_by_field = false;
   if (allowed && go) {
     const hal::Odometry& pose = snapshot_.odometry;
-    const planner::FollowerCommand follow = navigation_.follow(pose.x_m, pose.y_m, pose.yaw_rad);
+    const planner::FollowerCommand follow =
+        navigation_.follow(pose.x_m, pose.y_m, pose.yaw_rad, {target_.speed_scale, target_.lateral_offset_m});
     cmd.vx_mps = std::clamp(static_cast<float>(follow.v_mps), -limits_.max_speed_mps,
                             limits_.max_speed_mps);
     if (cmd.vx_mps > 0.0f && protective_field_blocked(snapshot_.scan, lidar_mount_, {pose.x_m, pose.y_m, pose.yaw_rad},

@@ -70,9 +70,9 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
     const PlannerReport& p = *planner;
     std::fprintf(out,
                  "planner decisions=%" PRIu64 " go=%" PRIu64 " wait=%" PRIu64 " avoid=%" PRIu64
-                 " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
+                 " slow=%" PRIu64 " side_step=%" PRIu64 " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
                  " belief_particles=%u belief_redraws=%" PRIu64 " protective_stops=%" PRIu64 "\n",
-                 p.decisions(), p.go, p.wait, p.avoid, p.trials_mean(), p.trials_min, p.trials_max, p.deadline_cut,
+                 p.decisions(), p.go, p.wait, p.avoid, p.slow, p.side_step, p.trials_mean(), p.trials_min, p.trials_max, p.deadline_cut,
                  p.belief_particles, p.belief_redraws, p.protective_stops);
   }
   std::fputs("cycle/period", out);
@@ -153,6 +153,8 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
     json.value("go", p.go);
     json.value("wait", p.wait);
     json.value("avoid", p.avoid);
+    json.value("slow", p.slow);
+    json.value("side_step", p.side_step);
     json.value("trials_mean", p.trials_mean());
     json.value("trials_min", p.trials_min);
     json.value("trials_max", p.trials_max);

@@ -128,6 +128,17 @@ bool ObstacleMap::obstacle_near(double x_m, double y_m, double tolerance_m) cons
   return false;
 }
 
+bool ObstacleMap::segment_keeps_clear(double x0_m, double y0_m, double x1_m, double y1_m, double clearance_m) const {
+  constexpr double kStepM = 0.05;
+  const double length = std::hypot(x1_m - x0_m, y1_m - y0_m);
+  const auto steps = static_cast<std::uint64_t>(std::ceil(length / kStepM));
+  for (std::uint64_t s = 0; s <= steps; ++s) {
+    const double t = steps == 0 ? 0.0 : static_cast<double>(s) / static_cast<double>(steps);
+    if (obstacle_near(x0_m + t * (x1_m - x0_m), y0_m + t * (y1_m - y0_m), clearance_m)) return false;
+  }
+  return true;
+}
+
 bool ObstacleMap::segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const {
   const double length = std::hypot(x1_m - x0_m, y1_m - y0_m);
   const auto steps = static_cast<std::uint64_t>(std::ceil(length / (0.25 * resolution_m_)));

@@ -7,7 +7,7 @@
 namespace socnav::planner {
 
 FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& map, double x,
-                                     double y, double yaw, const FollowerOptions& o) {
+                                     double y, double yaw, const FollowerOptions& o, const FollowerTarget& goal) {
   FollowerCommand cmd;
   const auto& pts = path.points;
   if (pts.empty()) {
@@ -38,8 +38,19 @@ FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& 
   while (target > progress_ && !map.segment_clear(x, y, pts[target].x_m, pts[target].y_m)) {
     --target;
   }
-  const double dx = pts[target].x_m - x;
-  const double dy = pts[target].y_m - y;
+  double tx = pts[target].x_m, ty = pts[target].y_m;
+  if (goal.lateral_offset_m != 0.0) {
+    // Back onto the path over the last metre: the goal is on it.
+    const double offset = goal.lateral_offset_m * std::clamp(last.s_m - pts[target].s_m, 0.0, 1.0);
+    const double ox = tx - offset * std::sin(pts[target].heading_rad);
+    const double oy = ty + offset * std::cos(pts[target].heading_rad);
+    if (map.segment_keeps_clear(x, y, ox, oy, o.offset_clearance_m)) {
+      tx = ox;
+      ty = oy;
+    }
+  }
+  const double dx = tx - x;
+  const double dy = ty - y;
   const double error = std::remainder(std::atan2(dy, dx) - yaw, 2.0 * std::numbers::pi);
   if (std::abs(error) > o.turn_in_place_rad) {
     cmd.w_radps = std::clamp(o.turn_gain * error, -o.max_yaw_rate_radps, o.max_yaw_rate_radps);
@@ -48,7 +59,7 @@ FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& 
   // Pure pursuit: the arc through the look-ahead point has curvature 2 sin(error) / distance.
   const double distance = std::max(std::hypot(dx, dy), 1e-6);
   const double curvature = 2.0 * std::sin(error) / distance;
-  double v = o.max_speed_mps * std::cos(error);
+  double v = std::clamp(goal.speed_scale, 0.0, 1.0) * o.max_speed_mps * std::cos(error);
   v = std::min(v, o.approach_gain * (last.s_m - pts[progress_].s_m + to_end));
   v = std::max(v, 0.0);
   double w = v * curvature;

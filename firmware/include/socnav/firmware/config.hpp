@@ -50,6 +50,9 @@ struct PlannerConfig {
   bool social = true;
   std::uint32_t social_scenarios = 100;   // K, the authors' prototype
   std::uint32_t belief_particles = 5000;  // K_b, the authors' prototype
+  // grid: the paper's model on 0.75 m cells (Go, Wait); continuous: people and robot in metres,
+  // with Slow and side-steps as well (beyond the paper).
+  hal::FixedString<32> social_model{"grid"};
   std::uint32_t social_max_trials = 0;    // 0: as many as the cycle's time allows; N: exactly N
   double block_time_s = 5.0;              // waiting this long leads to Avoid
   double aware_radius_m = 0.75;           // R_aware: an aware person lets the robot pass a cell away
@@ -71,6 +74,7 @@ struct ControllerConfig {
 };
 
 inline constexpr std::string_view kAwarenessModes[] = {"latched", "decaying"};
+inline constexpr std::string_view kSocialModels[] = {"grid", "continuous"};
 
 struct PerceptionConfig {
   // G(t) turns +1 once the integral of p_gaze exceeds this (the paper's epsilon).

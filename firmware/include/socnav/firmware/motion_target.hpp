@@ -12,6 +12,10 @@ enum class MotionMode : std::uint8_t {
 
 struct MotionTarget {
   MotionMode mode = MotionMode::kHold;
+  // kFollowPath: the share of full speed (Slow: one half) and the offset to the path's left (a
+  // side-step), as the continuous social model chose; 1 and 0 on the grid model.
+  double speed_scale = 1.0;
+  double lateral_offset_m = 0.0;
   std::uint64_t cycle = 0;  // the cycle that wrote it
   bool written = false;
   // Written back by the control stage: its protective field held the last Go. The plan stage

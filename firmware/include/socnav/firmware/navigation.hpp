@@ -67,7 +67,7 @@ class Navigation {
   std::uint32_t person_layer_overflows() const { return person_layer_overflows_; }
 
   // The follower's command for the robot at this pose (marks arrival).
-  planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad);
+  planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad, const planner::FollowerTarget& target = {});
 
   NavigationState state() const { return state_; }
   const planner::PlanningGrid& grid() const { return grid_; }

@@ -9,6 +9,7 @@ namespace socnav::firmware {
 struct PlannerReport {
   bool wired = false;
   std::uint64_t go = 0, wait = 0, avoid = 0;
+  std::uint64_t slow = 0, side_step = 0;  // the continuous variant's
   std::uint64_t trials_total = 0;
   std::uint32_t trials_max = 0;
   std::uint32_t trials_min = 0;
@@ -17,7 +18,7 @@ struct PlannerReport {
   std::uint64_t belief_redraws = 0;      // people no particle explained, drawn anew
   std::uint64_t protective_stops = 0;    // cycles the protective field held a Go
 
-  std::uint64_t decisions() const { return go + wait + avoid; }
+  std::uint64_t decisions() const { return go + wait + avoid + slow + side_step; }
   double trials_mean() const {
     return decisions() == 0 ? 0.0 : static_cast<double>(trials_total) / static_cast<double>(decisions());
   }

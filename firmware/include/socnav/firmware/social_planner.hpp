@@ -20,7 +20,9 @@
 #include "socnav/perception/awareness.hpp"
 #include "socnav/perception/person_tracker.hpp"
 #include "socnav/planner/despot/despot_solver.hpp"
+#include "socnav/planner/continuous_social_model.hpp"
 #include "socnav/planner/grid_path.hpp"
+#include "socnav/planner/obstacle_map.hpp"
 #include "socnav/planner/people_belief.hpp"
 #include "socnav/planner/planning_grid.hpp"
 #include "socnav/planner/social_model.hpp"
@@ -32,14 +34,19 @@ struct SocialPlannerConfig {
   std::uint32_t scenarios = 100;   // K, the authors' prototype
   std::uint32_t search_depth = 90;
   double robot_speed_mps = 0.22;   // one step = one cell at this speed
+  double robot_radius_m = 0.215;
   double block_time_s = 5.0;       // waiting this long leads to Avoid
   std::uint32_t max_trials = 0;    // N: exactly N trials per decision, no clock; 0: the deadline decides
   std::uint32_t max_vnodes = 60'000;
   std::uint32_t max_tree_particles = 400'000;
   planner::PeopleBeliefConfig belief;
+  // The continuous-position variant (metres; Go, Slow, Wait, side-steps) instead of the grid.
+  bool continuous = false;
+  planner::ContinuousModelConfig continuous_model;
 };
 
-enum class SocialAction : std::uint8_t { kGo, kWait, kAvoid };
+enum class SocialAction : std::uint8_t { kGo, kWait, kAvoid, kSlow, kSideLeft, kSideRight };
+inline constexpr int kSocialActionCount = 6;
 const char* to_string(SocialAction action);
 
 struct SocialDecision {
@@ -48,6 +55,9 @@ struct SocialDecision {
   std::uint32_t people = 0;  // in the window, planned for
   bool deadline_reached = false;
   bool no_path = false;
+  // For the control stage (continuous variant): share of full speed, offset to the path's left.
+  double speed_scale = 1.0;
+  double lateral_offset_m = 0.0;
 };
 
 class SocialPlanner {
@@ -57,22 +67,34 @@ class SocialPlanner {
 
   // belief: the scenarios from the tracks, for the robot at `pose` on `path` (`path_version`
   // changes when the path does).
-  // `world_now_ns` is the cycle's time, for the belief's prediction.
+  // `world_now_ns` is the cycle's time, for the belief's prediction. The continuous variant plans
+  // on `smooth` (the smoothed path) with the room `map` leaves beside it.
   void build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path, std::uint32_t path_version,
                     const hal::Odometry& pose, std::span<const perception::Track> tracks,
-                    const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns);
+                    const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns,
+                    const planner::SmoothPath* smooth = nullptr, const planner::ObstacleMap* map = nullptr);
   // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
   // was not carried out (the protective field stopped the base): it counts as waiting.
   SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
                         bool held = false);
 
   const planner::SocialModel& model() const { return *model_; }
+  bool continuous() const { return config_.continuous; }
   const planner::PeopleBelief& belief() const { return *belief_; }
   std::uint64_t belief_redraws() const { return belief_ != nullptr ? belief_->depletions() : 0; }
   const planner::PeopleBelief::UpdateStats& last_belief_update() const { return belief_stats_; }
   int path_index() const { return path_index_; }
 
  private:
+  static constexpr std::size_t kMaxSamples = 4096;  // the continuous variant's whole path, 409.6 m
+
+  void build_grid_scenarios(const planner::PlanningGrid& grid);
+  void build_continuous_scenarios(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
+                                  bool new_path, const hal::Odometry& pose);
+  template <typename Model>
+  int search(planner::despot::Solver<Model>& solver, std::span<const typename Model::State> scenarios,
+             const hal::Clock& clock, hal::TimeNs deadline_ns, SocialDecision& d);
+
   SocialPlannerConfig config_;
   std::unique_ptr<planner::SocialModel> model_;
   std::unique_ptr<planner::despot::Solver<planner::SocialModel>> solver_;
@@ -81,6 +103,14 @@ class SocialPlanner {
   std::unique_ptr<planner::PeopleBelief::Hypothesis[]> drawn_;
   planner::PeopleBelief::UpdateStats belief_stats_;
   hal::TimeNs belief_time_ns_ = -1;
+  std::unique_ptr<planner::ContinuousSocialModel> cmodel_;
+  std::unique_ptr<planner::despot::Solver<planner::ContinuousSocialModel>> csolver_;
+  std::unique_ptr<planner::ContinuousSocialModel::State[]> cscenarios_;
+  std::unique_ptr<planner::ContinuousSocialModel::PathSample[]> samples_;
+  std::size_t sample_count_ = 0;
+  std::size_t sample_index_ = 0;
+  double offset_m_ = 0.0;         // the robot's offset from the path now
+  double offset_target_m_ = 0.0;  // the offset asked of the control stage
   std::uint32_t scenario_count_ = 0;
   hal::Random rng_{0x50C1A1};
   std::uint32_t plan_id_ = 0xFFFFFFFF;

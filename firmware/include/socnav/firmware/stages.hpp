@@ -86,7 +86,7 @@ class PlanStage final : public StageHook {
   hal::TimeNs margin_ns_ = 0;
   hal::TimeNs budget_ns_ = 0;
   SocialDecision decision_;
-  std::array<std::uint64_t, 3> counts_{};
+  std::array<std::uint64_t, kSocialActionCount> counts_{};
   std::uint64_t trials_total_ = 0;
   std::uint32_t trials_min_ = UINT32_MAX;
   std::uint32_t trials_max_ = 0;

@@ -40,6 +40,9 @@ class ObstacleMap {
   // Whether the map has an obstacle (occupied or unknown pixel, or the outside) within
   // `tolerance_m` of (x, y): a sensor return there is the map's own wall, not something new.
   bool obstacle_near(double x_m, double y_m, double tolerance_m) const;
+  // Whether every point of the segment (every 5 cm) is farther than `clearance_m` from the map's
+  // obstacles: a check independent of the inflation, for moves off the planned path.
+  bool segment_keeps_clear(double x0_m, double y0_m, double x1_m, double y1_m, double clearance_m) const;
   // Whether every point of the segment is unblocked (sampled at a quarter pixel).
   bool segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const;
 

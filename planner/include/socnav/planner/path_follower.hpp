@@ -19,6 +19,14 @@ struct FollowerOptions {
   double turn_gain = 2.0;          // yaw rate per radian of heading error when turning in place
   double approach_gain = 0.8;      // speed per metre left near the end (1/s)
   std::size_t search_window = 200;  // path points ahead searched for the robot's progress
+  double offset_clearance_m = 0.265;  // kept from walls off the path: the base's radius and 5 cm
+};
+
+// What the local planner asks of the follower beyond the path: a share of the full speed (Slow)
+// and a lateral offset to the path's left (a side-step of the continuous social model).
+struct FollowerTarget {
+  double speed_scale = 1.0;
+  double lateral_offset_m = 0.0;
 };
 
 struct FollowerCommand {
@@ -30,8 +38,10 @@ struct FollowerCommand {
 class PathFollower {
  public:
   void reset() { progress_ = 0; }
+  // The pursuit point is moved `target.lateral_offset_m` to the path's left when the way to it is
+  // clear, else it stays on the path.
   FollowerCommand follow(const SmoothPath& path, const ObstacleMap& map, double x_m, double y_m,
-                         double yaw_rad, const FollowerOptions& options);
+                         double yaw_rad, const FollowerOptions& options, const FollowerTarget& target = {});
   // Index of the path point nearest the robot (never moves backwards).
   std::size_t progress() const { return progress_; }
 

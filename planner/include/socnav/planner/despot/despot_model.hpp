@@ -2,6 +2,7 @@
 // What the DESPOT solver asks of a POMDP model (Somani, Ye, Hsu & Lee, NIPS 2013; Ye et al.,
 // JAIR 2017): a deterministic simulative model driven by random numbers, so that a scenario (a
 // start state and a stream of random numbers) fixes a whole trajectory for a policy.
+#include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <span>
@@ -25,6 +26,12 @@ class StepRandom {
   double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
   std::uint32_t below(std::uint32_t n) {
     return static_cast<std::uint32_t>(((next_u64() >> 32) * n) >> 32);
+  }
+  // Standard normal (Box-Muller; one of the pair, so each call consumes two numbers).
+  double normal() {
+    const double u1 = 1.0 - uniform();  // (0, 1]
+    const double u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
   }
 
  private:
