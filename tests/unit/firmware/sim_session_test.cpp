@@ -261,5 +261,27 @@ TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
   EXPECT_GT(result.min_person_distance_m, 0.5);
 }
 
+// The continuous variant in the loop: the paper's scenario to the goal, clear of the walls while
+// it slows and steps aside, with no heap after the run's set-up.
+TEST(SimSession, TheContinuousVariantReachesTheGoalWithoutTheHeap) {
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.planner.social_model.assign("continuous");
+  config.sim.lidar_link.assign("direct");
+  ASSERT_TRUE(session->init(config));
+  auto scenario = hal::sim::make_scenario("paper", 3);
+  ASSERT_TRUE(scenario);
+  ASSERT_TRUE(session->begin_run(scenario.value(), 3));
+  const hal::alloc::Scope scope;
+  SimRunResult result;
+  session->run_cycles(1200, result);
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_TRUE(result.reached_goal);
+  EXPECT_EQ(result.wall_contacts, 0u);
+  EXPECT_EQ(result.person_collisions_driven, 0u);
+  const PlanStage& plan = session->firmware().plan_stage();
+  EXPECT_GT(plan.decisions(SocialAction::kGo), 0u);
+}
+
 }  // namespace
 }  // namespace socnav::firmware

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "socnav/planner/despot/despot_solver.hpp"
+#include "plan_once.hpp"
 
 namespace socnav::planner {
 namespace {
@@ -27,22 +27,7 @@ SocialModel::State with_person(int i, int j, bool aware, int vi = 0, int vj = 0)
   return s;
 }
 
-// The action DESPOT chooses from a certain belief, with a fixed number of trials.
-int plan(const SocialModel& model, const SocialModel::State& start) {
-  despot::SolverConfig config;
-  config.scenarios = 100;  // the authors' prototype
-  config.max_vnodes = config.max_qnodes = 60'000;
-  config.max_tree_particles = 400'000;
-  auto solver = std::make_unique<despot::Solver<SocialModel>>();
-  EXPECT_TRUE(solver->init(model, config));
-  std::vector<SocialModel::State> starts(config.scenarios, start);
-  despot::SearchLimits limits;
-  limits.max_trials = 300;
-  despot::SearchStats stats;
-  const int action = solver->search(starts, 11, limits, stats).action;
-  EXPECT_TRUE(solver->bounds_consistent());
-  return action;
-}
+int plan(const SocialModel& model, const SocialModel::State& start) { return plan_once(model, start); }
 
 class SocialModelTest : public ::testing::Test {
  protected:
