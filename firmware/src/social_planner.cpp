@@ -237,7 +237,7 @@ void SocialPlanner::build_continuous_scenarios(const planner::SmoothPath& smooth
     int m = 0;
     for (const planner::PersonHypothesis& h : drawn_[k]) {
       if (!h.present) continue;
-      s.people[static_cast<std::size_t>(m++)] = {h.x_m, h.y_m, h.vx_mps, h.vy_mps, h.aware, 1};
+      s.people[static_cast<std::size_t>(m++)] = h;
     }
   }
 }

@@ -1,14 +1,12 @@
 #include "socnav/planner/continuous_social_model.hpp"
 
+#include "socnav/planner/person_report.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace socnav::planner {
 namespace {
-
-// A floor for reports the model calls impossible, as in the grid model: one odd report must not
-// empty the belief.
-constexpr double kFloor = 1e-4;
 
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
@@ -79,7 +77,7 @@ void ContinuousSocialModel::advance(int action, double s_m, double d_m, double& 
 std::uint8_t ContinuousSocialModel::encode(double dx, double dy, bool aware) const {
   const auto bin = [&](double v) { return static_cast<int>(std::floor((v + config_.window_half_m) / bin_m_)); };
   const int bi = bin(dx), bj = bin(dy);
-  if (bi < 0 || bj < 0 || bi >= kBins || bj >= kBins) return kAbsent;
+  if (bi < 0 || bj < 0 || bi >= kBins || bj >= kBins) return kNotReported;
   return static_cast<std::uint8_t>((bi * kBins + bj) | (aware ? 0x80 : 0));
 }
 
@@ -118,7 +116,7 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
   obs = 0;
   for (int k = 0; k < kMaxPeople; ++k) {
     const Person& p = s.people[static_cast<std::size_t>(k)];
-    std::uint8_t code = kAbsent;
+    std::uint8_t code = kNotReported;
     if (p.present && rng.uniform() >= w.observe_miss) {
       const double dx = p.x_m - rx + config_.observe_sigma_m * rng.normal();
       const double dy = p.y_m - ry + config_.observe_sigma_m * rng.normal();
@@ -131,34 +129,21 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
 }
 
 double ContinuousSocialModel::observation_probability(const State& s, int, despot::Observation obs) const {
-  const SocialModelConfig& w = config_.social;
   double rx = 0.0, ry = 0.0;
   position(s.s_m, s.d_m, rx, ry);
-  const double sigma = config_.observe_sigma_m;
+  // The chance that the noisy report of the true offset falls in bin b.
+  const auto in_bin = [&](int b, double offset) {
+    const double lo = -config_.window_half_m + b * bin_m_;
+    return normal_cdf((lo + bin_m_ - offset) / config_.observe_sigma_m) -
+           normal_cdf((lo - offset) / config_.observe_sigma_m);
+  };
   double probability = 1.0;
   for (int k = 0; k < kMaxPeople; ++k) {
     const Person& p = s.people[static_cast<std::size_t>(k)];
-    const auto code = static_cast<std::uint8_t>((obs >> (8 * k)) & 0xFF);
-    if (!p.present) {
-      probability *= code == kAbsent ? 1.0 : kFloor;
-      continue;
-    }
-    if (code == kAbsent) {
-      probability *= w.observe_miss;  // a miss, or seen beyond the window
-      continue;
-    }
-    const int cell = code & 0x7F;
-    const int bi = cell / kBins, bj = cell % kBins;
-    // The chance that the noisy report of the true offset falls in the observed bin.
-    const auto in_bin = [&](int b, double offset) {
-      const double lo = -config_.window_half_m + b * bin_m_;
-      return normal_cdf((lo + bin_m_ - offset) / sigma) - normal_cdf((lo - offset) / sigma);
-    };
-    double p_bin = in_bin(bi, p.x_m - rx) * in_bin(bj, p.y_m - ry);
-    p_bin = std::max(p_bin, kFloor);
-    const bool aware_seen = (code & 0x80) != 0;
-    p_bin *= aware_seen == (p.aware != 0) ? 1.0 - w.awareness_error : w.awareness_error;
-    probability *= (1.0 - w.observe_miss) * p_bin;
+    probability *= person_report_probability(person_code(obs, k), p.present != 0, p.aware != 0, config_.social,
+                                              [&](int cell) {
+                                                return in_bin(cell / kBins, p.x_m - rx) * in_bin(cell % kBins, p.y_m - ry);
+                                              });
   }
   return probability;
 }

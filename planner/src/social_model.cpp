@@ -1,5 +1,7 @@
 #include "socnav/planner/social_model.hpp"
 
+#include "socnav/planner/person_report.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -47,7 +49,7 @@ bool SocialModel::collides(const State& s, int index) const {
 
 std::uint8_t SocialModel::encode_person(const Person& p, GridCell robot, bool aware) const {
   const int di = p.i - robot.i, dj = p.j - robot.j;
-  if (std::abs(di) > kWindowHalf || std::abs(dj) > kWindowHalf) return kAbsent;
+  if (std::abs(di) > kWindowHalf || std::abs(dj) > kWindowHalf) return kNotReported;
   const int cell = (di + kWindowHalf) * (2 * kWindowHalf + 1) + (dj + kWindowHalf);  // 0..120
   return static_cast<std::uint8_t>(cell | (aware ? 0x80 : 0));
 }
@@ -57,7 +59,7 @@ despot::Observation SocialModel::exact_observation(const State& s) const {
   despot::Observation obs = 0;
   for (int k = 0; k < kMaxPeople; ++k) {
     const Person& p = s.people[static_cast<std::size_t>(k)];
-    const std::uint8_t code = p.present ? encode_person(p, robot, p.aware != 0) : kAbsent;
+    const std::uint8_t code = p.present ? encode_person(p, robot, p.aware != 0) : kNotReported;
     obs |= static_cast<despot::Observation>(code) << (8 * k);
   }
   return obs;
@@ -100,7 +102,7 @@ bool SocialModel::step(State& s, despot::StepRandom& rng, int action, double& re
   obs = 0;
   for (int k = 0; k < kMaxPeople; ++k) {
     const Person& p = s.people[static_cast<std::size_t>(k)];
-    std::uint8_t code = kAbsent;
+    std::uint8_t code = kNotReported;
     if (p.present && rng.uniform() >= config_.observe_miss) {
       Person seen = p;
       if (rng.uniform() >= config_.observe_exact) {
@@ -118,29 +120,14 @@ bool SocialModel::step(State& s, despot::StepRandom& rng, int action, double& re
 
 double SocialModel::observation_probability(const State& s, int, despot::Observation obs) const {
   const GridCell robot = cell_at(s.index);
-  // A floor for reports the model calls impossible (a jump of two cells, a person the state does
-  // not have): the tracker is not the model, and one odd report must not empty the belief.
-  constexpr double kFloor = 1e-4;
   double probability = 1.0;
   for (int k = 0; k < kMaxPeople; ++k) {
     const Person& p = s.people[static_cast<std::size_t>(k)];
-    const auto code = static_cast<std::uint8_t>((obs >> (8 * k)) & 0xFF);
-    if (!p.present) {
-      probability *= code == kAbsent ? 1.0 : kFloor;
-      continue;
-    }
-    if (code == kAbsent) {
-      probability *= config_.observe_miss;
-      continue;
-    }
-    const int cell = code & 0x7F;
-    const int di = cell / (2 * kWindowHalf + 1) - kWindowHalf, dj = cell % (2 * kWindowHalf + 1) - kWindowHalf;
-    const int oi = robot.i + di, oj = robot.j + dj;
-    const int off = std::abs(oi - p.i) + std::abs(oj - p.j);
-    double cell_p = off == 0 ? config_.observe_exact : off == 1 ? (1.0 - config_.observe_exact) / 4.0 : kFloor;
-    const bool aware_seen = (code & 0x80) != 0;
-    cell_p *= aware_seen == (p.aware != 0) ? 1.0 - config_.awareness_error : config_.awareness_error;
-    probability *= (1.0 - config_.observe_miss) * cell_p;
+    probability *= person_report_probability(person_code(obs, k), p.present != 0, p.aware != 0, config_, [&](int cell) {
+      const int di = cell / (2 * kWindowHalf + 1) - kWindowHalf, dj = cell % (2 * kWindowHalf + 1) - kWindowHalf;
+      const int off = std::abs(robot.i + di - p.i) + std::abs(robot.j + dj - p.j);
+      return off == 0 ? config_.observe_exact : off == 1 ? (1.0 - config_.observe_exact) / 4.0 : 0.0;
+    });
   }
   return probability;
 }

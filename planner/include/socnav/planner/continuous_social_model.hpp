@@ -20,6 +20,7 @@
 #include <span>
 
 #include "socnav/planner/despot/despot_model.hpp"
+#include "socnav/planner/people_belief.hpp"
 #include "socnav/planner/social_model.hpp"
 
 namespace socnav::planner {
@@ -45,12 +46,7 @@ class ContinuousSocialModel {
   static constexpr int kBins = 11;                  // observation bins per axis
   enum Action : int { kGo, kSlow, kWait, kSideLeft, kSideRight, kActionCount };
 
-  struct Person {
-    float x_m = 0.0f, y_m = 0.0f;
-    float vx_mps = 0.0f, vy_mps = 0.0f;
-    std::uint8_t aware = 0;
-    std::uint8_t present = 0;
-  };
+  using Person = PersonHypothesis;  // the belief's hypotheses are this model's people
   struct State {
     float s_m = 0.0f;  // along the path
     float d_m = 0.0f;  // to its left
@@ -83,7 +79,6 @@ class ContinuousSocialModel {
   const ContinuousModelConfig& config() const { return config_; }
 
  private:
-  static constexpr std::uint8_t kAbsent = 127;
   const PathSample& sample_at(double s_m) const;
   std::uint8_t encode(double dx, double dy, bool aware) const;
   void advance(int action, double s_m, double d_m, double& next_s, double& next_d) const;

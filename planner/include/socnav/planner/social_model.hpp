@@ -80,7 +80,6 @@ class SocialModel {
   const SocialModelConfig& config() const { return config_; }
 
  private:
-  static constexpr std::uint8_t kAbsent = 127;
   std::uint8_t encode_person(const Person& p, GridCell robot, bool aware) const;
 
   SocialModelConfig config_;
