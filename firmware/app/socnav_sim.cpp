@@ -140,6 +140,7 @@ int main(int argc, char** argv) {
               fw::kTargetName.data());
   std::printf("%5s %9s %-4s %7s %10s %6s %7s %8s %9s\n", "seed", "aware", "goal", "cycles",
               "collisions", "walls", "held", "path_m", "closest_m");
+  fw::PlannerReport planner;  // summed over the runs
   for (std::uint64_t k = 0; k < runs; ++k) {
     auto scenario = map_path != nullptr ? g_session.map_scenario(start_x, start_y, goal_x, goal_y)
                                         : sim::make_scenario(scenario_name, seed + k);
@@ -154,6 +155,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     print_run_row(result);
+    planner.add(g_session.firmware().planner_report());
     if (svg_dir != nullptr) {
       char path[512];
       std::snprintf(path, sizeof path, "%s/run_%03" PRIu64 "_seed_%" PRIu64 ".svg", svg_dir, k,
@@ -193,7 +195,6 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("\n");
-  const fw::PlannerReport planner = g_session.firmware().planner_report();
   fw::print_timing_report(g_session.firmware().executive(), stdout, &planner);
 
   if (const char* json_path = cli.text("json", nullptr)) {
@@ -201,6 +202,7 @@ int main(int argc, char** argv) {
     report.program = "socnav_sim";
     report.firmware = &g_session.firmware();
     report.navigation = &nav;
+    report.planner = &planner;
     report.scenario = scenario_name;
     report.seed = seed;
     report.host_stub = true;

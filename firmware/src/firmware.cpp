@@ -115,6 +115,7 @@ void Firmware::begin_run() {
   awareness_.reset();
   social_.reset();
   plan_.reset();
+  control_.reset();
   telemetry_.clear();
   events_.clear();
 }

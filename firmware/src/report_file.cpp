@@ -25,7 +25,7 @@ hal::Status write_report_file(const char* path, const ReportContents& c) {
     json.value("seed", c.seed);
   }
   if (c.navigation != nullptr) write_navigation_json(*c.navigation, json);
-  const PlannerReport planner = c.firmware->planner_report();
+  const PlannerReport planner = c.planner != nullptr ? *c.planner : c.firmware->planner_report();
   write_timing_json(c.firmware->executive(), json, &planner);
   MemoryFigures memory = memory_figures(*c.firmware);
   if (c.host_stub) {

@@ -49,6 +49,7 @@ hal::Status PeopleBelief::init(const PeopleBeliefConfig& config) {
 
 void PeopleBelief::reset() {
   slot_ids_.fill(kFree);
+  depletions_ = 0;
   for (std::uint32_t n = 0; n < config_.particles; ++n) {
     particles_[n] = Hypothesis{};
     weights_[n] = 1.0 / config_.particles;

@@ -19,6 +19,23 @@ struct PlannerReport {
   std::uint64_t protective_stops = 0;    // cycles the protective field held a Go
 
   std::uint64_t decisions() const { return go + wait + avoid + slow + side_step; }
+  // Adds another run's figures (a simulation's runs, summed).
+  void add(const PlannerReport& o) {
+    const bool had = decisions() > 0;
+    wired = wired || o.wired;
+    go += o.go;
+    wait += o.wait;
+    avoid += o.avoid;
+    slow += o.slow;
+    side_step += o.side_step;
+    trials_total += o.trials_total;
+    if (o.decisions() > 0) trials_min = had ? (o.trials_min < trials_min ? o.trials_min : trials_min) : o.trials_min;
+    trials_max = o.trials_max > trials_max ? o.trials_max : trials_max;
+    deadline_cut += o.deadline_cut;
+    belief_particles = o.belief_particles;
+    belief_redraws += o.belief_redraws;
+    protective_stops += o.protective_stops;
+  }
   double trials_mean() const {
     return decisions() == 0 ? 0.0 : static_cast<double>(trials_total) / static_cast<double>(decisions());
   }

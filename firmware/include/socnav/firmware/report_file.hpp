@@ -13,6 +13,7 @@ struct ReportContents {
   const char* program = "";
   const Firmware* firmware = nullptr;
   const NavigationSummary* navigation = nullptr;  // simulated runs only
+  const PlannerReport* planner = nullptr;         // all runs' figures; default: the firmware's last
   const char* scenario = nullptr;
   std::uint64_t seed = 0;
   bool host_stub = false;  // ran on the simulated world

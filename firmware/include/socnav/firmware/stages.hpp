@@ -120,6 +120,7 @@ class ControlStage final : public StageHook {
   const hal::VelocityCommand& last_command() const { return last_command_; }
   // Cycles in which the protective field held the base against the planner's Go.
   std::uint64_t protective_stops() const { return protective_stops_; }
+  void reset() { protective_stops_ = 0; }
 
  private:
   const RobotIo& io_;

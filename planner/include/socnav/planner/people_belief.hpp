@@ -70,7 +70,7 @@ class PeopleBelief {
   };
 
   hal::Status init(const PeopleBeliefConfig& config);
-  void reset();  // no one
+  void reset();  // no one (and no depletions counted)
 
   // One cycle: `reports` (at most kMaxPeople, any order) after `dt_s` since the last update.
   UpdateStats update(std::span<const PersonReport> reports, double dt_s, hal::Random& rng);
