@@ -267,11 +267,12 @@ TEST(SimSession, TheContinuousVariantReachesTheGoalWithoutTheHeap) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
   config.planner.social_model.assign("continuous");
-  // Its rollouts cost more than the grid model's: a lighter search keeps emulated runs (aarch64
-  // under qemu) inside the cycle, where the supervisor would otherwise stop the robot for missed
-  // deadlines.
-  config.planner.social_scenarios = 30;
-  config.planner.social_max_trials = 10;
+  // Its rollouts cost more than the grid model's: a lighter search and belief keep emulated runs
+  // (aarch64 and armhf under qemu) inside the cycle, where the supervisor would otherwise stop the
+  // robot for missed deadlines.
+  config.planner.social_scenarios = 20;
+  config.planner.social_max_trials = 5;
+  config.planner.belief_particles = 1000;
   config.sim.lidar_link.assign("direct");
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("paper", 3);
