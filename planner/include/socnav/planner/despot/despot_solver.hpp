@@ -55,6 +55,10 @@ struct SearchStats {
   bool pool_exhausted = false;
   bool deadline_reached = false;
   bool gap_closed = false;
+  // A trial expanded nothing and moved neither root bound: every node on the way has a weighted
+  // excess uncertainty of zero or less for this target gap, so each further trial would be the
+  // same one. The search ends there rather than at the deadline (its answer is the same).
+  bool converged = false;
   hal::TimeNs longest_trial_ns = 0;
 };
 
@@ -132,9 +136,16 @@ class Solver {
           break;
         }
       }
+      const std::uint32_t nodes_before = vnode_count_;
+      const double lower_before = vnodes_[root_].lower, upper_before = vnodes_[root_].upper;
       const std::uint32_t leaf = trial();
       backup(leaf);
       ++stats.trials;
+      if (vnode_count_ == nodes_before && vnodes_[root_].lower == lower_before &&
+          vnodes_[root_].upper == upper_before) {
+        stats.converged = true;
+        break;
+      }
       if (clock != nullptr) {
         stats.longest_trial_ns = std::max(stats.longest_trial_ns, clock->now_ns() - start_ns);
       }
