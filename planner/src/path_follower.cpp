@@ -5,6 +5,12 @@
 #include <numbers>
 
 namespace socnav::planner {
+namespace {
+
+// Farther than this from the nearest path point, the robot is off its path.
+constexpr double kOffPathM = 0.10;
+
+}  // namespace
 
 FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& map, double x,
                                      double y, double yaw, const FollowerOptions& o, const FollowerTarget& goal) {
@@ -35,9 +41,14 @@ FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& 
   while (target + 1 < pts.size() && pts[target].s_m < pts[progress_].s_m + o.lookahead_m) {
     ++target;
   }
-  while (target > progress_ && !map.segment_clear(x, y, pts[target].x_m, pts[target].y_m)) {
-    --target;
-  }
+  // Off the path (a side-step, or pushed off it), the way back must also keep the base's
+  // clearance from the walls: the inflated map alone does not on a coarse map.
+  const bool off_path = goal.lateral_offset_m != 0.0 || best > kOffPathM;
+  const auto clear_to = [&](std::size_t k) {
+    return map.segment_clear(x, y, pts[k].x_m, pts[k].y_m) &&
+           (!off_path || map.segment_keeps_clear(x, y, pts[k].x_m, pts[k].y_m, o.offset_clearance_m));
+  };
+  while (target > progress_ && !clear_to(target)) --target;
   double tx = pts[target].x_m, ty = pts[target].y_m;
   if (goal.lateral_offset_m != 0.0) {
     // Back onto the path over the last metre: the goal is on it.
