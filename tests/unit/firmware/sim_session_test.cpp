@@ -280,7 +280,9 @@ TEST(SimSession, TheContinuousVariantReachesTheGoalWithoutTheHeap) {
   ASSERT_TRUE(session->begin_run(scenario.value(), 3));
   const hal::alloc::Scope scope;
   SimRunResult result;
-  session->run_cycles(1200, result);
+  // About 600 cycles on the host. Under emulation some cycles overrun the real-time period and
+  // the supervisor rightly holds the robot for them, so the run is given twice the scenario's time.
+  session->run_cycles(2400, result);
   EXPECT_EQ(scope.allocations(), 0u);
   EXPECT_TRUE(result.reached_goal);
   EXPECT_EQ(result.wall_contacts, 0u);
