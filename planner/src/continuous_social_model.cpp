@@ -1,5 +1,6 @@
 #include "socnav/planner/continuous_social_model.hpp"
 
+#include "socnav/planner/closest_approach.hpp"
 #include "socnav/planner/person_report.hpp"
 
 #include <algorithm>
@@ -86,8 +87,10 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
   const SocialModelConfig& w = config_.social;
   double next_s = 0.0, next_d = 0.0;
   advance(action, s.s_m, s.d_m, next_s, next_d);
-  double rx = 0.0, ry = 0.0;
+  double rx = 0.0, ry = 0.0, rx0 = 0.0, ry0 = 0.0;
   position(next_s, next_d, rx, ry);
+  position(s.s_m, s.d_m, rx0, ry0);
+  bool collided = false;
   const double T = config_.step_s;
   const double walk_sigma = config_.deviation_mps * T;
   for (Person& p : s.people) {
@@ -97,10 +100,14 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
     const double tx = p.x_m + p.vx_mps * T + sigma * rng.normal();
     const double ty = p.y_m + p.vy_mps * T + sigma * rng.normal();
     // An aware person does not step close to where the robot is going: they wait for it.
+    const double x0 = p.x_m, y0 = p.y_m;
     if (!(p.aware && std::hypot(tx - rx, ty - ry) < w.aware_radius_m)) {
       p.x_m = static_cast<float>(tx);
       p.y_m = static_cast<float>(ty);
     }
+    // Within reach at any moment of the step, not only at its end.
+    const double rho = p.aware ? w.aware_radius_m : w.non_aware_radius_m;
+    if (closest_approach({rx0, ry0, rx, ry}, {x0, y0, p.x_m, p.y_m}) < rho) collided = true;
     if (std::abs(p.x_m - rx) > config_.window_half_m || std::abs(p.y_m - ry) > config_.window_half_m) p.present = 0;
   }
   s.s_m = static_cast<float>(next_s);
@@ -110,7 +117,7 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
   if (action == kSlow) time_cost += 0.5 * w.wait_reward;
   if (action == kSideLeft || action == kSideRight) time_cost += 0.5 * w.wait_reward + 0.5 * w.step_reward;
   reward = time_scale_ * time_cost;
-  if (collides(s, next_s, next_d)) reward += w.collision_reward;
+  if (collided) reward += w.collision_reward;
   const bool done = next_s >= path_length_m() - 1e-6;
   if (done) reward += w.goal_reward;
   obs = 0;

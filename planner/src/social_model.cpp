@@ -1,5 +1,6 @@
 #include "socnav/planner/social_model.hpp"
 
+#include "socnav/planner/closest_approach.hpp"
 #include "socnav/planner/person_report.hpp"
 
 #include <algorithm>
@@ -70,6 +71,8 @@ bool SocialModel::step(State& s, despot::StepRandom& rng, int action, double& re
   const int last = static_cast<int>(path_length_) - 1;
   const int next = action == kGo ? std::min(s.index + 1, last) : s.index;
   const GridCell robot = cell_at(next);
+  const GridCell robot_was = cell_at(s.index);
+  bool collided = false;
   for (Person& p : s.people) {
     if (!p.present) continue;
     int ti = p.i + p.vi, tj = p.j + p.vj;
@@ -81,17 +84,33 @@ bool SocialModel::step(State& s, despot::StepRandom& rng, int action, double& re
       ti += static_cast<int>(rng.below(3)) - 1;
       tj += static_cast<int>(rng.below(3)) - 1;
     }
+    bool yielded = false;
     if (p.aware && ti == robot.i && tj == robot.j) {  // an aware person yields the robot's cell
       ti = p.i;
       tj = p.j;
+      yielded = true;
     }
+    // Within reach at any moment of the step, not only at its end: a walker covers two or three
+    // cells while the robot covers one, and can pass through it between the ends. The sweep
+    // follows the course of such a walker; the random shuffle and deviation are where the person
+    // may be at the end (a cell's uncertainty, not a walk), so only the end counts for them. So
+    // it is for a course of one cell a step (under 0.33 m/s: hard to tell from a standing
+    // person's velocity noise, and sweeping it makes the robot shy of anyone standing near its
+    // way); what such a course could cross between the ends is within a cell anyway.
+    const double rho = p.aware ? config_.aware_radius_m : config_.non_aware_radius_m;
+    double least = std::hypot(ti - robot.i, tj - robot.j);
+    if (!yielded && std::max(std::abs(p.vi), std::abs(p.vj)) >= 2) {
+      least = std::min(least, closest_approach({1.0 * robot_was.i, 1.0 * robot_was.j, 1.0 * robot.i, 1.0 * robot.j},
+                                               {1.0 * p.i, 1.0 * p.j, 1.0 * (p.i + p.vi), 1.0 * (p.j + p.vj)}));
+    }
+    if (config_.cell_m * least < rho) collided = true;
     p.i = static_cast<std::int16_t>(ti);
     p.j = static_cast<std::int16_t>(tj);
     if (std::abs(ti - robot.i) > kWindowHalf || std::abs(tj - robot.j) > kWindowHalf) p.present = 0;
   }
   s.index = static_cast<std::int16_t>(next);
   reward = config_.step_reward + (action == kWait ? config_.wait_reward : 0.0);
-  if (collides(s, next)) reward += config_.collision_reward;
+  if (collided) reward += config_.collision_reward;
   if (next >= last) {
     reward += config_.goal_reward;
     obs = exact_observation(s);

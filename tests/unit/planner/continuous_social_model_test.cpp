@@ -58,6 +58,25 @@ TEST_F(ContinuousSocialModelTest, MovesAndCostsAsTheGridModelPerSecond) {
   EXPECT_NEAR(reward, scale * -2.0 + 2000.0, 1e-9);
 }
 
+TEST(ContinuousSocialModelSweep, ARunnerWhoPassesThroughTheRobotWithinAStepCollides) {
+  ContinuousModelConfig config;
+  config.deviation_mps = 0.0;  // the runner keeps the course exactly
+  Model model(config);
+  ASSERT_TRUE(model.set_path(straight_path()));
+  // From (2, 1.6) at (-2, -1.6) m/s for the 1.5 s step while the robot goes 0.33 m: 2.6 m apart at
+  // the start and 1.55 m at the end (farther than R_non_aware), 0.13 m a second into the step.
+  Model::State s = with_person(2.0f, 1.6f, false, -2.0f, -1.6f);
+  StepRandom rng(5);
+  double reward = 0.0;
+  Observation obs = 0;
+  model.step(s, rng, Model::kGo, reward, obs);
+  double x = 0.0, y = 0.0;
+  model.position(s.s_m, s.d_m, x, y);
+  EXPECT_GT(std::hypot(s.people[0].x_m - x, s.people[0].y_m - y), 1.5);
+  const double scale = 1.5 / (0.75 / 0.22);
+  EXPECT_NEAR(reward, scale * -2.0 - 4000.0, 1e-9);
+}
+
 TEST_F(ContinuousSocialModelTest, SideStepsStopAtTheWall) {
   ASSERT_TRUE(model_.set_path(straight_path(0.2f)));
   StepRandom rng(1);

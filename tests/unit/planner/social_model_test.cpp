@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -80,6 +81,30 @@ TEST_F(SocialModelTest, AnAwarePersonYieldsTheRobotsCell) {
     if (s.people[0].i == 1 && s.people[0].j == 0) ++unaware_entered;
   }
   EXPECT_GT(unaware_entered, 1500);  // walks on, 80 % plus deviations that land there
+}
+
+TEST(SocialModelSweep, AWalkerWhoPassesThroughTheRobotWithinAStepCollides) {
+  // No deviations: the walker keeps its course exactly.
+  SocialModelConfig config;
+  config.deviation = 0.0;
+  SocialModel model(config);
+  const auto path = straight_path();
+  ASSERT_TRUE(model.set_path(path));
+  // Walking (-3, -3) cells a step from (2, 2) while the robot goes (0, 0) -> (1, 0): at the ends
+  // 2.1 and 1.7 m apart, farther than R_non_aware (1.5 m), but half way through the step the
+  // walker passes 0.3 m from the robot.
+  SocialModel::State s = with_person(2, 2, false, -3, -3);
+  StepRandom rng(5);
+  double reward = 0.0;
+  Observation obs = 0;
+  model.step(s, rng, SocialModel::kGo, reward, obs);
+  EXPECT_EQ(s.people[0].i, -1);
+  EXPECT_GT(0.75 * std::hypot(s.people[0].i - 1, s.people[0].j - 0), 1.5);
+  EXPECT_DOUBLE_EQ(reward, -2.0 - 4000.0);
+  // The same walker one row further off passes no nearer than 1.5 m: no penalty.
+  SocialModel::State far = with_person(2, 5, false, -3, -3);
+  model.step(far, rng, SocialModel::kGo, reward, obs);
+  EXPECT_DOUBLE_EQ(reward, -2.0);
 }
 
 TEST_F(SocialModelTest, ObservationsMatchTheirProbability) {
