@@ -10,6 +10,8 @@ namespace {
 constexpr double kAwareClearanceM = 0.15;
 // How far from the robot's base a wanderer turns away, as from a wall.
 constexpr double kWandererClearanceM = 0.10;
+// Slower than this the robot is standing, and an aware person walks round it.
+constexpr double kStandingRobotMps = 0.02;
 // The robot's speed towards a person above which a contact counts as the robot's doing.
 constexpr double kDrivenSpeedMps = 0.02;
 
@@ -87,7 +89,12 @@ void SimWorld::step_physics(TimeNs dt_ns) {
     // short and let it pass, as the planner's model expects. The unaware walk on.
     if (!person.looks_at_robot()) continue;
     const auto gap = [&](Point2 p) { return std::hypot(p.x_m - robot.x_m, p.y_m - robot.y_m); };
-    if (gap(person.position()) < keep_m && gap(person.position()) < gap(before)) person.hold_at(before);
+    if (gap(person.position()) >= keep_m || gap(person.position()) >= gap(before)) continue;
+    const Point2 wanted = person.position();
+    person.hold_at(before);
+    // A robot that stands still is not going to pass: they walk round it instead, sideways to
+    // it on the side their way leads, as people do round anything standing in a corridor.
+    if (std::abs(robot_.v_mps()) < kStandingRobotMps) step_round(person, before, wanted, robot, dt_ns);
   }
   move_robot(dt_ns);
   clock_.advance(dt_ns);
@@ -98,6 +105,22 @@ void SimWorld::step_physics(TimeNs dt_ns) {
     stats_.reached_goal = true;
     stats_.goal_time_ns = clock_.now_ns();
   }
+}
+
+void SimWorld::step_round(SimPerson& person, Point2 from, Point2 wanted, const RobotPose& robot, TimeNs dt_ns) {
+  const double ux = from.x_m - robot.x_m, uy = from.y_m - robot.y_m;
+  const double gap = std::hypot(ux, uy);
+  const double stride = std::hypot(wanted.x_m - from.x_m, wanted.y_m - from.y_m);
+  if (gap <= 0.0 || stride <= 0.0) return;
+  // The tangent to the circle round the robot, on the side of the way they wanted to go.
+  double tx = -uy / gap, ty = ux / gap;
+  if (tx * (wanted.x_m - from.x_m) + ty * (wanted.y_m - from.y_m) < 0.0) {
+    tx = -tx;
+    ty = -ty;
+  }
+  const Point2 next{from.x_m + stride * tx, from.y_m + stride * ty};
+  if (map_.disc_collides(next.x_m, next.y_m, SimPerson::kBodyRadiusM)) return;  // held: no room
+  person.move_to(next, dt_ns);
 }
 
 void SimWorld::move_robot(TimeNs dt_ns) {

@@ -68,6 +68,39 @@ TEST(SimWorld, WallsStopTheRobot) {
   EXPECT_LE(world->robot().pose().y_m, 2.25 - world->robot().limits().radius_m + 0.01);
 }
 
+// A walker on a straight line through a robot that stands still for 15 s; returns the contacts.
+std::uint32_t walk_through_standing_robot(bool looks_at_robot, Point2& end) {
+  auto world = std::make_unique<SimWorld>();
+  auto scenario = make_scenario("empty", 1);
+  EXPECT_TRUE(scenario);
+  Scenario s = scenario.value();
+  s.robot_start = {1.875, 1.125, 0.0};
+  PersonSpec walker;
+  walker.start = {4.0, 1.125};
+  walker.mode = WalkMode::kWaypoints;
+  (void)walker.waypoints.try_push_back({0.2, 1.125});
+  walker.speed_mps = 0.6;
+  walker.looks_at_robot = looks_at_robot;
+  (void)s.people.try_push_back(walker);
+  WorldSettings settings;
+  settings.render_camera_images = false;
+  EXPECT_TRUE(world->load(s, settings, 1));
+  for (int c = 0; c < 150; ++c) world->step(100 * kNsPerMs);
+  end = world->people()[0].position();
+  return world->stats().person_collisions;
+}
+
+TEST(SimWorld, AnAwareWalkerGoesRoundARobotThatStandsStill) {
+  Point2 end;
+  // Aware: they do not walk into the robot, and do not wait for it for ever either: they go
+  // round it and reach their waypoint.
+  EXPECT_EQ(walk_through_standing_robot(true, end), 0u);
+  EXPECT_NEAR(end.x_m, 0.2, 0.15);
+  EXPECT_NEAR(end.y_m, 1.125, 0.15);
+  // Unaware: they walk on into it.
+  EXPECT_GE(walk_through_standing_robot(false, end), 1u);
+}
+
 TEST(SimWorld, StepsWithoutTheHeapImagesIncluded) {
   auto world = std::make_unique<SimWorld>();
   auto scenario = make_scenario("paper", 5);

@@ -63,6 +63,8 @@ class SimWorld {
  private:
   void step_physics(TimeNs dt_ns);
   void move_robot(TimeNs dt_ns);
+  // An aware person who would step nearer a robot standing still walks round it instead.
+  void step_round(SimPerson& person, Point2 from, Point2 wanted, const RobotPose& robot, TimeNs dt_ns);
   void render_due_sensors(TimeNs from_ns, TimeNs to_ns);
 
   VirtualClock clock_;
