@@ -91,6 +91,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.u32("devices.base.command_timeout_ms", c.devices.base_command_timeout_ms, 20, 2'000,
         "the base stops when no command arrived for this long");
 
+  v.f64("perception.static_map_tolerance_m", c.perception.static_map_tolerance_m, 0.0, 1.0,
+        "leg candidates this near an obstacle of the static map are taken for it, not tracked "
+        "(0: track them all)");
   v.f64("perception.awareness.epsilon_s", c.perception.awareness_epsilon_s, 0.1, 60.0,
         "eye contact (integral of p_gaze) after which a person counts as aware");
   v.choice("perception.awareness.mode", c.perception.awareness_mode, kAwarenessModes,

@@ -59,6 +59,7 @@ hal::Status Firmware::init(const Config& config) {
   executive_.configure(config.stage_table(), config.loop.period_us);
   const perception::Pose2 lidar_mount{config.robot.lidar_x_m, config.robot.lidar_y_m, config.robot.lidar_yaw_rad};
   track_.set_lidar_mount(lidar_mount);
+  track_.set_static_map(&navigation_.map(), config.perception.static_map_tolerance_m);
   ProtectiveFieldConfig field;
   field.enabled = config.controller.protective_field;
   field.robot_radius_m = config.robot.radius_m;
@@ -112,6 +113,7 @@ void Firmware::begin_run() {
   snapshot_.scans_received = snapshot_.frames_received = 0;
   motion_target_ = MotionTarget{};
   people_.reset();
+  track_.reset();
   awareness_.reset();
   social_.reset();
   plan_.reset();

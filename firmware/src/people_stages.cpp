@@ -10,8 +10,21 @@ void TrackStage::run(const CycleContext&) {
   if (!snapshot_.scan_is_new) return;
   const hal::Odometry& o = snapshot_.odometry;
   const perception::Pose2 base{o.x_m, o.y_m, o.yaw_rad};
-  fusion_.fuse(people_.legs().people.span(), camera_.people.span(), camera_.valid, fused_);
-  people_.track(snapshot_.scan.stamp_ns, base * mount_, fused_.people.span());
+  const perception::Pose2 sensor = base * mount_;
+  unexplained_.clear();
+  for (const perception::PersonCandidate& c : people_.legs().people) {
+    if (map_ != nullptr && map_tolerance_m_ > 0.0 && map_->width() > 0) {
+      double x = 0.0, y = 0.0;
+      sensor.to_world(c.x_m, c.y_m, x, y);
+      if (map_->obstacle_near(x, y, map_tolerance_m_)) {
+        ++map_explained_;
+        continue;
+      }
+    }
+    (void)unexplained_.try_push_back(c);  // same capacity as the detector's list
+  }
+  fusion_.fuse(unexplained_.span(), camera_.people.span(), camera_.valid, fused_);
+  people_.track(snapshot_.scan.stamp_ns, sensor, fused_.people.span());
 }
 
 void AwarenessStage::configure(const perception::AwarenessConfig& config, double period_s) {

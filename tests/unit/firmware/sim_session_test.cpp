@@ -227,6 +227,34 @@ namespace {
 // makes it wait at a distance; after the block time it replans round them (Avoid), keeping
 // R_non_aware from them, and reaches the goal without touching them. An open hall, so that
 // there is a polite way round.
+// Confirmed tracks after a few seconds parked among the depot map's posts (nobody about).
+std::size_t tracks_among_posts(double static_map_tolerance_m, std::uint64_t& explained) {
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.perception.static_map_tolerance_m = static_map_tolerance_m;
+  EXPECT_TRUE(session->init(config));
+  EXPECT_TRUE(session->load_map_file(SOCNAV_SOURCE_DIR "/tests/data/maps/depot.yaml"));
+  auto scenario = session->map_scenario(19.0, 7.7, 19.3, 7.7);
+  EXPECT_TRUE(scenario);
+  EXPECT_TRUE(session->begin_run(scenario.value(), 1));
+  SimRunResult result;
+  session->run_cycles(50, result, /*stop_at_goal=*/false);
+  std::size_t confirmed = 0;
+  for (const perception::Track& t : session->firmware().people().tracker().tracks()) confirmed += t.confirmed ? 1 : 0;
+  explained = session->firmware().track_stage().map_explained();
+  return confirmed;
+}
+
+TEST(SimSession, LegsTheStaticMapExplainsAreNotTracked) {
+  std::uint64_t explained = 0;
+  // Without the map's check the depot's posts, either side of the robot, are leg-like enough to
+  // be tracked as people standing still (who would hold the robot in the aisle for good).
+  EXPECT_GE(tracks_among_posts(0.0, explained), 1u);
+  EXPECT_EQ(explained, 0u);
+  EXPECT_EQ(tracks_among_posts(0.15, explained), 0u);
+  EXPECT_GT(explained, 0u);
+}
+
 TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
   static constexpr std::string_view kHall[] = {
       "################", "#..............#", "#..............#", "#..............#",

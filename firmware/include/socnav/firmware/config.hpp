@@ -77,6 +77,9 @@ inline constexpr std::string_view kAwarenessModes[] = {"latched", "decaying"};
 inline constexpr std::string_view kSocialModels[] = {"grid", "continuous"};
 
 struct PerceptionConfig {
+  // Leg candidates this near an obstacle of the static map are the map's (a post, a table leg),
+  // not a person's: 0.15 m is a leg's radius and the map's usual misalignment; 0 keeps them all.
+  double static_map_tolerance_m = 0.15;
   // G(t) turns +1 once the integral of p_gaze exceeds this (the paper's epsilon).
   double awareness_epsilon_s = 5.0;
   // latched: aware for the rest of the track once reached (the paper's experiment); decaying:

@@ -2,13 +2,17 @@
 // The laser path in the loop: `legs` finds leg patterns in the new scan; `track` fuses them with
 // the camera's people (when a person detector delivers them: CameraPeople), carries them into the
 // odometry frame (odometry times the lidar's mount) and updates the Kalman tracks. Both run only
-// on a new scan; the tracks are what the planner will read.
+// on a new scan; the tracks are what the planner will read. Leg candidates the static map explains
+// (a table leg, a post, the edge of a shelf next to a mapped wall) are dropped before tracking: a
+// person standing still there could not be told from the furniture by the laser anyway, and a
+// phantom "person" tracked at a doorway would hold the robot there for good.
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
 #include "socnav/hal/static_vector.hpp"
 #include "socnav/perception/awareness.hpp"
 #include "socnav/perception/laser_people.hpp"
 #include "socnav/perception/measurement_fusion.hpp"
+#include "socnav/planner/obstacle_map.hpp"
 
 namespace socnav::firmware {
 
@@ -35,8 +39,17 @@ class TrackStage final : public StageHook {
   TrackStage(const SensorSnapshot& snapshot, const CameraPeople& camera, perception::LaserPeople& people)
       : snapshot_(snapshot), camera_(camera), people_(people) {}
   void set_lidar_mount(const perception::Pose2& mount) { mount_ = mount; }
+  // Candidates within `tolerance_m` of an obstacle of `map` (in the odometry frame) are the map's;
+  // no map (nullptr), or a tolerance of 0, keeps them all.
+  void set_static_map(const planner::ObstacleMap* map, double tolerance_m) {
+    map_ = map;
+    map_tolerance_m_ = tolerance_m;
+  }
   void run(const CycleContext& ctx) override;
   const perception::FusionResult& fused() const { return fused_; }
+  // Leg candidates dropped because the static map explains them, since the last reset.
+  std::uint64_t map_explained() const { return map_explained_; }
+  void reset() { map_explained_ = 0; }
 
  private:
   const SensorSnapshot& snapshot_;
@@ -45,6 +58,10 @@ class TrackStage final : public StageHook {
   perception::MeasurementFusion fusion_;
   perception::FusionResult fused_;
   perception::Pose2 mount_;
+  const planner::ObstacleMap* map_ = nullptr;
+  double map_tolerance_m_ = 0.0;
+  hal::StaticVector<perception::PersonCandidate, perception::LegDetection::kMaxCandidates> unexplained_;
+  std::uint64_t map_explained_ = 0;
 };
 
 // awareness: each track's eye contact, from the camera person it was fused with this cycle
