@@ -37,7 +37,6 @@ constexpr std::uint16_t kEventPlanned = 300;
 constexpr std::uint16_t kEventPlanFailed = 301;
 constexpr std::uint16_t kEventAvoid = 302;
 constexpr std::uint16_t kEventAvoidFailed = 303;
-constexpr std::uint16_t kEventArrived = 302;
 
 }  // namespace
 
