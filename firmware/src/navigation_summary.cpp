@@ -12,12 +12,16 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
   double time_sum = 0.0;
   double aware_sum = 0.0, non_aware_sum = 0.0;
   std::uint64_t aware_n = 0, non_aware_n = 0;
+  double known_sum = 0.0;
+  std::uint64_t known_n = 0;
   for (const SimRunResult& r : runs) {
     ++s.runs;
     aware_sum += r.wait_distance_aware_sum_m;
     aware_n += r.wait_cycles_aware;
     non_aware_sum += r.wait_distance_non_aware_sum_m;
     non_aware_n += r.wait_cycles_non_aware;
+    known_sum += r.wait_distance_aware_known_sum_m;
+    known_n += r.wait_cycles_aware_known;
     s.collisions += r.person_collisions;
     s.collisions_driven += r.person_collisions_driven;
     s.wall_contacts += r.wall_contacts;
@@ -42,6 +46,10 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
   // Per cycle of waiting, so that a long wait weighs as much as it lasts.
   if (aware_n > 0) s.wait_distance_aware_mean_m = aware_sum / static_cast<double>(aware_n);
   if (non_aware_n > 0) s.wait_distance_non_aware_mean_m = non_aware_sum / static_cast<double>(non_aware_n);
+  if (known_n > 0) s.wait_distance_aware_known_mean_m = known_sum / static_cast<double>(known_n);
+  if (aware_n > known_n) {
+    s.wait_distance_aware_unknown_mean_m = (aware_sum - known_sum) / static_cast<double>(aware_n - known_n);
+  }
   return s;
 }
 
@@ -57,6 +65,8 @@ void write_navigation_json(const NavigationSummary& s, JsonWriter& json) {
   json.value("time_to_goal_mean_s", s.time_to_goal_mean_s);
   json.value("wait_distance_aware_mean_m", s.wait_distance_aware_mean_m);
   json.value("wait_distance_non_aware_mean_m", s.wait_distance_non_aware_mean_m);
+  json.value("wait_distance_aware_known_mean_m", s.wait_distance_aware_known_mean_m);
+  json.value("wait_distance_aware_unknown_mean_m", s.wait_distance_aware_unknown_mean_m);
   json.end_object();
 }
 

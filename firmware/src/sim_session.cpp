@@ -131,23 +131,45 @@ void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool
   result.stopped_cycles = firmware_.supervisor().stopped_cycles();
 }
 
+bool SimSession::robot_knew_aware(hal::sim::Point2 person) const {
+  // The confirmed track nearest the person, within a cell (the odometry frame is the world's).
+  constexpr double kSameM = 0.75;
+  double best = kSameM;
+  bool known = false;
+  for (const perception::Track& t : firmware_.people().tracker().tracks()) {
+    if (!t.confirmed) continue;
+    const double d = std::hypot(t.state(0) - person.x_m, t.state(1) - person.y_m);
+    if (d < best) {
+      best = d;
+      known = firmware_.awareness().awareness(t.id) == 1;
+    }
+  }
+  return known;
+}
+
 void SimSession::record_wait(SimRunResult& result) const {
   const SocialDecision& d = firmware_.plan_stage().last_decision();
   if (d.action != SocialAction::kWait || d.no_path || !firmware_.config().planner.social) return;
   const hal::sim::RobotPose& robot = world_.robot().pose();
   double closest = std::numeric_limits<double>::infinity();
   bool aware = false;
+  hal::sim::Point2 closest_at;
   for (const hal::sim::SimPerson& p : world_.people()) {
     const double dist = std::hypot(p.position().x_m - robot.x_m, p.position().y_m - robot.y_m);
     if (dist < closest) {
       closest = dist;
       aware = p.looks_at_robot();
+      closest_at = p.position();
     }
   }
   if (!std::isfinite(closest)) return;
   if (aware) {
     result.wait_distance_aware_sum_m += closest;
     ++result.wait_cycles_aware;
+    if (robot_knew_aware(closest_at)) {
+      result.wait_distance_aware_known_sum_m += closest;
+      ++result.wait_cycles_aware_known;
+    }
   } else {
     result.wait_distance_non_aware_sum_m += closest;
     ++result.wait_cycles_non_aware;

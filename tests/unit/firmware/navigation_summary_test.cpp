@@ -15,6 +15,8 @@ TEST(NavigationSummary, AveragesStepsOverArrivalsAndWaitDistancesPerCycle) {
   runs[0].goal_time_s = 48.0;
   runs[0].wait_distance_aware_sum_m = 3.0;  // two cycles at 1.5 m
   runs[0].wait_cycles_aware = 2;
+  runs[0].wait_distance_aware_known_sum_m = 1.5;  // one of them once the robot knew
+  runs[0].wait_cycles_aware_known = 1;
   runs[1].reached_goal = true;
   runs[1].steps_to_goal = 16.0;
   runs[1].goal_time_s = 55.0;
@@ -32,6 +34,8 @@ TEST(NavigationSummary, AveragesStepsOverArrivalsAndWaitDistancesPerCycle) {
   EXPECT_NEAR(s.steps_std, std::sqrt(2.0), 1e-12);
   EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 4.8 / 3.0);
   EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.25);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_known_mean_m, 1.5);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_unknown_mean_m, 3.3 / 2.0);
   // No waiting at all: the figures stay undefined (null in the JSON).
   const NavigationSummary none = summarise(std::vector<SimRunResult>(1));
   EXPECT_TRUE(std::isnan(none.wait_distance_aware_mean_m));

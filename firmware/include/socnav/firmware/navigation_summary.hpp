@@ -23,6 +23,9 @@ struct NavigationSummary {
   // NaN (null in JSON) until a planner stage chooses Wait.
   double wait_distance_aware_mean_m = std::numeric_limits<double>::quiet_NaN();
   double wait_distance_non_aware_mean_m = std::numeric_limits<double>::quiet_NaN();
+  // The aware people split by whether the robot had learnt it yet (G = +1 on their track).
+  double wait_distance_aware_known_mean_m = std::numeric_limits<double>::quiet_NaN();
+  double wait_distance_aware_unknown_mean_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 NavigationSummary summarise(std::span<const SimRunResult> runs);

@@ -39,6 +39,10 @@ struct SimRunResult {
   std::uint64_t wait_cycles_aware = 0;
   double wait_distance_non_aware_sum_m = 0.0;
   std::uint64_t wait_cycles_non_aware = 0;
+  // The aware part again, of the cycles when the robot already took that person for aware (the
+  // track nearest them had G = +1): the paper's simulation set G by hand; here it is learnt.
+  double wait_distance_aware_known_sum_m = 0.0;
+  std::uint64_t wait_cycles_aware_known = 0;
 };
 
 // Where each person was at each cycle of the current run, for the pictures.
@@ -95,6 +99,8 @@ class SimSession {
   void report_camera_people();
   // The wait-distance figures of the paper, from this cycle's decision and the world's truth.
   void record_wait(SimRunResult& result) const;
+  // Whether the robot's track of the person at `person` (world frame) had G = +1.
+  bool robot_knew_aware(hal::sim::Point2 person) const;
   // The loaded map's cells for the simulated world (non-zero = wall), and the built-in map's
   // pixel states for the robot's map.
   std::array<std::uint8_t, hal::sim::SimMap::kMaxCells> map_cells_{};
