@@ -13,16 +13,6 @@ Tag::Tag() {
   floor_.build(10, 5, kRows);  // fits the capacities by construction
 }
 
-Observation Tag::observe(const State& s) {
-  return static_cast<Observation>(s.robot) * 2 + (s.robot == s.opponent ? 1 : 0);
-}
-
-bool Tag::step(State& s, StepRandom& rng, int action, double& reward, Observation& obs) const {
-  const bool tagged = floor_.play(s.robot, s.opponent, action, rng, reward);
-  obs = observe(s);
-  return tagged;
-}
-
 double Tag::observation_probability(const State& s, int, Observation obs) const {
   return observe(s) == obs ? 1.0 : 0.0;
 }

@@ -114,17 +114,4 @@ void TagFloor::solve_seen_game() {
   }
 }
 
-bool TagFloor::play(std::uint8_t& robot, std::uint8_t& opponent, int action, StepRandom& rng,
-                    double& reward) const {
-  if (action == kTag && robot == opponent) {
-    reward = 10.0;
-    return true;
-  }
-  reward = action == kTag ? -10.0 : -1.0;
-  // The opponent moves away from where the robot is now.
-  opponent = static_cast<std::uint8_t>(opponent_after(robot, opponent, static_cast<int>(rng.below(kOpponentOutcomes))));
-  robot = static_cast<std::uint8_t>(move(robot, action));
-  return false;
-}
-
 }  // namespace socnav::planner::despot

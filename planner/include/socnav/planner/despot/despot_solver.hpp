@@ -105,8 +105,12 @@ class Solver {
     const std::uint32_t k = std::min<std::uint32_t>(config_.scenarios,
                                                     static_cast<std::uint32_t>(starts.size()));
     hal::Random streams(stream_seed);
-    for (std::size_t i = 0; i < std::size_t{k} * config_.search_depth; ++i) {
-      streams_[i] = streams.next_u64();
+    // Drawn scenario by scenario, stored depth by depth: a rollout steps every particle of a node
+    // (in scenario order) at one depth, and reads them one after the other.
+    for (std::uint32_t scenario = 0; scenario < k; ++scenario) {
+      for (std::uint32_t depth = 0; depth < config_.search_depth; ++depth) {
+        streams_[std::size_t{depth} * config_.scenarios + scenario] = streams.next_u64();
+      }
     }
     const double weight = 1.0 / k;
     for (std::uint32_t i = 0; i < k; ++i) particles_[i] = P{starts[i], weight, i};
@@ -224,7 +228,7 @@ class Solver {
   }
 
   std::uint64_t stream(std::uint32_t scenario, std::uint32_t depth) const {
-    return streams_[std::size_t{scenario} * config_.search_depth + depth];
+    return streams_[std::size_t{depth} * config_.scenarios + scenario];
   }
 
   // The default policy from the node's particles: its first action and its weighted value,

@@ -23,7 +23,11 @@ class Tag : public TagActions {
 
   int num_actions() const { return kActionCount; }
   double discount() const { return TagFloor::kDiscount; }
-  bool step(State& s, StepRandom& rng, int action, double& reward, Observation& obs) const;
+  bool step(State& s, StepRandom& rng, int action, double& reward, Observation& obs) const {
+    const bool tagged = floor_.play(s.robot, s.opponent, action, rng, reward);
+    obs = observe(s);
+    return tagged;
+  }
   double observation_probability(const State& s, int action, Observation obs) const;
   State sample_initial(StepRandom& rng) const;
   // The initial belief of an episode that starts in `truth`: the robot's cell is known.
@@ -40,7 +44,9 @@ class Tag : public TagActions {
   int y_of(int cell) const { return floor_.y_of(cell); }
   int distance(int a, int b) const { return floor_.distance(a, b); }
   int move(int cell, int action) const { return floor_.move(cell, action); }
-  static Observation observe(const State& s);
+  static Observation observe(const State& s) {
+    return static_cast<Observation>(s.robot) * 2 + (s.robot == s.opponent ? 1 : 0);
+  }
 
  private:
   TagFloor floor_;

@@ -50,9 +50,20 @@ class TagFloor : public TagActions {
     return opponent_next_[robot][opponent][outcome];
   }
 
-  // One step of the game for both players. True when the tag ended it.
+  // One step of the game for both players. True when the tag ended it. Inline: the searches'
+  // rollouts are mostly this.
   bool play(std::uint8_t& robot, std::uint8_t& opponent, int action, StepRandom& rng,
-            double& reward) const;
+            double& reward) const {
+    if (action == kTag && robot == opponent) {
+      reward = 10.0;
+      return true;
+    }
+    reward = action == kTag ? -10.0 : -1.0;
+    // The opponent moves away from where the robot is now.
+    opponent = static_cast<std::uint8_t>(opponent_after(robot, opponent, static_cast<int>(rng.below(kOpponentOutcomes))));
+    robot = static_cast<std::uint8_t>(move(robot, action));
+    return false;
+  }
 
   // The optimal value of the game if the robot always saw the opponent: the fully observable
   // MDP, solved at build. An upper bound on the value of any belief over these states.
