@@ -97,7 +97,7 @@ bool PlanStage::avoid(const CycleContext& ctx) {
   for (const perception::Track& t : people_.tracker().tracks()) {
     if (!t.confirmed) continue;
     const bool aware = awareness_.integrator().awareness(t.id) == 1;
-    people[n++] = {t.state(0), t.state(1), aware ? m.aware_radius_m : m.non_aware_radius_m};
+    people[n++] = {t.state(0), t.state(1), m.collision_radius_m(aware)};
   }
   const hal::Odometry& pose = snapshot_.odometry;
   const hal::Status replanned = navigation_.avoid(std::span<const PersonPosition>(people.data(), n), pose.x_m, pose.y_m);

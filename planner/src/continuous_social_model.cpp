@@ -52,8 +52,7 @@ bool ContinuousSocialModel::collides(const State& s, double s_m, double d_m) con
   position(s_m, d_m, rx, ry);
   for (const Person& p : s.people) {
     if (!p.present) continue;
-    const double rho = p.aware ? config_.social.aware_radius_m : config_.social.non_aware_radius_m;
-    if (std::hypot(p.x_m - rx, p.y_m - ry) < rho) return true;
+    if (std::hypot(p.x_m - rx, p.y_m - ry) < config_.social.collision_radius_m(p.aware != 0)) return true;
   }
   return false;
 }
@@ -106,8 +105,9 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
       p.y_m = static_cast<float>(ty);
     }
     // Within reach at any moment of the step, not only at its end.
-    const double rho = p.aware ? w.aware_radius_m : w.non_aware_radius_m;
-    if (closest_approach({rx0, ry0, rx, ry}, {x0, y0, p.x_m, p.y_m}) < rho) collided = true;
+    if (closest_approach({rx0, ry0, rx, ry}, {x0, y0, p.x_m, p.y_m}) < w.collision_radius_m(p.aware != 0)) {
+      collided = true;
+    }
     if (std::abs(p.x_m - rx) > config_.window_half_m || std::abs(p.y_m - ry) > config_.window_half_m) p.present = 0;
   }
   s.s_m = static_cast<float>(next_s);

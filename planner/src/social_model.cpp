@@ -43,7 +43,7 @@ bool SocialModel::collides(const State& s, int index) const {
   for (const Person& p : s.people) {
     if (!p.present) continue;
     const double d = config_.cell_m * std::hypot(p.i - robot.i, p.j - robot.j);
-    if (d < (p.aware ? config_.aware_radius_m : config_.non_aware_radius_m)) return true;
+    if (d < config_.collision_radius_m(p.aware != 0)) return true;
   }
   return false;
 }
@@ -90,20 +90,18 @@ bool SocialModel::step(State& s, despot::StepRandom& rng, int action, double& re
       tj = p.j;
       yielded = true;
     }
-    // Within reach at any moment of the step, not only at its end: a walker covers two or three
-    // cells while the robot covers one, and can pass through it between the ends. The sweep
-    // follows the course of such a walker; the random shuffle and deviation are where the person
-    // may be at the end (a cell's uncertainty, not a walk), so only the end counts for them. So
-    // it is for a course of one cell a step (under 0.33 m/s: hard to tell from a standing
-    // person's velocity noise, and sweeping it makes the robot shy of anyone standing near its
-    // way); what such a course could cross between the ends is within a cell anyway.
-    const double rho = p.aware ? config_.aware_radius_m : config_.non_aware_radius_m;
+    // Within reach at any moment of the step, not only at its end: a walker on a course of two or
+    // three cells a step can pass through the robot between the ends, so that course is swept.
+    // The random shuffle and deviation are where the person may be at the end (a cell's
+    // uncertainty, not a walk), and a one-cell course is mostly a standing person's velocity
+    // noise (sweeping it kept the robot from passing anyone standing near its way): for them
+    // the end alone counts.
     double least = std::hypot(ti - robot.i, tj - robot.j);
     if (!yielded && std::max(std::abs(p.vi), std::abs(p.vj)) >= 2) {
       least = std::min(least, closest_approach({1.0 * robot_was.i, 1.0 * robot_was.j, 1.0 * robot.i, 1.0 * robot.j},
                                                {1.0 * p.i, 1.0 * p.j, 1.0 * (p.i + p.vi), 1.0 * (p.j + p.vj)}));
     }
-    if (config_.cell_m * least < rho) collided = true;
+    if (config_.cell_m * least < config_.collision_radius_m(p.aware != 0)) collided = true;
     p.i = static_cast<std::int16_t>(ti);
     p.j = static_cast<std::int16_t>(tj);
     if (std::abs(ti - robot.i) > kWindowHalf || std::abs(tj - robot.j) > kWindowHalf) p.present = 0;

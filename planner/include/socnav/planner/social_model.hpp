@@ -39,6 +39,9 @@ struct SocialModelConfig {
   double observe_exact = 0.8;        // the tracker's cell is the true one; else a 4-neighbour
   double observe_miss = 0.05;        // a present person not reported
   double awareness_error = 0.1;      // false-positive and false-negative rate of G
+
+  // rho of the collision penalty round a person: R_aware or R_non_aware.
+  double collision_radius_m(bool aware) const { return aware ? aware_radius_m : non_aware_radius_m; }
 };
 
 class SocialModel {
