@@ -18,5 +18,6 @@ socnav_add_library(planner
   src/people_belief.cpp
   src/pgm_image.cpp
   src/planning_grid.cpp
-  src/social_model.cpp)
+  src/social_model.cpp
+  src/walker_guard.cpp)
 target_link_libraries(socnav_planner PUBLIC socnav::hal)

@@ -65,6 +65,13 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("planner.social.wait_reward", c.planner.wait_reward, -1e5, 0.0, "reward of each wait, on top");
   v.f64("planner.social.collision_reward", c.planner.collision_reward, -1e6, 0.0,
         "reward of a step that ends within R of a person");
+  v.boolean("planner.social.walker_guard", c.planner.walker_guard,
+            "a Go that would bring the base near a walker not known to be aware (on their tracked "
+            "course) becomes Wait");
+  v.f64("planner.social.walker_guard_horizon_s", c.planner.walker_guard_horizon_s, 0.5, 10.0,
+        "how far ahead the walker guard follows each walker and the base");
+  v.f64("planner.social.walker_guard_clearance_m", c.planner.walker_guard_clearance_m, 0.3, 3.0,
+        "the least distance between the base's centre and a walker's that the guard lets the base close to");
   v.u32("planner.replan_window_cells", c.planner.replan_window_cells, 3, 32,
         "side of the local window the Avoid replan searches");
   v.f64("controller.lookahead_m", c.controller.lookahead_m, 0.1, 3.0,

@@ -94,6 +94,9 @@ hal::Status Firmware::init(const Config& config) {
     sp.robot_speed_mps = config.robot.max_speed_mps;
     sp.robot_radius_m = config.robot.radius_m;
     sp.block_time_s = config.planner.block_time_s;
+    sp.walker_guard.enabled = config.planner.walker_guard;
+    sp.walker_guard.horizon_s = config.planner.walker_guard_horizon_s;
+    sp.walker_guard.clearance_m = config.planner.walker_guard_clearance_m;
     if (auto s = social_.init(sp); !s) return s;
     executive_.attach(StageId::kBelief, belief_);
   }
@@ -140,6 +143,7 @@ PlannerReport Firmware::planner_report() const {
   r.deadline_cut = plan_.deadline_cuts();
   r.belief_particles = config_.planner.belief_particles;
   r.belief_redraws = social_.belief_redraws();
+  r.walker_guard_holds = plan_.walker_guard_holds();
   r.protective_stops = control_.protective_stops();
   return r;
 }

@@ -102,7 +102,7 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
   people_ = static_cast<std::uint32_t>(n);
 
   // Correct the belief with this cycle's reports.
-  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople> reports{};
+  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople>& reports = reports_;
   for (std::size_t p = 0; p < n; ++p) {
     const perception::Track& t = *near[p].track;
     reports[p] = {t.id,
@@ -115,6 +115,7 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
   belief_time_ns_ = world_now_ns;
   belief_stats_ = belief_->update(std::span<const planner::PersonReport>(reports.data(), n), dt_s, rng_);
 
+  base_ = {pose.x_m, pose.y_m, pose.yaw_rad, config_.robot_speed_mps};
   if (path.size() < 2) return;
   const bool new_path = plan_id != plan_id_;
   belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios), rng_);
@@ -300,6 +301,16 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
                          clock, deadline_ns, d);
     if (a < 0) return d;  // no time: Wait
     d.action = a == planner::SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
+  }
+  // Going on, whatever the model chose, may not walk the base into a walker's way.
+  if (d.action != SocialAction::kWait) {
+    planner::BaseMotion base = base_;
+    base.speed_mps *= d.speed_scale;
+    if (planner::walker_guard_holds(base, std::span<const planner::PersonReport>(reports_.data(), people_),
+                                    config_.walker_guard)) {
+      d.action = SocialAction::kWait;
+      d.walker_guard_held = true;
+    }
   }
   // Blocked: Wait chosen (or Go held by the protective field) without a break for the block time.
   if (d.action == SocialAction::kWait || held) {

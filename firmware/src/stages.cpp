@@ -74,6 +74,7 @@ void PlanStage::run(const CycleContext& ctx) {
     trials_min_ = std::min(trials_min_, decision_.trials);
     trials_max_ = std::max(trials_max_, decision_.trials);
     if (decision_.deadline_reached) ++deadline_cuts_;
+    if (decision_.walker_guard_held) ++walker_guard_holds_;
     // Avoid goes on along the new path; with no way round the robot goes on waiting.
     const SocialAction a = decision_.action;
     go = a == SocialAction::kGo || a == SocialAction::kSlow || a == SocialAction::kSideLeft ||

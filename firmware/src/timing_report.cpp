@@ -71,9 +71,9 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
     std::fprintf(out,
                  "planner decisions=%" PRIu64 " go=%" PRIu64 " wait=%" PRIu64 " avoid=%" PRIu64
                  " slow=%" PRIu64 " side_step=%" PRIu64 " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
-                 " belief_particles=%u belief_redraws=%" PRIu64 " protective_stops=%" PRIu64 "\n",
+                 " belief_particles=%u belief_redraws=%" PRIu64 " walker_guard_holds=%" PRIu64 " protective_stops=%" PRIu64 "\n",
                  p.decisions(), p.go, p.wait, p.avoid, p.slow, p.side_step, p.trials_mean(), p.trials_min, p.trials_max, p.deadline_cut,
-                 p.belief_particles, p.belief_redraws, p.protective_stops);
+                 p.belief_particles, p.belief_redraws, p.walker_guard_holds, p.protective_stops);
   }
   std::fputs("cycle/period", out);
   for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
@@ -161,6 +161,7 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
     json.value("deadline_cut", p.deadline_cut);
     json.value("belief_particles", p.belief_particles);
     json.value("belief_redraws", p.belief_redraws);
+    json.value("walker_guard_holds", p.walker_guard_holds);
     json.value("protective_stops", p.protective_stops);
     json.end_object();
   }

@@ -289,6 +289,52 @@ TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
   EXPECT_GT(result.min_person_distance_m, 0.5);
 }
 
+// An unaware walker coming down a hall on a slant meets the robot's way just where the robot would
+// be: to the grid model they stay a cell aside until the last moment. The walker guard holds the
+// robot while they cross, and it goes on after them.
+SimRunResult slanting_walker_run(bool guard, std::uint64_t& holds) {
+  static constexpr std::string_view kHall[] = {
+      "################", "#..............#", "#..............#", "#..............#",
+      "#..............#", "#..............#", "#..............#", "################"};
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.planner.walker_guard = guard;
+  config.sim.lidar_link.assign("direct");
+  SimRunResult result;
+  if (!session->init(config)) return result;
+  auto scenario = hal::sim::make_scenario("empty", 1);
+  if (!scenario) return result;
+  hal::sim::Scenario& hall = scenario.value();
+  hall.map_rows.clear();
+  for (std::string_view row : kHall) (void)hall.map_rows.try_push_back(row);
+  hall.robot_start = {1.5 * 0.75, 4.5 * 0.75, 0.0};
+  hall.goal = {13.5 * 0.75, 4.5 * 0.75};
+  hal::sim::PersonSpec walker;
+  walker.start = {7.0, 5.1};
+  walker.mode = hal::sim::WalkMode::kWaypoints;
+  walker.speed_mps = 0.5;
+  walker.looks_at_robot = false;
+  (void)walker.waypoints.try_push_back({2.0, 3.0});
+  (void)walker.waypoints.try_push_back({1.2, 1.2});  // and on, out of the way
+  (void)hall.people.try_push_back(walker);
+  if (!session->begin_run(hall, 1)) return result;
+  session->run_cycles(1500, result);
+  holds = session->firmware().plan_stage().walker_guard_holds();
+  return result;
+}
+
+TEST(SimSession, TheWalkerGuardHoldsTheRobotOutOfASlantingWalkersWay) {
+  std::uint64_t holds = 0;
+  const SimRunResult guarded = slanting_walker_run(true, holds);
+  EXPECT_GT(holds, 0u);
+  EXPECT_EQ(guarded.person_collisions, 0u);
+  EXPECT_GT(guarded.min_person_distance_m, 0.45);  // touching is 0.435
+  EXPECT_TRUE(guarded.reached_goal);
+  const SimRunResult unguarded = slanting_walker_run(false, holds);
+  EXPECT_EQ(holds, 0u);
+  EXPECT_LT(unguarded.min_person_distance_m, guarded.min_person_distance_m);
+}
+
 // The continuous variant in the loop: the paper's scenario to the goal, clear of the walls while
 // it slows and steps aside, with no heap after the run's set-up.
 TEST(SimSession, TheContinuousVariantGoesOnWithoutTheHeapOrAWall) {

@@ -61,6 +61,12 @@ struct PlannerConfig {
   double step_reward = -2.0;
   double wait_reward = -100.0;
   double collision_reward = -4000.0;
+  // Under both models: a walker not known to be aware, followed at their tracked velocity for
+  // the horizon, who would come within the clearance of the base going on (and nearer than of
+  // the base standing) makes the chosen Go a Wait. The grid sees a slanting walker a cell aside.
+  bool walker_guard = true;
+  double walker_guard_horizon_s = 3.0;
+  double walker_guard_clearance_m = 0.65;
 };
 
 struct ControllerConfig {

@@ -1,7 +1,8 @@
 #pragma once
 // The social planner's line of the timing-budget report: what it decided, how many DESPOT trials
 // each decision had (the anytime search's depth of thought within the cycle), how often the
-// search was cut by the deadline, and the health of the belief and the protective field.
+// search was cut by the deadline, and the health of the belief, the walker guard and the
+// protective field.
 #include <cstdint>
 
 namespace socnav::firmware {
@@ -16,6 +17,7 @@ struct PlannerReport {
   std::uint64_t deadline_cut = 0;        // searches ended by the deadline
   std::uint32_t belief_particles = 0;
   std::uint64_t belief_redraws = 0;      // people no particle explained, drawn anew
+  std::uint64_t walker_guard_holds = 0;  // the model's Go made Wait: a walker's way (in the wait count)
   std::uint64_t protective_stops = 0;    // cycles the protective field held a Go
 
   std::uint64_t decisions() const { return go + wait + avoid + slow + side_step; }
@@ -34,6 +36,7 @@ struct PlannerReport {
     deadline_cut += o.deadline_cut;
     belief_particles = o.belief_particles;
     belief_redraws += o.belief_redraws;
+    walker_guard_holds += o.walker_guard_holds;
     protective_stops += o.protective_stops;
   }
   double trials_mean() const {

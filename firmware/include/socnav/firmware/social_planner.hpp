@@ -26,6 +26,7 @@
 #include "socnav/planner/people_belief.hpp"
 #include "socnav/planner/planning_grid.hpp"
 #include "socnav/planner/social_model.hpp"
+#include "socnav/planner/walker_guard.hpp"
 
 namespace socnav::firmware {
 
@@ -40,6 +41,7 @@ struct SocialPlannerConfig {
   std::uint32_t max_vnodes = 60'000;
   std::uint32_t max_tree_particles = 400'000;
   planner::PeopleBeliefConfig belief;
+  planner::WalkerGuardConfig walker_guard;
   // The continuous-position variant (metres; Go, Slow, Wait, side-steps) instead of the grid.
   bool continuous = false;
   planner::ContinuousModelConfig continuous_model;
@@ -55,6 +57,7 @@ struct SocialDecision {
   std::uint32_t people = 0;  // in the window, planned for
   bool deadline_reached = false;
   bool no_path = false;
+  bool walker_guard_held = false;  // the model's Go (or Slow, or a side-step) held: a walker's way
   // For the control stage (continuous variant): share of full speed, offset to the path's left.
   double speed_scale = 1.0;
   double lateral_offset_m = 0.0;
@@ -118,6 +121,8 @@ class SocialPlanner {
   bool have_path_ = false;
   hal::TimeNs waiting_since_ns_ = -1;
   std::uint32_t people_ = 0;
+  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople> reports_{};  // this cycle's, nearest first
+  planner::BaseMotion base_;
 };
 
 }  // namespace socnav::firmware
