@@ -64,6 +64,8 @@ void SocialPlanner::reset() {
   belief_time_ns_ = -1;
   belief_stats_ = {};
   sample_count_ = sample_index_ = 0;
+  samples_version_ = 0xFFFFFFFF;
+  fresh_samples_ = false;
   offset_m_ = offset_target_m_ = 0.0;
   if (belief_ != nullptr) belief_->reset();
 }
@@ -71,8 +73,7 @@ void SocialPlanner::reset() {
 void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path,
                                  std::uint32_t plan_id, const hal::Odometry& pose,
                                  std::span<const perception::Track> tracks,
-                                 const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns,
-                                 const planner::SmoothPath* smooth, const planner::ObstacleMap* map) {
+                                 const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns) {
   scenario_count_ = 0;
   people_ = 0;
   have_path_ = false;
@@ -121,8 +122,7 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
   belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios), rng_);
   if (config_.continuous) {
     plan_id_ = plan_id;
-    if (smooth == nullptr || map == nullptr || smooth->points.empty()) return;
-    build_continuous_scenarios(*smooth, *map, new_path, pose);
+    build_continuous_scenarios(plan_id, pose);
   } else {
     const auto distance = [&](std::size_t k) {
       return std::hypot(path[k].i - robot.i, path[k].j - robot.j);
@@ -175,53 +175,61 @@ void SocialPlanner::build_grid_scenarios(const planner::PlanningGrid& grid) {
   }
 }
 
-void SocialPlanner::build_continuous_scenarios(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
-                                               bool new_path, const hal::Odometry& pose) {
+void SocialPlanner::prepare_path(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
+                                 std::uint32_t path_version) {
   using planner::ContinuousSocialModel;
+  samples_version_ = path_version;
+  sample_count_ = sample_index_ = 0;
+  offset_target_m_ = 0.0;
+  fresh_samples_ = true;
+  if (!config_.continuous || smooth.points.empty()) return;
   const auto& pts = smooth.points;
-  if (new_path) {
-    // The path every kSampleSpacingM, with the room the map leaves on either side for the base
-    // (checked against the map's obstacles at the base's radius: a coarse map's inflation may be
-    // less than that).
-    const double total = pts.back().s_m;
-    sample_count_ = std::min<std::size_t>(kMaxSamples, static_cast<std::size_t>(total / ContinuousSocialModel::kSampleSpacingM) + 1);
-    std::size_t k = 0;
-    const double max_offset = config_.continuous_model.max_offset_m;
-    const double clearance = config_.robot_radius_m + kSideClearanceM;
-    for (std::size_t n = 0; n < sample_count_; ++n) {
-      const double s_m = std::min(total, static_cast<double>(n) * ContinuousSocialModel::kSampleSpacingM);
-      while (k + 1 < pts.size() && pts[k + 1].s_m <= s_m) ++k;
-      const planner::PathPoint& p = pts[k];
-      ContinuousSocialModel::PathSample& out = samples_[n];
-      out.x_m = static_cast<float>(p.x_m);
-      out.y_m = static_cast<float>(p.y_m);
-      out.heading_rad = static_cast<float>(p.heading_rad);
-      const auto room = [&](double side) {
-        double free = 0.0;
-        for (double r = 0.05; r <= max_offset + 1e-9; r += 0.05) {
-          if (map.obstacle_near(p.x_m - side * r * std::sin(p.heading_rad), p.y_m + side * r * std::cos(p.heading_rad),
-                                clearance)) {
-            break;
-          }
-          free = r;
+  // The path every kSampleSpacingM, with the room the map leaves on either side for the base
+  // (checked against the map's obstacles at the base's radius: a coarse map's inflation may be
+  // less than that).
+  const double total = pts.back().s_m;
+  sample_count_ = std::min<std::size_t>(kMaxSamples, static_cast<std::size_t>(total / ContinuousSocialModel::kSampleSpacingM) + 1);
+  std::size_t k = 0;
+  const double max_offset = config_.continuous_model.max_offset_m;
+  const double clearance = config_.robot_radius_m + kSideClearanceM;
+  for (std::size_t n = 0; n < sample_count_; ++n) {
+    const double s_m = std::min(total, static_cast<double>(n) * ContinuousSocialModel::kSampleSpacingM);
+    while (k + 1 < pts.size() && pts[k + 1].s_m <= s_m) ++k;
+    const planner::PathPoint& p = pts[k];
+    ContinuousSocialModel::PathSample& out = samples_[n];
+    out.x_m = static_cast<float>(p.x_m);
+    out.y_m = static_cast<float>(p.y_m);
+    out.heading_rad = static_cast<float>(p.heading_rad);
+    const auto room = [&](double side) {
+      double free = 0.0;
+      for (double r = 0.05; r <= max_offset + 1e-9; r += 0.05) {
+        if (map.obstacle_near(p.x_m - side * r * std::sin(p.heading_rad), p.y_m + side * r * std::cos(p.heading_rad),
+                              clearance)) {
+          break;
         }
-        return static_cast<float>(free);
-      };
-      out.room_left_m = room(1.0);
-      out.room_right_m = room(-1.0);
-    }
-    if (sample_count_ > 0) {  // the last sample is the goal itself
-      samples_[sample_count_ - 1].x_m = static_cast<float>(pts.back().x_m);
-      samples_[sample_count_ - 1].y_m = static_cast<float>(pts.back().y_m);
-    }
-    sample_index_ = 0;
-    offset_target_m_ = 0.0;
+        free = r;
+      }
+      return static_cast<float>(free);
+    };
+    out.room_left_m = room(1.0);
+    out.room_right_m = room(-1.0);
   }
-  if (sample_count_ == 0) return;
+  if (sample_count_ > 0) {  // the last sample is the goal itself
+    samples_[sample_count_ - 1].x_m = static_cast<float>(pts.back().x_m);
+    samples_[sample_count_ - 1].y_m = static_cast<float>(pts.back().y_m);
+  }
+}
+
+void SocialPlanner::build_continuous_scenarios(std::uint32_t plan_id, const hal::Odometry& pose) {
+  using planner::ContinuousSocialModel;
+  // Samples of another path than this one (the plan stage prepares them with the path): nothing
+  // to plan on, so the decision is Wait.
+  if (samples_version_ != plan_id || sample_count_ == 0) return;
   // The robot's place on the path: the nearest sample a little ahead of the last (forward only),
   // and its signed offset to the left.
   const auto gap = [&](std::size_t n) { return std::hypot(samples_[n].x_m - pose.x_m, samples_[n].y_m - pose.y_m); };
-  const std::size_t window = new_path ? sample_count_ : 40;
+  const std::size_t window = fresh_samples_ ? sample_count_ : 40;
+  fresh_samples_ = false;
   for (std::size_t n = sample_index_ + 1; n < sample_count_ && n < sample_index_ + window; ++n) {
     if (gap(n) < gap(sample_index_)) sample_index_ = n;
   }

@@ -45,8 +45,7 @@ void BeliefStage::run(const CycleContext& ctx) {
   const bool following = navigation_.state() == NavigationState::kFollowing;
   social_.build_belief(navigation_.grid(), following ? navigation_.grid_path().span() : std::span<const planner::GridCell>{},
                        navigation_.path_version(),
-                       snapshot_.odometry, people_.tracker().tracks().span(), awareness_.integrator(), ctx.world_now_ns,
-                       &navigation_.path(), &navigation_.map());
+                       snapshot_.odometry, people_.tracker().tracks().span(), awareness_.integrator(), ctx.world_now_ns);
 }
 
 void PlanStage::run(const CycleContext& ctx) {
@@ -88,6 +87,12 @@ void PlanStage::run(const CycleContext& ctx) {
   target_.mode = go ? MotionMode::kFollowPath : MotionMode::kHold;
   target_.cycle = ctx.cycle;
   target_.written = true;
+  // A path new since the last cycle (planned here, replanned by Avoid, or set before the loop
+  // ran) is prepared for the social planner here, in this stage's budget, not the belief's.
+  if (social_enabled_ && navigation_.state() == NavigationState::kFollowing &&
+      social_.prepared_path_version() != navigation_.path_version()) {
+    social_.prepare_path(navigation_.path(), navigation_.map(), navigation_.path_version());
+  }
 }
 
 bool PlanStage::avoid(const CycleContext& ctx) {

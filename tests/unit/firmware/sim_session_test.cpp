@@ -335,6 +335,29 @@ TEST(SimSession, TheWalkerGuardHoldsTheRobotOutOfASlantingWalkersWay) {
   EXPECT_LT(unguarded.min_person_distance_m, guarded.min_person_distance_m);
 }
 
+// The continuous variant samples each new path (with the room beside it, a cost that grows with
+// the path's length) in the plan stage, not in the belief stage's small budget: on the first
+// cycle of a path the belief finds no samples yet and the decision is Wait; from the next, it plans.
+TEST(SimSession, TheContinuousVariantPreparesEachNewPathInThePlanStage) {
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.planner.social_model.assign("continuous");
+  config.planner.social_max_trials = 5;
+  config.sim.lidar_link.assign("direct");
+  ASSERT_TRUE(session->init(config));
+  auto scenario = hal::sim::make_scenario("paper", 3);
+  ASSERT_TRUE(scenario);
+  ASSERT_TRUE(session->begin_run(scenario.value(), 3));
+  const Firmware& fw = session->firmware();
+  EXPECT_NE(fw.social_planner().prepared_path_version(), fw.navigation().path_version());
+  SimRunResult result;
+  session->run_cycles(1, result, false);
+  EXPECT_TRUE(fw.plan_stage().last_decision().no_path);
+  EXPECT_EQ(fw.social_planner().prepared_path_version(), fw.navigation().path_version());
+  session->run_cycles(1, result, false);
+  EXPECT_FALSE(fw.plan_stage().last_decision().no_path);
+}
+
 // The continuous variant in the loop: the paper's scenario to the goal, clear of the walls while
 // it slows and steps aside, with no heap after the run's set-up.
 TEST(SimSession, TheContinuousVariantGoesOnWithoutTheHeapOrAWall) {

@@ -70,12 +70,15 @@ class SocialPlanner {
 
   // belief: the scenarios from the tracks, for the robot at `pose` on `path` (`path_version`
   // changes when the path does).
-  // `world_now_ns` is the cycle's time, for the belief's prediction. The continuous variant plans
-  // on `smooth` (the smoothed path) with the room `map` leaves beside it.
+  // `world_now_ns` is the cycle's time, for the belief's prediction.
   void build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path, std::uint32_t path_version,
                     const hal::Odometry& pose, std::span<const perception::Track> tracks,
-                    const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns,
-                    const planner::SmoothPath* smooth = nullptr, const planner::ObstacleMap* map = nullptr);
+                    const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns);
+  // A new smoothed path (`path_version`), for the continuous variant: sampled every 0.1 m with the
+  // room `map` leaves beside it. Called by the plan stage (its budget pays for the map checks,
+  // which grow with the path's length); until then the variant has no path and waits.
+  void prepare_path(const planner::SmoothPath& smooth, const planner::ObstacleMap& map, std::uint32_t path_version);
+  std::uint32_t prepared_path_version() const { return samples_version_; }
   // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
   // was not carried out (the protective field stopped the base): it counts as waiting.
   SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
@@ -92,8 +95,7 @@ class SocialPlanner {
   static constexpr std::size_t kMaxSamples = 4096;  // the continuous variant's whole path, 409.6 m
 
   void build_grid_scenarios(const planner::PlanningGrid& grid);
-  void build_continuous_scenarios(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
-                                  bool new_path, const hal::Odometry& pose);
+  void build_continuous_scenarios(std::uint32_t plan_id, const hal::Odometry& pose);
   template <typename Model>
   int search(planner::despot::Solver<Model>& solver, std::span<const typename Model::State> scenarios,
              const hal::Clock& clock, hal::TimeNs deadline_ns, SocialDecision& d);
@@ -112,6 +114,8 @@ class SocialPlanner {
   std::unique_ptr<planner::ContinuousSocialModel::PathSample[]> samples_;
   std::size_t sample_count_ = 0;
   std::size_t sample_index_ = 0;
+  std::uint32_t samples_version_ = 0xFFFFFFFF;  // the path the samples were taken from
+  bool fresh_samples_ = false;                  // not yet searched for the robot's place
   double offset_m_ = 0.0;         // the robot's offset from the path now
   double offset_target_m_ = 0.0;  // the offset asked of the control stage
   std::uint32_t scenario_count_ = 0;
