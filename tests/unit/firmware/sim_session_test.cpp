@@ -255,21 +255,42 @@ TEST(SimSession, LegsTheStaticMapExplainsAreNotTracked) {
   EXPECT_GT(explained, 0u);
 }
 
-TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
+// A 14 x 6-cell hall with no one in it; the robot starts at its west end, in the middle row, and
+// its goal is the east end.
+hal::sim::Scenario empty_hall() {
   static constexpr std::string_view kHall[] = {
       "################", "#..............#", "#..............#", "#..............#",
       "#..............#", "#..............#", "#..............#", "################"};
+  hal::sim::Scenario hall = hal::sim::make_scenario("empty", 1).value();
+  hall.map_rows.clear();
+  for (std::string_view row : kHall) (void)hall.map_rows.try_push_back(row);
+  hall.robot_start = {1.5 * 0.75, 4.5 * 0.75, 0.0};  // row 3 from the bottom, the hall's middle
+  hall.goal = {13.5 * 0.75, 4.5 * 0.75};
+  return hall;
+}
+
+// The continuous variant on the paper's scenario (seed 3), begun: a light search and belief keep
+// emulated runs (aarch64 and armhf under qemu) inside the cycle, where the supervisor would
+// otherwise stop the robot for missed deadlines (its rollouts cost more than the grid model's).
+::testing::AssertionResult begin_continuous_paper_run(SimSession& session) {
+  Config config = repeatable_config();
+  config.planner.social_model.assign("continuous");
+  config.planner.social_scenarios = 20;
+  config.planner.social_max_trials = 5;
+  config.planner.belief_particles = 1000;
+  config.sim.lidar_link.assign("direct");
+  if (!session.init(config)) return ::testing::AssertionFailure() << "init";
+  auto scenario = hal::sim::make_scenario("paper", 3);
+  if (!scenario || !session.begin_run(scenario.value(), 3)) return ::testing::AssertionFailure() << "begin_run";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
   config.planner.social_max_trials = 100;  // repeatable, and quick under qemu
   ASSERT_TRUE(session->init(config));
-  auto scenario = hal::sim::make_scenario("empty", 1);
-  ASSERT_TRUE(scenario);
-  hal::sim::Scenario& hall = scenario.value();
-  hall.map_rows.clear();
-  for (std::string_view row : kHall) ASSERT_TRUE(hall.map_rows.try_push_back(row));
-  hall.robot_start = {1.5 * 0.75, 4.5 * 0.75, 0.0};  // row 3 from the bottom, the hall's middle
-  hall.goal = {13.5 * 0.75, 4.5 * 0.75};
+  hal::sim::Scenario hall = empty_hall();
   hal::sim::PersonSpec standing;
   standing.start = {7.5 * 0.75, 4.5 * 0.75};  // on the straight path, halfway
   standing.mode = hal::sim::WalkMode::kStand;
@@ -293,22 +314,13 @@ TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
 // be: to the grid model they stay a cell aside until the last moment. The walker guard holds the
 // robot while they cross, and it goes on after them.
 SimRunResult slanting_walker_run(bool guard, std::uint64_t& holds) {
-  static constexpr std::string_view kHall[] = {
-      "################", "#..............#", "#..............#", "#..............#",
-      "#..............#", "#..............#", "#..............#", "################"};
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
   config.planner.walker_guard = guard;
   config.sim.lidar_link.assign("direct");
   SimRunResult result;
   if (!session->init(config)) return result;
-  auto scenario = hal::sim::make_scenario("empty", 1);
-  if (!scenario) return result;
-  hal::sim::Scenario& hall = scenario.value();
-  hall.map_rows.clear();
-  for (std::string_view row : kHall) (void)hall.map_rows.try_push_back(row);
-  hall.robot_start = {1.5 * 0.75, 4.5 * 0.75, 0.0};
-  hall.goal = {13.5 * 0.75, 4.5 * 0.75};
+  hal::sim::Scenario hall = empty_hall();
   hal::sim::PersonSpec walker;
   walker.start = {7.0, 5.1};
   walker.mode = hal::sim::WalkMode::kWaypoints;
@@ -340,14 +352,7 @@ TEST(SimSession, TheWalkerGuardHoldsTheRobotOutOfASlantingWalkersWay) {
 // cycle of a path the belief finds no samples yet and the decision is Wait; from the next, it plans.
 TEST(SimSession, TheContinuousVariantPreparesEachNewPathInThePlanStage) {
   auto session = std::make_unique<SimSession>();
-  Config config = repeatable_config();
-  config.planner.social_model.assign("continuous");
-  config.planner.social_max_trials = 5;
-  config.sim.lidar_link.assign("direct");
-  ASSERT_TRUE(session->init(config));
-  auto scenario = hal::sim::make_scenario("paper", 3);
-  ASSERT_TRUE(scenario);
-  ASSERT_TRUE(session->begin_run(scenario.value(), 3));
+  ASSERT_TRUE(begin_continuous_paper_run(*session));
   const Firmware& fw = session->firmware();
   EXPECT_NE(fw.social_planner().prepared_path_version(), fw.navigation().path_version());
   SimRunResult result;
@@ -362,19 +367,7 @@ TEST(SimSession, TheContinuousVariantPreparesEachNewPathInThePlanStage) {
 // it slows and steps aside, with no heap after the run's set-up.
 TEST(SimSession, TheContinuousVariantGoesOnWithoutTheHeapOrAWall) {
   auto session = std::make_unique<SimSession>();
-  Config config = repeatable_config();
-  config.planner.social_model.assign("continuous");
-  // Its rollouts cost more than the grid model's: a lighter search and belief keep emulated runs
-  // (aarch64 and armhf under qemu) inside the cycle, where the supervisor would otherwise stop the
-  // robot for missed deadlines.
-  config.planner.social_scenarios = 20;
-  config.planner.social_max_trials = 5;
-  config.planner.belief_particles = 1000;
-  config.sim.lidar_link.assign("direct");
-  ASSERT_TRUE(session->init(config));
-  auto scenario = hal::sim::make_scenario("paper", 3);
-  ASSERT_TRUE(scenario);
-  ASSERT_TRUE(session->begin_run(scenario.value(), 3));
+  ASSERT_TRUE(begin_continuous_paper_run(*session));
   const hal::alloc::Scope scope;
   SimRunResult result;
   // About 600 cycles to the goal on the host. Under emulation cycles overrun the real-time period

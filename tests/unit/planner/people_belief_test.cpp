@@ -8,22 +8,10 @@
 
 #include "socnav/hal/alloc_counter.hpp"
 
+#include "person_reports.hpp"
+
 namespace socnav::planner {
 namespace {
-
-// A report as a tracker would give it: 10 cm position spread, 0.1 m/s velocity spread.
-PersonReport report(std::uint32_t id, double x, double y, double vx, double vy, bool aware) {
-  PersonReport r;
-  r.id = id;
-  r.x_m = x;
-  r.y_m = y;
-  r.vx_mps = vx;
-  r.vy_mps = vy;
-  r.pos_xx = r.pos_yy = 0.01;
-  r.vel_xx = r.vel_yy = 0.01;
-  r.aware = aware;
-  return r;
-}
 
 int slot_of(const PeopleBelief& b, std::uint32_t id) {
   for (int s = 0; s < PeopleBelief::kMaxPeople; ++s) {

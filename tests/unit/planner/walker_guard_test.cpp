@@ -5,6 +5,8 @@
 #include <array>
 #include <numbers>
 
+#include "person_reports.hpp"
+
 namespace socnav::planner {
 namespace {
 
@@ -12,13 +14,7 @@ namespace {
 constexpr BaseMotion kBase{0.0, 0.0, 0.0, 0.22};
 
 PersonReport walker(double x, double y, double vx, double vy, bool aware = false) {
-  PersonReport p;
-  p.x_m = x;
-  p.y_m = y;
-  p.vx_mps = vx;
-  p.vy_mps = vy;
-  p.aware = aware;
-  return p;
+  return report(1, x, y, vx, vy, aware);
 }
 
 bool holds(const PersonReport& p, const BaseMotion& base = kBase, const WalkerGuardConfig& config = {}) {
