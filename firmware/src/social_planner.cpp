@@ -102,19 +102,18 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
   n = std::min<std::size_t>(n, planner::SocialModel::kMaxPeople);
   people_ = static_cast<std::uint32_t>(n);
 
-  // Correct the belief with this cycle's reports.
-  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople>& reports = reports_;
+  // Correct the belief with this cycle's reports (kept for the walker guard in `decide`).
   for (std::size_t p = 0; p < n; ++p) {
     const perception::Track& t = *near[p].track;
-    reports[p] = {t.id,
-                  t.state(0), t.state(1), t.state(2), t.state(3),
-                  t.covariance(0, 0), t.covariance(0, 1), t.covariance(1, 1),
-                  t.covariance(2, 2), t.covariance(2, 3), t.covariance(3, 3),
-                  awareness.awareness(t.id) == 1};
+    reports_[p] = {t.id,
+                   t.state(0), t.state(1), t.state(2), t.state(3),
+                   t.covariance(0, 0), t.covariance(0, 1), t.covariance(1, 1),
+                   t.covariance(2, 2), t.covariance(2, 3), t.covariance(3, 3),
+                   awareness.awareness(t.id) == 1};
   }
   const double dt_s = belief_time_ns_ < 0 ? 0.0 : hal::ns_to_s(world_now_ns - belief_time_ns_);
   belief_time_ns_ = world_now_ns;
-  belief_stats_ = belief_->update(std::span<const planner::PersonReport>(reports.data(), n), dt_s, rng_);
+  belief_stats_ = belief_->update(std::span<const planner::PersonReport>(reports_.data(), n), dt_s, rng_);
 
   base_ = {pose.x_m, pose.y_m, pose.yaw_rad, config_.robot_speed_mps};
   if (path.size() < 2) return;
