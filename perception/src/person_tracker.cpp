@@ -50,7 +50,8 @@ void PersonTracker::correct(Track& track, const Detection& d, hal::TimeNs stamp_
   track.last_update_ns = stamp_ns;
   ++track.hits;
   track.updated = true;
-  if (track.hits >= config_.confirm_hits) track.confirmed = true;
+  track.travelled_m = std::max(track.travelled_m, (track.state.head<2>() - track.birth).norm());
+  if (track.hits >= config_.confirm_hits && track.travelled_m >= config_.confirm_travel_m) track.confirmed = true;
 }
 
 void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std::size_t count) {
@@ -87,8 +88,9 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
   const double max_var = config_.max_position_sigma_m * config_.max_position_sigma_m;
   for (std::size_t i = 0; i < tracks_.size();) {
     const Track& t = tracks_[i];
-    const bool stale = hal::ns_to_s(stamp_ns - t.last_update_ns) > config_.delete_after_s;
-    const bool lost_tentative = !t.confirmed && !t.updated;
+    const double unseen_s = hal::ns_to_s(stamp_ns - t.last_update_ns);
+    const bool stale = unseen_s > config_.delete_after_s;
+    const bool lost_tentative = !t.confirmed && !t.updated && unseen_s >= config_.tentative_delete_after_s;
     const bool unsure = t.covariance(0, 0) > max_var || t.covariance(1, 1) > max_var;
     if (stale || lost_tentative || unsure) {
       tracks_.swap_remove(i);  // order is not meaningful; ids are
@@ -106,12 +108,13 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
     Track t;
     t.id = next_id_;
     t.state << detections[c].x_m, detections[c].y_m, 0.0, 0.0;
+    t.birth = t.state.head<2>();
     t.covariance = Eigen::Vector4d(r0, r0, v0, v0).asDiagonal();
     t.last_update_ns = stamp_ns;
     t.hits = 1;
     t.updated = true;
     t.detection = static_cast<std::int16_t>(c);
-    t.confirmed = config_.confirm_hits <= 1;
+    t.confirmed = config_.confirm_hits <= 1 && config_.confirm_travel_m <= 0.0;
     if (!tracks_.try_push_back(t)) {
       ++births_refused_;
       continue;

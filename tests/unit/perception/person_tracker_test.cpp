@@ -130,5 +130,59 @@ TEST(PersonTracker, ThirtyTwoPeopleWithoutTheHeapAndOverflowCounted) {
   EXPECT_EQ(tracker.tracks().size(), PersonTracker::kMaxTracks);
 }
 
+// Leigh et al.'s test: a chair leg seen scan after scan is never a person, a walker is once they
+// have gone confirm_travel_m.
+TEST(PersonTracker, WithATravelTestConfirmsOnlyWhatHasMoved) {
+  TrackerConfig config;
+  config.confirm_travel_m = 0.5;
+  PersonTracker tracker(config);
+  hal::Random rng(2);
+  int walker_confirmed_at = -1;
+  for (int k = 0; k < 40; ++k) {
+    const double t = k * 0.1;
+    const Detection d[2] = {{3.0 + 0.03 * rng.normal(), 1.0 + 0.03 * rng.normal(), 1.0},
+                            {0.0 + 1.0 * t + 0.03 * rng.normal(), -1.0 + 0.03 * rng.normal(), 1.0}};
+    tracker.step(k * kScanNs, d, 2);
+    for (const Track& track : tracker.tracks()) {
+      if (track.state(0) > 2.5 && track.state(1) > 0.0) {
+        EXPECT_FALSE(track.confirmed) << "the still object, scan " << k;
+      } else if (track.confirmed && walker_confirmed_at < 0) {
+        walker_confirmed_at = k;
+        EXPECT_GE(track.travelled_m, 0.5);
+      }
+    }
+  }
+  // About half a metre at 1 m/s, and the filter's lag behind it.
+  EXPECT_GE(walker_confirmed_at, 5);
+  EXPECT_LE(walker_confirmed_at, 12);
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+}
+
+TEST(PersonTracker, KeepsATentativeTrackThroughMissesShorterThanItsTimeout) {
+  TrackerConfig config;
+  config.confirm_hits = 4;
+  config.tentative_delete_after_s = 0.25;
+  PersonTracker tracker(config);
+  const Detection d{2.0, 0.0, 1.0};
+  tracker.step(0, &d, 1);
+  tracker.step(kScanNs, &d, 1);
+  tracker.step(2 * kScanNs, nullptr, 0);  // 0.1 s unseen: kept
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_FALSE(tracker.tracks()[0].confirmed);
+  tracker.step(3 * kScanNs, nullptr, 0);  // 0.2 s
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  tracker.step(4 * kScanNs, &d, 1);
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const std::uint32_t id = tracker.tracks()[0].id;
+  tracker.step(5 * kScanNs, &d, 1);
+  EXPECT_TRUE(tracker.tracks()[0].confirmed);
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  // Without the timeout a tentative track goes at its first miss.
+  PersonTracker strict;
+  strict.step(0, &d, 1);
+  strict.step(kScanNs, nullptr, 0);
+  EXPECT_TRUE(strict.tracks().empty());
+}
+
 }  // namespace
 }  // namespace socnav::perception

@@ -4,8 +4,10 @@
 // 2015). Each scan: predict every track to the scan's time; gate detections by the Mahalanobis
 // distance of the innovation; assign by global nearest neighbour (the Hungarian method on the
 // gated squared distances); correct; start a tentative track from each detection left over;
-// confirm a track after `confirm_hits` updates; drop it when it has not been seen for
-// `delete_after_s` (a tentative one after its first miss). Ids are never reused.
+// confirm a track after `confirm_hits` updates (and, if asked, once it has moved
+// `confirm_travel_m` from where it started: Leigh et al.'s test that tells a walking person from
+// a chair); drop it when it has not been seen for `delete_after_s` (a tentative one after
+// `tentative_delete_after_s`). Ids are never reused.
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -22,7 +24,15 @@ struct TrackerConfig {
   double gate_chi2 = 9.21;               // 99 % of a 2-D innovation
   double initial_speed_sigma_mps = 1.0;  // a new track's velocity is unknown
   std::uint32_t confirm_hits = 3;
+  // A tentative track is confirmed only once its estimate has been this far from its birth
+  // point (0: at once). Furniture legs look like people's legs scan by scan; only people walk.
+  // Leigh et al. (ICRA 2015) start a person after the two legs travelled 0.5 m together.
+  double confirm_travel_m = 0.0;
   double delete_after_s = 1.0;
+  // A tentative track unseen this long is dropped (0: at its first miss). A walker must be
+  // followed for a second or so before confirm_travel_m can confirm them, through the scans
+  // where their legs were not found.
+  double tentative_delete_after_s = 0.0;
   double max_position_sigma_m = 1.5;     // a track this unsure is dropped
   // A track starts only from a detection at least this sure (two legs seen, not one blob);
   // weaker ones only update tracks that exist.
@@ -43,6 +53,8 @@ struct Track {
   std::uint32_t id = 0;
   Eigen::Vector4d state = Eigen::Vector4d::Zero();  // x, y, vx, vy
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
+  Eigen::Vector2d birth = Eigen::Vector2d::Zero();  // where it started
+  double travelled_m = 0.0;  // the farthest its estimate has been from there
   hal::TimeNs last_update_ns = 0;
   std::uint32_t hits = 0;
   bool confirmed = false;
