@@ -89,6 +89,24 @@ bool Cli::number(std::string_view name, std::uint64_t fallback, std::uint64_t mi
   return true;
 }
 
+bool Cli::real(std::string_view name, double fallback, double min, double max, double& out) const {
+  const char* s = text(name, nullptr);
+  if (s == nullptr) {
+    out = fallback;
+    return true;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (*s == '\0' || *end != '\0' || errno == ERANGE || !(v >= min && v <= max)) {
+    std::fprintf(stderr, "%s: --%.*s '%s': expected a number from %g to %g\n", program_,
+                 static_cast<int>(name.size()), name.data(), s, min, max);
+    return false;
+  }
+  out = v;
+  return true;
+}
+
 void Cli::print_help(std::FILE* out) const {
   std::fprintf(out, "usage: %s [options]\n%s\n\noptions:\n", program_, summary_);
   for (const CliOption& o : options_) {

@@ -30,6 +30,8 @@ class Cli {
   // Parses an unsigned number option; prints the problem and returns false when malformed.
   bool number(std::string_view name, std::uint64_t fallback, std::uint64_t min, std::uint64_t max,
               std::uint64_t& out) const;
+  // The same for a decimal number from min to max.
+  bool real(std::string_view name, double fallback, double min, double max, double& out) const;
   void print_help(std::FILE* out) const;
 
  private:

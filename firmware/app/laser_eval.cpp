@@ -32,6 +32,12 @@ constexpr CliOption kOptions[] = {
     {"odom", "FILE", "odom.csv beside the scans (default: found there; none: track in the scan frame)"},
     {"threshold", "M", "CLEAR MOT match threshold in metres (default 0.75)"},
     {"free-births", "N", "start tracks only where N beams saw through before (Leigh et al.; default 0: anywhere)"},
+    {"confirm-travel", "M", "confirm a track once it has moved M metres (default the loop's, 0; Leigh et al.: 0.5)"},
+    {"tentative-s", "S", "keep an unconfirmed track S seconds unseen (default the loop's, 0: not at all)"},
+    {"leg-probability", "P", "the classifier's P(leg) a segment needs (default the loop's; 0: size alone)"},
+    {"min-angle", "DEG", "score only people and tracks at bearings from DEG (default -135; the benchmark: -80)"},
+    {"max-angle", "DEG", "... to DEG in the scan's frame (default 135; the benchmark: 12)"},
+    {"occluded", nullptr, "also score tracks not seen in the last scan (the benchmark does not)"},
     {"json", "FILE", "write the figures to FILE"},
 };
 
@@ -172,7 +178,21 @@ int main(int argc, char** argv) {
   if (!cli.number("free-births", 0, 0, 255, free_births)) return 2;
   pc::TrackerConfig tracking;
   tracking.birth_min_free_beams = static_cast<std::uint32_t>(free_births);
-  auto people = std::make_unique<pc::LaserPeople>(pc::LegDetectorConfig{}, tracking);
+  pc::LegDetectorConfig legs;
+  if (!cli.real("confirm-travel", tracking.confirm_travel_m, 0.0, 10.0, tracking.confirm_travel_m) ||
+      !cli.real("tentative-s", tracking.tentative_delete_after_s, 0.0, 10.0, tracking.tentative_delete_after_s)) {
+    return 2;
+  }
+  double leg_probability = legs.leg_probability_min;
+  if (!cli.real("leg-probability", leg_probability, 0.0, 1.0, leg_probability)) return 2;
+  legs.leg_probability_min = static_cast<float>(leg_probability);
+  auto people = std::make_unique<pc::LaserPeople>(legs, tracking);
+  double sector_min_deg = -135.0, sector_max_deg = 135.0;
+  if (!cli.real("min-angle", sector_min_deg, -180.0, 180.0, sector_min_deg) ||
+      !cli.real("max-angle", sector_max_deg, -180.0, 180.0, sector_max_deg)) {
+    return 2;
+  }
+  const bool only_seen = !cli.has("occluded");
   pc::ClearMot mot(threshold);
   std::size_t next_truth = 0;
   std::uint64_t scan_count = 0, malformed = 0, candidates = 0;
@@ -181,24 +201,45 @@ int main(int argc, char** argv) {
   hal::TimeNs busy_ns = 0;
   pc::Pose2 laser_at_last_scan;
 
-  // Scores every annotated instant before `until` with the tracks as they stand.
+  // The benchmark's protocol (Leigh et al.'s clear_mot.py): every scan is a frame, scored with the
+  // tracks as they stand after it against the people annotated before the next scan (a scan
+  // where nobody was annotated counts its tracks as false positives); people and tracks outside
+  // the annotated sector of the sensor's view are left out on both sides. Only scans within the
+  // annotated span are frames: the recording goes on unannotated before and after it.
+  const double span_first = truth.front().t - 0.5, span_last = truth.back().t;
+  const auto in_sector = [&](double x, double y) {
+    const double angle = std::atan2(y, x) * 180.0 / M_PI;
+    return angle >= sector_min_deg && angle <= sector_max_deg;
+  };
+  const auto score_frame = [&](double at, std::vector<pc::MotObject>& gt) {
+    std::vector<pc::MotObject> hyp;
+    const pc::Pose2 laser = use_odometry ? odometry.at(at) * mount : pc::Pose2{};
+    for (const pc::Track& track : people->tracker().tracks()) {
+      if (!track.confirmed || (only_seen && !track.updated)) continue;
+      const double dt = at - last_scan_t;  // carry the track to the annotated instant
+      double lx = 0.0, ly = 0.0;
+      laser.to_local(track.state(0) + track.state(2) * dt, track.state(1) + track.state(3) * dt, lx, ly);
+      if (in_sector(lx, ly)) hyp.push_back({track.id, lx, ly});
+    }
+    std::erase_if(gt, [&](const pc::MotObject& o) { return !in_sector(o.x_m, o.y_m); });
+    mot.frame(gt, hyp);
+  };
+  // Scores the frame of the last scan: the annotated instants before `until`.
   const auto score_until = [&](double until) {
+    bool scored = false;
     while (next_truth < truth.size() && truth[next_truth].t < until) {
-      const double t = truth[next_truth].t;
-      std::vector<pc::MotObject> gt, hyp;
-      for (; next_truth < truth.size() && truth[next_truth].t == t; ++next_truth) {
+      const double at = truth[next_truth].t;
+      std::vector<pc::MotObject> gt;
+      for (; next_truth < truth.size() && truth[next_truth].t == at; ++next_truth) {
         gt.push_back({truth[next_truth].id, truth[next_truth].x, truth[next_truth].y});
       }
       if (previous_t < 0.0) continue;  // before the first scan: nothing to compare
-      const pc::Pose2 laser = use_odometry ? odometry.at(t) * mount : pc::Pose2{};
-      for (const pc::Track& track : people->tracker().tracks()) {
-        if (!track.confirmed) continue;
-        const double dt = t - last_scan_t;  // carry the track to the annotated instant
-        double lx = 0.0, ly = 0.0;
-        laser.to_local(track.state(0) + track.state(2) * dt, track.state(1) + track.state(3) * dt, lx, ly);
-        hyp.push_back({track.id, lx, ly});
-      }
-      mot.frame(gt, hyp);
+      score_frame(at, gt);
+      scored = true;
+    }
+    if (!scored && previous_t >= span_first && previous_t <= span_last) {
+      std::vector<pc::MotObject> nobody;
+      score_frame(last_scan_t, nobody);
     }
   };
 
@@ -238,7 +279,7 @@ int main(int argc, char** argv) {
   malformed += scans.malformed();
 
   const pc::MotCounts& c = mot.counts();
-  std::printf("laser_eval: %llu scans (%llu malformed), %llu annotated frames, %llu people-instants, "
+  std::printf("laser_eval: %llu scans (%llu malformed), %llu frames (the scans of the annotated span), %llu people-instants, "
               "tracking in the %s frame\n",
               static_cast<unsigned long long>(scan_count), static_cast<unsigned long long>(malformed),
               static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.ground_truth),

@@ -1,7 +1,8 @@
 // leg_train: fits the leg classifier (AdaBoost over decision stumps on segment features) to the leg training
 // data of Leigh et al. (../shared/data/leg_training/): segments at labelled leg clusters are
 // positives, every candidate segment of the people-free scans a negative. Scans 6 and 7 and the
-// rear negative scans are held out and scored. --out writes the model as the C++ source
+// rear negative scans are held out and scored. Every segment is also learnt thinned to every
+// 2nd .. Nth point (--thinning), as it would look from farther. --out writes the model as the C++ source
 // perception/src/leg_classifier_model.cpp.
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,7 @@ constexpr CliOption kOptions[] = {
     {"data", "DIR", "the leg training data (default ../shared/data/leg_training)"},
     {"out", "FILE", "write the model as C++ source to FILE"},
     {"rounds", "N", "boosting rounds (default 60)"},
+    {"thinning", "N", "also learn each segment with every 2nd .. Nth point, as from farther (default 3; 1: not)"},
 };
 
 struct Sample {
@@ -44,7 +46,8 @@ bool candidate(const pc::ScanSegment& s, const pc::LegDetectorConfig& c) {
          s.width_m <= c.together_width_max_m && s.range_m <= c.max_range_m;
 }
 
-bool read_samples(const std::string& scans_path, const std::string& legs_path, std::vector<Sample>& out) {
+bool read_samples(const std::string& scans_path, const std::string& legs_path, std::uint32_t thinning,
+                  std::vector<Sample>& out) {
   std::vector<Leg> legs;
   if (!legs_path.empty()) {
     std::FILE* in = std::fopen(legs_path.c_str(), "r");
@@ -75,6 +78,22 @@ bool read_samples(const std::string& scans_path, const std::string& legs_path, s
       // In a positive scan only the labelled clusters are known: other segments are left out.
       if (!legs_path.empty() && !at_leg) continue;
       out.push_back({s.features, at_leg});
+      // Every labelled leg lies within 3 m, where the robot must also see people at 5-8 m: the
+      // same segment seen from `step` times as far has about every step-th of its points.
+      // Each segment also enters thinned so, its outline and range steps unchanged.
+      for (std::uint32_t step = 2; step <= thinning; ++step) {
+        const std::uint32_t count = s.last - s.first + 1u;
+        if (count / step < config.min_beams) break;
+        float x[hal::LidarScan::kMaxBeams], y[hal::LidarScan::kMaxBeams];
+        std::uint32_t n = 0;
+        for (std::uint32_t b = s.first; b <= s.last; b += step, ++n) {
+          x[n] = detector.points_x()[b];
+          y[n] = detector.points_y()[b];
+        }
+        out.push_back({pc::segment_features(x, y, n, s.features.values[pc::SegmentFeatures::kJumpBefore],
+                                            s.features.values[pc::SegmentFeatures::kJumpAfter]),
+                       at_leg});
+      }
     }
   }
   return true;
@@ -180,31 +199,39 @@ int main(int argc, char** argv) {
   Cli cli("leg_train", "Fits the leg classifier to the leg training data.", kOptions);
   if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
   const std::string dir = std::string(cli.text("data", "../shared/data/leg_training")) + "/";
-  std::vector<Sample> train, held_out;
+  std::uint64_t rounds = 0, thinning = 0;
+  if (!cli.number("rounds", 60, 1, pc::LegClassifierModel::kMaxStumps, rounds) ||
+      !cli.number("thinning", 3, 1, 8, thinning)) {
+    return 2;
+  }
+  const auto thin = static_cast<std::uint32_t>(thinning);
+  std::vector<Sample> train, held_out, held_out_thinned;
   const char* train_positive[] = {"positive_1", "positive_2", "positive_3", "positive_4"};
   const char* held_positive[] = {"positive_6", "positive_7"};
   bool ok = true;
   for (const char* p : train_positive) {
-    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", train);
+    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", thin, train);
   }
   for (const char* p : held_positive) {
-    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", held_out);
+    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", 1, held_out);
+    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", thin, held_out_thinned);
   }
-  ok &= read_samples(dir + "negative_2_left_scan_scans.txt", "", train);
-  ok &= read_samples(dir + "negative_2_right_scan_scans.txt", "", train);
-  ok &= read_samples(dir + "negative_2_rear_scan_scans.txt", "", held_out);
+  ok &= read_samples(dir + "negative_2_left_scan_scans.txt", "", thin, train);
+  ok &= read_samples(dir + "negative_2_right_scan_scans.txt", "", thin, train);
+  ok &= read_samples(dir + "negative_2_rear_scan_scans.txt", "", 1, held_out);
+  ok &= read_samples(dir + "negative_2_rear_scan_scans.txt", "", thin, held_out_thinned);
   if (!ok) {
     std::fprintf(stderr, "leg_train: cannot read the training data in %s\n", dir.c_str());
     return 2;
   }
-  std::uint64_t rounds = 0;
-  if (!cli.number("rounds", 60, 1, pc::LegClassifierModel::kMaxStumps, rounds)) return 2;
   const pc::LegClassifierModel model = fit(train, static_cast<std::uint32_t>(rounds));
-  const Score t = score(model, train), h = score(model, held_out);
+  const Score t = score(model, train), h = score(model, held_out), ht = score(model, held_out_thinned);
   std::printf("train:    %zu legs, %zu other segments: precision %.3f recall %.3f accuracy %.3f\n",
               t.positives, t.negatives, t.precision, t.recall, t.accuracy);
   std::printf("held out: %zu legs, %zu other segments: precision %.3f recall %.3f accuracy %.3f\n",
               h.positives, h.negatives, h.precision, h.recall, h.accuracy);
+  std::printf("held out, also thinned: %zu legs, %zu other segments: precision %.3f recall %.3f accuracy %.3f\n",
+              ht.positives, ht.negatives, ht.precision, ht.recall, ht.accuracy);
   for (float threshold : {0.6f, 0.7f, 0.8f, 0.9f}) {
     const Score at = score(model, held_out, threshold);
     std::printf("held out at P(leg) >= %.1f: precision %.3f recall %.3f\n", threshold, at.precision, at.recall);
@@ -217,13 +244,15 @@ int main(int argc, char** argv) {
     }
     std::fprintf(out,
                  "// The leg classifier as fitted by leg_train on Leigh et al.'s leg training data (BSD-3,\n"
-                 "// ../shared/data/leg_training/): positive_1..4 and the left and right people-free scans.\n"
-                 "// Held out (positive_6, positive_7, rear scans): precision %.3f, recall %.3f.\n"
+                 "// ../shared/data/leg_training/): positive_1..4 and the left and right people-free scans,\n"
+                 "// each segment also with only every k-th of its points, k = 2 .. %u (as seen from farther).\n"
+                 "// Held out (positive_6, positive_7, rear scans): precision %.3f, recall %.3f;\n"
+                 "// with their thinned copies: precision %.3f, recall %.3f.\n"
                  "// Regenerate: build/host-release/firmware/leg_train --out perception/src/leg_classifier_model.cpp\n"
                  "#include \"socnav/perception/leg_classifier.hpp\"\n\n"
                  "namespace socnav::perception {\n\n"
                  "const LegClassifierModel& trained_leg_classifier() {\n",
-                 h.precision, h.recall);
+                 thin, h.precision, h.recall, ht.precision, ht.recall);
     print_model(out, model);
     std::fprintf(out, "  return model;\n}\n\n}  // namespace socnav::perception\n");
     std::fclose(out);

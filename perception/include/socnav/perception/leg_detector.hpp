@@ -74,6 +74,9 @@ class LegDetector {
   // Only the segments (with their features and leg probability), as detect() sees them.
   void split(const hal::LidarScan& scan);
   std::span<const ScanSegment> segments() const { return {segments_.data(), segments_.size()}; }
+  // The points of the scan as split (filtered), beam by beam: a segment's are first..last.
+  std::span<const float> points_x() const { return px_; }
+  std::span<const float> points_y() const { return py_; }
   const LegDetectorConfig& config() const { return config_; }
 
  private:
