@@ -30,6 +30,7 @@ set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fex
 
 add_library(socnav_cli STATIC app/cli.cpp app/scan_file.cpp)
 target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
+target_include_directories(socnav_cli PUBLIC app)
 
 foreach(program socnav_sim socnav_fw despot_bench scip_probe laser_eval leg_train trajectory_eval)
   add_executable(${program} app/${program}.cpp)

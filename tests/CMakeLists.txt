@@ -70,6 +70,7 @@ socnav_add_test(planner_tests
 
 socnav_add_test(firmware_tests
   SOURCES
+    unit/firmware/cli_test.cpp
     unit/firmware/config_file_test.cpp
     unit/firmware/executive_test.cpp
     unit/firmware/json_writer_test.cpp
@@ -80,7 +81,7 @@ socnav_add_test(firmware_tests
     unit/firmware/sim_session_test.cpp
     unit/firmware/supervisor_test.cpp
     unit/firmware/trajectory_eval_test.cpp
-  LIBS socnav::firmware)
+  LIBS socnav::firmware socnav_cli)
 
 if(NOT CMAKE_CROSSCOMPILING)
   # The programs, as a user runs them (host only: they are the same code as above).

@@ -69,42 +69,41 @@ const char* Cli::text(std::string_view name, const char* fallback) const {
   return i < kMaxOptions && values_[i] != nullptr ? values_[i] : fallback;
 }
 
-bool Cli::number(std::string_view name, std::uint64_t fallback, std::uint64_t min,
-                 std::uint64_t max, std::uint64_t& out) const {
-  const char* s = text(name, nullptr);
-  if (s == nullptr) {
-    out = fallback;
-    return true;
-  }
+namespace {
+
+// `s` read whole by `parse` (a strto* call), within [min, max]; false if not.
+template <typename T, typename Parse>
+bool read_whole(const char* s, T min, T max, Parse parse, T& out) {
   errno = 0;
   char* end = nullptr;
-  const unsigned long long v = std::strtoull(s, &end, 10);
-  if (*s == '\0' || *s == '-' || *end != '\0' || errno == ERANGE || v < min || v > max) {
-    std::fprintf(stderr, "%s: --%.*s '%s': expected a whole number from %llu to %llu\n", program_,
-                 static_cast<int>(name.size()), name.data(), s,
-                 static_cast<unsigned long long>(min), static_cast<unsigned long long>(max));
-    return false;
-  }
+  const T v = parse(s, &end);
+  if (*s == '\0' || *end != '\0' || errno == ERANGE || !(v >= min && v <= max)) return false;
   out = v;
   return true;
 }
 
+}  // namespace
+
+bool Cli::number(std::string_view name, std::uint64_t fallback, std::uint64_t min,
+                 std::uint64_t max, std::uint64_t& out) const {
+  const char* s = text(name, nullptr);
+  out = fallback;
+  const auto parse = [](const char* p, char** end) -> std::uint64_t { return std::strtoull(p, end, 10); };
+  if (s == nullptr || (*s != '-' && read_whole(s, min, max, parse, out))) return true;
+  std::fprintf(stderr, "%s: --%.*s '%s': expected a whole number from %llu to %llu\n", program_,
+               static_cast<int>(name.size()), name.data(), s, static_cast<unsigned long long>(min),
+               static_cast<unsigned long long>(max));
+  return false;
+}
+
 bool Cli::real(std::string_view name, double fallback, double min, double max, double& out) const {
   const char* s = text(name, nullptr);
-  if (s == nullptr) {
-    out = fallback;
-    return true;
-  }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(s, &end);
-  if (*s == '\0' || *end != '\0' || errno == ERANGE || !(v >= min && v <= max)) {
-    std::fprintf(stderr, "%s: --%.*s '%s': expected a number from %g to %g\n", program_,
-                 static_cast<int>(name.size()), name.data(), s, min, max);
-    return false;
-  }
-  out = v;
-  return true;
+  out = fallback;
+  const auto parse = [](const char* p, char** end) { return std::strtod(p, end); };
+  if (s == nullptr || read_whole(s, min, max, parse, out)) return true;
+  std::fprintf(stderr, "%s: --%.*s '%s': expected a number from %g to %g\n", program_,
+               static_cast<int>(name.size()), name.data(), s, min, max);
+  return false;
 }
 
 void Cli::print_help(std::FILE* out) const {
