@@ -204,9 +204,11 @@ int main(int argc, char** argv) {
   // The benchmark's protocol (Leigh et al.'s clear_mot.py): every scan is a frame, scored with the
   // tracks as they stand after it against the people annotated before the next scan (a scan
   // where nobody was annotated counts its tracks as false positives); people and tracks outside
-  // the annotated sector of the sensor's view are left out on both sides. Only scans within the
-  // annotated span are frames: the recording goes on unannotated before and after it.
-  const double span_first = truth.front().t - 0.5, span_last = truth.back().t;
+  // the annotated sector of the sensor's view are left out on both sides. Only the scans of the
+  // annotated span, from the one the first annotation follows to the one the last follows, are
+  // frames: the recording goes on unannotated before and after it.
+  const double span_last = truth.back().t;
+  bool span_started = false;
   const auto in_sector = [&](double x, double y) {
     const double angle = std::atan2(y, x) * 180.0 / M_PI;
     return angle >= sector_min_deg && angle <= sector_max_deg;
@@ -235,9 +237,9 @@ int main(int argc, char** argv) {
       }
       if (previous_t < 0.0) continue;  // before the first scan: nothing to compare
       score_frame(at, gt);
-      scored = true;
+      scored = span_started = true;
     }
-    if (!scored && previous_t >= span_first && previous_t <= span_last) {
+    if (!scored && span_started && previous_t <= span_last) {
       std::vector<pc::MotObject> nobody;
       score_frame(last_scan_t, nobody);
     }
