@@ -69,6 +69,9 @@ struct Figures {
   fw::StageStats update_us;    // belief update and scenario sampling
   std::uint64_t steps = 0;
   std::uint64_t steps_over_budget = 0;  // more than 5 % over
+  // Of those, the steps whose own CPU time was also more than 5 % over: the rest ran within the
+  // budget and were held off the CPU by other work on the machine.
+  std::uint64_t steps_over_budget_on_cpu = 0;
   std::uint64_t trials = 0;
   std::uint32_t peak_vnodes = 0;
   std::uint32_t peak_tree_particles = 0;
@@ -78,6 +81,14 @@ struct Figures {
   std::size_t pool_bytes = 0;
   double model_steps_per_s = 0.0;
   double trials_per_s = 0.0;
+  // The slowest step, taken apart: where its time went, and how much of it the thread ran (less
+  // than the wall time: the thread was made to wait, by the machine, not by the step's work).
+  struct SlowestStep {
+    double step_ms = 0.0, cpu_ms = 0.0;
+    double search_ms = 0.0, search_past_deadline_ms = 0.0;
+    double update_ms = 0.0, update_allowance_ms = 0.0;  // sampling + belief update, and the room left for it
+    std::uint64_t episode = 0, step = 0, trials = 0;
+  } slowest;
 };
 
 // The model's raw simulation speed, the baseline trials per second are compared with.
@@ -144,6 +155,8 @@ int run(const M& model, const Options& o, Figures& f) {
     double discounted = 0.0, discount = 1.0;
     for (std::uint64_t t = 0; t < o.max_steps; ++t) {
       const hal::TimeNs t0 = clock.now_ns();
+      const hal::TimeNs cpu0 = hal::thread_cpu_time_ns();
+      const hal::TimeNs allowance_ns = update_estimate_ns;
       belief->sample(starts, planner_rng);
       dp::SearchLimits limits;
       if (o.trials > 0) {
@@ -167,13 +180,22 @@ int run(const M& model, const Options& o, Figures& f) {
       }
       const hal::TimeNs t1 = clock.now_ns();
       // The next search leaves room for the slowest update and sampling seen, with a margin.
+      const hal::TimeNs cpu1 = hal::thread_cpu_time_ns();
       const hal::TimeNs update_ns = (t1 - s1) + (s0 - t0);
       update_estimate_ns = std::max<hal::TimeNs>(update_estimate_ns * 9 / 10, update_ns * 3 / 2);
       const hal::TimeNs step_ns = t1 - t0;
+      if (hal::ns_to_ms(step_ns) > f.slowest.step_ms) {
+        f.slowest = {hal::ns_to_ms(step_ns), hal::ns_to_ms(cpu1 - cpu0), hal::ns_to_ms(s1 - s0),
+                     o.trials > 0 ? 0.0 : hal::ns_to_ms(s1 - limits.deadline_ns), hal::ns_to_ms(update_ns),
+                     hal::ns_to_ms(allowance_ns), e, t, stats.trials};
+      }
       f.step_us.record(static_cast<std::uint64_t>(step_ns / 1000), 0, step_ns > budget_ns, 0);
       f.search_us.record(static_cast<std::uint64_t>((s1 - s0) / 1000), 0, false, 0);
       f.update_us.record(static_cast<std::uint64_t>(update_ns / 1000), 0, false, 0);
-      if (o.trials == 0 && step_ns > budget_ns + budget_ns / 20) ++f.steps_over_budget;
+      if (o.trials == 0 && step_ns > budget_ns + budget_ns / 20) {
+        ++f.steps_over_budget;
+        if (cpu1 - cpu0 > budget_ns + budget_ns / 20) ++f.steps_over_budget_on_cpu;
+      }
       ++f.steps;
       f.trials += stats.trials;
       search_total_ns += s1 - s0;
@@ -269,13 +291,21 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(o.scenarios), o.lambda,
               o.trials ? "fixed trials" : "time budget");
   std::printf("mean discounted return %.2f +/- %.2f (standard error)\n", mean, stderr_);
-  std::printf("step ms: mean %.2f p99 %.2f max %.2f (budget %llu; %llu of %llu steps over by >5%%)\n",
+  std::printf("step ms: mean %.2f p99 %.2f max %.2f (budget %llu; %llu of %llu steps over by >5%%, "
+              "%llu of them also on the CPU)\n",
               f.step_us.mean_us() * ms, f.step_us.p99_us() * ms, f.step_us.max_us() * ms,
               static_cast<unsigned long long>(o.budget_ms),
               static_cast<unsigned long long>(f.steps_over_budget),
-              static_cast<unsigned long long>(f.steps));
+              static_cast<unsigned long long>(f.steps),
+              static_cast<unsigned long long>(f.steps_over_budget_on_cpu));
   std::printf("search ms mean %.2f, belief update + sampling ms mean %.2f max %.2f\n",
               f.search_us.mean_us() * ms, f.update_us.mean_us() * ms, f.update_us.max_us() * ms);
+  const auto& w = f.slowest;
+  std::printf("slowest step (episode %llu, step %llu): %.2f ms wall, %.2f ms on the CPU; search %.2f ms "
+              "(%+.2f ms past its deadline, %llu trials), sampling + update %.2f ms (%.2f ms left for it)\n",
+              static_cast<unsigned long long>(w.episode), static_cast<unsigned long long>(w.step), w.step_ms,
+              w.cpu_ms, w.search_ms, w.search_past_deadline_ms, static_cast<unsigned long long>(w.trials),
+              w.update_ms, w.update_allowance_ms);
   std::printf("trials/step %.1f, trials/s %.0f, model steps/s %.0f (ratio %.2e)\n",
               f.steps ? static_cast<double>(f.trials) / f.steps : 0.0, f.trials_per_s,
               f.model_steps_per_s, f.trials_per_s / f.model_steps_per_s);
@@ -308,6 +338,18 @@ int main(int argc, char** argv) {
     json.value("max_step_ms", static_cast<double>(f.step_us.max_us()) * ms);
     json.value("steps", f.steps);
     json.value("steps_over_budget", f.steps_over_budget);
+    json.value("steps_over_budget_on_cpu", f.steps_over_budget_on_cpu);
+    json.begin_object("slowest_step");
+    json.value("episode", f.slowest.episode);
+    json.value("step", f.slowest.step);
+    json.value("wall_ms", f.slowest.step_ms);
+    json.value("cpu_ms", f.slowest.cpu_ms);
+    json.value("search_ms", f.slowest.search_ms);
+    json.value("search_past_deadline_ms", f.slowest.search_past_deadline_ms);
+    json.value("update_ms", f.slowest.update_ms);
+    json.value("update_allowance_ms", f.slowest.update_allowance_ms);
+    json.value("trials", f.slowest.trials);
+    json.end_object();
     json.value("trials_per_step", f.steps ? static_cast<double>(f.trials) / f.steps : 0.0);
     json.value("trials_per_s", f.trials_per_s);
     json.value("model_steps_per_s", f.model_steps_per_s);
