@@ -314,6 +314,13 @@ int main(int argc, char** argv) {
     json.value("id_switches", c.id_switches);
     json.value("threshold_m", threshold);
     json.value("odometry_frame", use_odometry);
+    json.value("min_angle_deg", sector_min_deg);
+    json.value("max_angle_deg", sector_max_deg);
+    json.value("occluded_scored", !only_seen);
+    json.value("free_births", free_births);
+    json.value("confirm_travel_m", tracking.confirm_travel_m);
+    json.value("tentative_s", tracking.tentative_delete_after_s);
+    json.value("leg_probability", leg_probability);
     json.value("us_per_scan", scan_count ? hal::ns_to_us(busy_ns) / scan_count : 0.0);
     json.end_object();
     json.finish();
