@@ -3,6 +3,7 @@ socnav_add_library(hal
   src/alloc_counter.cpp
   src/clock.cpp
   src/event_log.cpp
+  src/realtime.cpp
   src/static_arena.cpp
   src/strings.cpp)
 target_link_libraries(socnav_hal PUBLIC Eigen3::Eigen)

@@ -17,6 +17,7 @@ socnav_add_test(hal_tests
     unit/hal/alloc_counter_test.cpp
     unit/hal/event_log_test.cpp
     unit/hal/random_test.cpp
+    unit/hal/realtime_test.cpp
     unit/hal/ring_buffer_test.cpp
     unit/hal/static_arena_test.cpp
     unit/hal/static_vector_test.cpp

@@ -16,6 +16,7 @@
 #include "socnav/firmware/stage_stats.hpp"
 #include "socnav/hal/alloc_counter.hpp"
 #include "socnav/hal/clock.hpp"
+#include "socnav/hal/realtime.hpp"
 #include "socnav/planner/despot/despot_solver.hpp"
 #include "socnav/planner/despot/laser_tag.hpp"
 #include "socnav/planner/despot/particle_belief.hpp"
@@ -36,6 +37,7 @@ constexpr CliOption kOptions[] = {
     {"budget-ms", "B", "time per step, search and belief update included (default 100)"},
     {"trials", "N", "a fixed number of trials per step instead of a time budget"},
     {"seed", "S", "seed of the first episode (default 1)"},
+    {"realtime-priority", "N", "run under SCHED_FIFO at N (1-99), memory locked, as the loop can (default 0: not)"},
     {"scenarios", "K", "sampled scenarios (default 500)"},
     {"depth", "D", "search depth (default 90)"},
     {"max-nodes", "N", "belief-node pool (default 200000, RS(15,15) 800000; action nodes the same)"},
@@ -229,13 +231,10 @@ int main(int argc, char** argv) {
       !cli.number("max-steps", 90, 1, 100'000, o.max_steps)) {
     return 2;
   }
-  if (const char* l = cli.text("lambda", nullptr)) {
-    char* end = nullptr;
-    o.lambda = std::strtod(l, &end);
-    if (end == l || *end != '\0' || !std::isfinite(o.lambda) || o.lambda < 0.0 || o.lambda > 1e6) {
-      std::fprintf(stderr, "despot_bench: --lambda must be a number from 0 to 1e6, not %s\n", l);
-      return 2;
-    }
+  std::uint64_t realtime_priority = 0;
+  if (!cli.real("lambda", o.lambda, 0.0, 1e6, o.lambda) ||
+      !cli.number("realtime-priority", 0, 0, hal::kMaxRealtimePriority, realtime_priority)) {
+    return 2;
   }
   const std::string_view rollouts = cli.text("rollouts", "split");
   if (rollouts != "split" && rollouts != "blind") {
@@ -254,6 +253,19 @@ int main(int argc, char** argv) {
   const bool large_tree = name == "rs1515";
   if (o.max_nodes == 0) o.max_nodes = large_tree ? 800'000 : 200'000;
   if (o.max_tree_particles == 0) o.max_tree_particles = 2'000'000;
+  if (realtime_priority > 0) {
+    const auto grant = hal::enter_realtime(static_cast<int>(realtime_priority));
+    if (!grant) {
+      std::fprintf(stderr, "despot_bench: %s\n", grant.error().message.c_str());
+      return 2;
+    }
+    // Step after step with no pause between: past the kernel's real-time share the steps stall.
+    if (grant.value().runtime_share > 0.0 && grant.value().runtime_share < 1.0) {
+      std::fprintf(stderr, "despot_bench: note: real-time threads may run %.1f %% of each second "
+                   "(kernel.sched_rt_runtime_us); this benchmark runs without a pause and will be held "
+                   "off the CPU for the rest\n", 100.0 * grant.value().runtime_share);
+    }
+  }
   // The episodes' vectors are reserved here, before the counted part.
   Figures f;
   f.returns.reserve(o.episodes);

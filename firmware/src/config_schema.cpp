@@ -7,6 +7,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "cycle period in microseconds (100000 = 10 Hz)");
   v.u32("loop.plan_margin_us", c.loop.plan_margin_us, 0, 500'000,
         "time kept free after the planner for the control and report stages");
+  v.u32("loop.realtime_priority", c.loop.realtime_priority, 0, 99,
+        "SCHED_FIFO priority of the loop's thread, its memory locked (socnav_fw; 0: normal "
+        "scheduling). Needs CAP_SYS_NICE or RLIMIT_RTPRIO; refused, the firmware does not start");
 
   for (std::size_t i = 0; i < kStageCount; ++i) {
     hal::FixedString<64> path;

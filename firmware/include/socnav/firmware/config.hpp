@@ -15,6 +15,7 @@ namespace socnav::firmware {
 struct LoopConfig {
   std::uint32_t period_us = 100'000;      // 10 Hz, the paper's planning rate
   std::uint32_t plan_margin_us = 5'000;   // kept free after the planner for control and report
+  std::uint32_t realtime_priority = 0;    // SCHED_FIFO priority of the loop (memory locked); 0: off
 };
 
 struct StageConfig {
