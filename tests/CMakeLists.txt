@@ -106,6 +106,10 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
             -DCONFIG=${PROJECT_SOURCE_DIR}/firmware/config/robot.yaml
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_devices.cmake)
+  add_test(NAME laser_eval_scores_as_the_benchmark
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:laser_eval>
+            -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data/laser_eval
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_laser_eval.cmake)
   add_test(NAME socnav_fw_sim_realtime
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
             -DCONFIG=${PROJECT_SOURCE_DIR}/firmware/config/sim.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fw.json
