@@ -86,7 +86,7 @@ struct Figures {
   // The slowest step, taken apart: where its time went, and how much of it the thread ran (less
   // than the wall time: the thread was made to wait, by the machine, not by the step's work).
   struct SlowestStep {
-    double step_ms = 0.0, cpu_ms = 0.0;
+    double wall_ms = 0.0, cpu_ms = 0.0;
     double search_ms = 0.0, search_past_deadline_ms = 0.0;
     double update_ms = 0.0, update_allowance_ms = 0.0;  // sampling + belief update, and the room left for it
     std::uint64_t episode = 0, step = 0, trials = 0;
@@ -186,7 +186,7 @@ int run(const M& model, const Options& o, Figures& f) {
       const hal::TimeNs update_ns = (t1 - s1) + (s0 - t0);
       update_estimate_ns = std::max<hal::TimeNs>(update_estimate_ns * 9 / 10, update_ns * 3 / 2);
       const hal::TimeNs step_ns = t1 - t0;
-      if (hal::ns_to_ms(step_ns) > f.slowest.step_ms) {
+      if (hal::ns_to_ms(step_ns) > f.slowest.wall_ms) {
         f.slowest = {hal::ns_to_ms(step_ns), hal::ns_to_ms(cpu1 - cpu0), hal::ns_to_ms(s1 - s0),
                      o.trials > 0 ? 0.0 : hal::ns_to_ms(s1 - limits.deadline_ns), hal::ns_to_ms(update_ns),
                      hal::ns_to_ms(allowance_ns), e, t, stats.trials};
@@ -254,16 +254,15 @@ int main(int argc, char** argv) {
   if (o.max_nodes == 0) o.max_nodes = large_tree ? 800'000 : 200'000;
   if (o.max_tree_particles == 0) o.max_tree_particles = 2'000'000;
   if (realtime_priority > 0) {
-    const auto grant = hal::enter_realtime(static_cast<int>(realtime_priority));
-    if (!grant) {
-      std::fprintf(stderr, "despot_bench: %s\n", grant.error().message.c_str());
+    if (auto status = hal::enter_realtime(static_cast<int>(realtime_priority)); !status) {
+      std::fprintf(stderr, "despot_bench: %s\n", status.error().message.c_str());
       return 2;
     }
     // Step after step with no pause between: past the kernel's real-time share the steps stall.
-    if (grant.value().runtime_share > 0.0 && grant.value().runtime_share < 1.0) {
+    if (const double share = hal::realtime_runtime_share(); share > 0.0 && share < 1.0) {
       std::fprintf(stderr, "despot_bench: note: real-time threads may run %.1f %% of each second "
                    "(kernel.sched_rt_runtime_us); this benchmark runs without a pause and will be held "
-                   "off the CPU for the rest\n", 100.0 * grant.value().runtime_share);
+                   "off the CPU for the rest\n", 100.0 * share);
     }
   }
   // The episodes' vectors are reserved here, before the counted part.
@@ -315,7 +314,7 @@ int main(int argc, char** argv) {
   const auto& w = f.slowest;
   std::printf("slowest step (episode %llu, step %llu): %.2f ms wall, %.2f ms on the CPU; search %.2f ms "
               "(%+.2f ms past its deadline, %llu trials), sampling + update %.2f ms (%.2f ms left for it)\n",
-              static_cast<unsigned long long>(w.episode), static_cast<unsigned long long>(w.step), w.step_ms,
+              static_cast<unsigned long long>(w.episode), static_cast<unsigned long long>(w.step), w.wall_ms,
               w.cpu_ms, w.search_ms, w.search_past_deadline_ms, static_cast<unsigned long long>(w.trials),
               w.update_ms, w.update_allowance_ms);
   std::printf("trials/step %.1f, trials/s %.0f, model steps/s %.0f (ratio %.2e)\n",
@@ -354,7 +353,7 @@ int main(int argc, char** argv) {
     json.begin_object("slowest_step");
     json.value("episode", f.slowest.episode);
     json.value("step", f.slowest.step);
-    json.value("wall_ms", f.slowest.step_ms);
+    json.value("wall_ms", f.slowest.wall_ms);
     json.value("cpu_ms", f.slowest.cpu_ms);
     json.value("search_ms", f.slowest.search_ms);
     json.value("search_past_deadline_ms", f.slowest.search_past_deadline_ms);

@@ -159,16 +159,11 @@ int main(int argc, char** argv) {
 
   // Last of the set-up: from here on nothing else may take the loop's CPU or page its memory.
   if (config.loop.realtime_priority > 0) {
-    const auto grant = hal::enter_realtime(static_cast<int>(config.loop.realtime_priority));
-    if (!grant) {
-      std::fprintf(stderr, "socnav_fw: not starting: loop.realtime_priority: %s\n", grant.error().message.c_str());
-      return kExitConfig;
-    }
     // The planner spends the cycle up to loop.plan_margin_us before its end, and the control and
     // report stages run in that margin: it is the only idle time of the loop. If it is less than
     // what the kernel keeps back from real-time threads, the loop is held off the CPU for tens of
     // milliseconds once a second.
-    const double share = grant.value().runtime_share;
+    const double share = hal::realtime_runtime_share();
     const double idle_share = static_cast<double>(config.loop.plan_margin_us) / config.loop.period_us;
     if (share > 0.0 && share < 1.0 && idle_share <= 1.0 - share) {
       std::fprintf(stderr,
@@ -178,6 +173,10 @@ int main(int argc, char** argv) {
                    "%.0f us, or set kernel.sched_rt_runtime_us to -1\n",
                    100.0 * share, config.loop.plan_margin_us, 100.0 * idle_share,
                    (1.0 - share) * config.loop.period_us);
+      return kExitConfig;
+    }
+    if (auto status = hal::enter_realtime(static_cast<int>(config.loop.realtime_priority)); !status) {
+      std::fprintf(stderr, "socnav_fw: not starting: loop.realtime_priority: %s\n", status.error().message.c_str());
       return kExitConfig;
     }
     std::printf("socnav_fw: SCHED_FIFO at priority %u, memory locked\n", config.loop.realtime_priority);

@@ -28,7 +28,7 @@ double realtime_runtime_share() {
   return static_cast<double>(runtime_us) / static_cast<double>(period_us);
 }
 
-Result<RealtimeGrant> enter_realtime(int priority) {
+Status enter_realtime(int priority) {
   if (priority < kMinRealtimePriority || priority > kMaxRealtimePriority) {
     return Error::make(ErrorCode::kInvalidArgument, "real-time priority %d: expected %d to %d", priority,
                        kMinRealtimePriority, kMaxRealtimePriority);
@@ -46,7 +46,7 @@ Result<RealtimeGrant> enter_realtime(int priority) {
     return Error::make(ErrorCode::kUnavailable, "SCHED_FIFO at priority %d: %s (raise RLIMIT_RTPRIO, "
                        "e.g. 'ulimit -r 99', or run with CAP_SYS_NICE)", priority, std::strerror(error));
   }
-  return RealtimeGrant{realtime_runtime_share()};
+  return Status::success();
 }
 
 }  // namespace socnav::hal

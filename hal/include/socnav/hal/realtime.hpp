@@ -8,7 +8,7 @@
 // The kernel lets real-time threads run only kernel.sched_rt_runtime_us of every
 // kernel.sched_rt_period_us (by default 0.95 s of each second) and then holds them off the CPU
 // for the rest: a loop that is busy more than that share stalls for tens of milliseconds once a
-// second. The grant reports the share so that the caller can check its loop leaves the rest idle.
+// second. realtime_runtime_share() reads it, for the caller to check before asking.
 #include "socnav/hal/result.hpp"
 
 namespace socnav::hal {
@@ -16,16 +16,11 @@ namespace socnav::hal {
 inline constexpr int kMinRealtimePriority = 1;
 inline constexpr int kMaxRealtimePriority = 99;
 
-struct RealtimeGrant {
-  // The share of each period the kernel lets real-time threads run: 1 with no limit (runtime
-  // -1), negative when it could not be read.
-  double runtime_share = -1.0;
-};
-
-// The kernel's real-time share, as in RealtimeGrant (read from /proc/sys/kernel).
+// The share of each period the kernel lets real-time threads run (read from /proc/sys/kernel):
+// 1 with no limit (runtime -1), negative when it could not be read.
 double realtime_runtime_share();
 
 // Locks the process's memory and gives the calling thread SCHED_FIFO at `priority` (1..99).
-Result<RealtimeGrant> enter_realtime(int priority);
+Status enter_realtime(int priority);
 
 }  // namespace socnav::hal
