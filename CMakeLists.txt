@@ -23,8 +23,12 @@ endif()
 
 find_program(SOCNAV_CCACHE ccache)
 if(SOCNAV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_C_COMPILER_LAUNCHER ${SOCNAV_CCACHE})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${SOCNAV_CCACHE})
+  # The tests' precompiled header is cached only with these sloppinesses (ccache's manual,
+  # "Precompiled headers"); without them ccache compiles every test source uncached.
+  set(socnav_ccache ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${SOCNAV_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${socnav_ccache})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${socnav_ccache})
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

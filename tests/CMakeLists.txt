@@ -2,12 +2,22 @@
 # CMAKE_CROSSCOMPILING_EMULATOR; tests are discovered at test time so the build never runs them.
 include(GoogleTest)
 
+# GoogleTest's header is most of a small test's compile time: the suites share one precompiled
+# copy, built with the first suite (the same flags for all of them).
+set(socnav_pch_owner "")
+
 function(socnav_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main
                         socnav_build_options)
   target_compile_definitions(${name} PRIVATE SOCNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(socnav_pch_owner STREQUAL "")
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
+    set(socnav_pch_owner ${name} PARENT_SCOPE)
+  else()
+    target_precompile_headers(${name} REUSE_FROM ${socnav_pch_owner})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
                        PROPERTIES TIMEOUT 300)
 endfunction()
