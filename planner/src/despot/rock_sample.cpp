@@ -47,7 +47,11 @@ hal::Result<RockSample> RockSample::make(int size, int rocks) {
   }
   m.start_x_ = 0;
   m.start_y_ = size / 2;
-  for (int i = 0; i < rocks; ++i) m.rock_[i] = {layout[i][0], layout[i][1]};
+  m.rock_at_.fill(-1);
+  for (int i = 0; i < rocks; ++i) {
+    m.rock_[i] = {layout[i][0], layout[i][1]};
+    m.rock_at_[static_cast<std::size_t>(layout[i][1] * kMaxSide + layout[i][0])] = static_cast<std::int8_t>(i);
+  }
   // The sensor's accuracy by the rover's offset from a rock: a check is mostly this, and pow is
   // dear.
   for (int dx = 0; dx < kMaxSide; ++dx) {
@@ -99,67 +103,7 @@ void RockSample::solve_known_rocks() {
   known_rocks_next_ = std::move(next);
 }
 
-int RockSample::rock_at(int x, int y) const {
-  for (int i = 0; i < rocks_; ++i) {
-    if (rock_[i][0] == x && rock_[i][1] == y) return i;
-  }
-  return -1;
-}
-
-double RockSample::check_accuracy(const State& s, int rock) const {
-  const int dx = std::abs(s.x - rock_[rock][0]), dy = std::abs(s.y - rock_[rock][1]);
-  if (dx < kMaxSide && dy < kMaxSide) {
-    return accuracy_[static_cast<std::size_t>(dx)][static_cast<std::size_t>(dy)];
-  }
-  return accuracy_at(dx, dy);  // off the grid: only a test asks
-}
-
-bool RockSample::step(State& s, StepRandom& rng, int action, double& reward,
-                      Observation& obs) const {
-  obs = kNone;
-  reward = 0.0;
-  switch (action) {
-    case kNorth:
-    case kSouth:
-    case kWest: {
-      const int nx = s.x + (action == kWest ? -1 : 0);
-      const int ny = s.y + (action == kNorth ? 1 : action == kSouth ? -1 : 0);
-      if (nx < 0 || ny < 0 || ny >= size_) {
-        reward = -100.0;
-      } else {
-        s.x = static_cast<std::int8_t>(nx);
-        s.y = static_cast<std::int8_t>(ny);
-      }
-      return false;
-    }
-    case kEast:
-      if (s.x + 1 == size_) {
-        reward = 10.0;
-        return true;
-      }
-      ++s.x;
-      return false;
-    case kSample: {
-      const int rock = rock_at(s.x, s.y);
-      if (rock < 0) {
-        reward = -100.0;
-      } else if ((s.good >> rock) & 1u) {
-        reward = 10.0;
-        s.good = static_cast<std::uint16_t>(s.good & ~(1u << rock));
-      } else {
-        reward = -10.0;
-      }
-      return false;
-    }
-    default: {
-      const int rock = action - kFirstCheck;
-      const bool good = (s.good >> rock) & 1u;
-      const bool correct = rng.uniform() < check_accuracy(s, rock);
-      obs = (good == correct) ? kGood : kBad;
-      return false;
-    }
-  }
-}
+double RockSample::accuracy_off_grid(int dx, int dy) { return accuracy_at(dx, dy); }
 
 double RockSample::observation_probability(const State& s, int action, Observation obs) const {
   if (action < kFirstCheck) return obs == kNone ? 1.0 : 0.0;

@@ -9,6 +9,7 @@
 // rock_sample.cpp), with the start at (0, 7).
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 #include <span>
@@ -37,6 +38,7 @@ class RockSample {
 
   int num_actions() const { return kFirstCheck + rocks_; }
   double discount() const { return 0.95; }
+  // Inline: the solver calls it for every particle of every expansion (most of its time).
   bool step(State& s, StepRandom& rng, int action, double& reward, Observation& obs) const;
   double observation_probability(const State& s, int action, Observation obs) const;
   State sample_initial(StepRandom& rng) const;
@@ -51,7 +53,10 @@ class RockSample {
   int rocks() const { return rocks_; }
   int rock_x(int i) const { return rock_[i][0]; }
   int rock_y(int i) const { return rock_[i][1]; }
-  int rock_at(int x, int y) const;
+  int rock_at(int x, int y) const {
+    if (x < 0 || y < 0 || x >= size_ || y >= size_) return -1;
+    return rock_at_[static_cast<std::size_t>(y * kMaxSide + x)];
+  }
   double check_accuracy(const State& s, int rock) const;
 
  private:
@@ -62,6 +67,7 @@ class RockSample {
   std::array<std::array<std::int8_t, 2>, kMaxRocks> rock_{};
   std::array<double, 64> discount_pow_{};  // gamma^d for the short distances of the grid
   std::array<std::array<double, kMaxSide>, kMaxSide> accuracy_{};  // by |dx|, |dy|
+  std::array<std::int8_t, kMaxSide * kMaxSide> rock_at_{};         // by cell; -1: none
   // The optimal value with the rocks known (the MDP the hidden state reduces to), for each
   // rover cell and set of good rocks: the upper bound. Shared, as copies of the model share it.
   std::shared_ptr<const std::vector<float>> known_rocks_value_;
@@ -69,6 +75,7 @@ class RockSample {
   // of the default policy. RS(15,15): 7.4 MB.
   static constexpr std::int8_t kExitNext = -1;
   std::shared_ptr<const std::vector<std::int8_t>> known_rocks_next_;
+  static double accuracy_off_grid(int dx, int dy);
   void solve_known_rocks();
   // Each rock's expected reward for a sample under the particles (+10 good, -10 bad, weighted),
   // and their total weight.
@@ -78,5 +85,60 @@ class RockSample {
   ValuedAction tour(int x, int y, std::size_t worth, const std::array<double, kMaxRocks>& expected,
                     double weight, NextRock&& next_rock) const;
 };
+
+inline double RockSample::check_accuracy(const State& s, int rock) const {
+  const int dx = std::abs(s.x - rock_[rock][0]), dy = std::abs(s.y - rock_[rock][1]);
+  if (dx < kMaxSide && dy < kMaxSide) {
+    return accuracy_[static_cast<std::size_t>(dx)][static_cast<std::size_t>(dy)];
+  }
+  return accuracy_off_grid(dx, dy);  // only a test asks
+}
+
+inline bool RockSample::step(State& s, StepRandom& rng, int action, double& reward,
+                             Observation& obs) const {
+  obs = kNone;
+  reward = 0.0;
+  switch (action) {
+    case kNorth:
+    case kSouth:
+    case kWest: {
+      const int nx = s.x + (action == kWest ? -1 : 0);
+      const int ny = s.y + (action == kNorth ? 1 : action == kSouth ? -1 : 0);
+      if (nx < 0 || ny < 0 || ny >= size_) {
+        reward = -100.0;
+      } else {
+        s.x = static_cast<std::int8_t>(nx);
+        s.y = static_cast<std::int8_t>(ny);
+      }
+      return false;
+    }
+    case kEast:
+      if (s.x + 1 == size_) {
+        reward = 10.0;
+        return true;
+      }
+      ++s.x;
+      return false;
+    case kSample: {
+      const int rock = rock_at(s.x, s.y);
+      if (rock < 0) {
+        reward = -100.0;
+      } else if ((s.good >> rock) & 1u) {
+        reward = 10.0;
+        s.good = static_cast<std::uint16_t>(s.good & ~(1u << rock));
+      } else {
+        reward = -10.0;
+      }
+      return false;
+    }
+    default: {
+      const int rock = action - kFirstCheck;
+      const bool good = (s.good >> rock) & 1u;
+      const bool correct = rng.uniform() < check_accuracy(s, rock);
+      obs = (good == correct) ? kGood : kBad;
+      return false;
+    }
+  }
+}
 
 }  // namespace socnav::planner::despot
