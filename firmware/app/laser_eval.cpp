@@ -31,7 +31,7 @@ constexpr CliOption kOptions[] = {
     {"truth", "FILE", "ground_truth_people.csv: bag_time,person_id,x,y in the scan's frame"},
     {"odom", "FILE", "odom.csv beside the scans (default: found there; none: track in the scan frame)"},
     {"threshold", "M", "CLEAR MOT match threshold in metres (default 0.75)"},
-    {"free-births", "N", "start tracks only where N beams saw through before (Leigh et al.; default 0: anywhere)"},
+    {"free-births", "N", "start tracks only where N beams saw through before (7: Leigh et al.'s test; default 0: anywhere)"},
     {"confirm-travel", "M", "confirm a track once it has moved M metres (default the loop's, 0; Leigh et al.: 0.5)"},
     {"tentative-s", "S", "keep an unconfirmed track S seconds unseen (default the loop's, 0: not at all)"},
     {"leg-probability", "P", "the classifier's P(leg) a segment needs (default the loop's; 0: size alone)"},

@@ -20,6 +20,7 @@ constexpr CliOption kOptions[] = {
     {"obsmat", nullptr, "rows are BIWI/EWAP obsmat.txt: frame person x z y vx vz vy"},
     {"duration", "S", "seconds of the file to replay (default 120)"},
     {"seed", "N", "seed of the sensor noise and the clutter (default 1)"},
+    {"free-births", "N", "start tracks only where N beams saw through before (7: Leigh et al.'s test; default 0: anywhere)"},
     {"json", "FILE", "write the table to FILE"},
 };
 
@@ -33,13 +34,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "trajectory_eval: --trajectories FILE is required\n");
     return 2;
   }
-  std::uint64_t seed = 1;
-  if (!cli.number("seed", 1, 0, UINT32_MAX, seed)) return 2;
+  std::uint64_t seed = 1, free_births = 0;
   const bool obsmat = cli.has("obsmat");
-  const double period = std::strtod(cli.text("frame-period", obsmat ? "0.0666667" : "0.04"), nullptr);
-  const double duration = std::strtod(cli.text("duration", "120"), nullptr);
-  if (!(period > 0.0) || !(duration > 0.0)) {
-    std::fprintf(stderr, "trajectory_eval: --frame-period and --duration must be positive\n");
+  double period = 0.0, duration = 0.0;
+  if (!cli.number("seed", 1, 0, UINT32_MAX, seed) || !cli.number("free-births", 0, 0, 255, free_births) ||
+      !cli.real("frame-period", obsmat ? 0.0666667 : 0.04, 1e-4, 10.0, period) ||
+      !cli.real("duration", 120.0, 0.1, 1e6, duration)) {
     return 2;
   }
   auto points = fw::load_trajectories(path, period,
@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
     o.clutter = clutter;
     o.duration_s = duration;
     o.seed = seed;
+    o.birth_min_free_beams = static_cast<std::uint32_t>(free_births);
     const fw::TrajectoryEvalResult r = fw::evaluate_laser_path(points.value(), o);
     const auto& c = r.counts;
     std::printf("%5.0f %%  %6u  %11llu  %5.1f %%  %.3f m  %5.1f %%  %6llu  %9llu  %11llu  %5.1f %% of %llu\n",

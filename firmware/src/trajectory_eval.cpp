@@ -105,7 +105,9 @@ TrajectoryEvalResult evaluate_laser_path(const std::vector<TrajectoryPoint>& poi
     ids.push_back(id);
     placed.push_back(false);
   }
-  auto path = std::make_unique<perception::LaserPeople>();
+  perception::TrackerConfig tracking;
+  tracking.birth_min_free_beams = options.birth_min_free_beams;
+  auto path = std::make_unique<perception::LaserPeople>(perception::LegDetectorConfig{}, tracking);
   perception::ClearMot mot;
   hal::Random clutter(options.seed * 7 + 3);
   auto scan = std::make_unique<hal::LidarScan>();

@@ -65,5 +65,15 @@ TEST(PersonTracker, StartsTracksOnlyWhereTheLidarSawThroughWhenAskedTo) {
   EXPECT_EQ(tracker.tracks().size(), 1u);
 }
 
+TEST(PersonTracker, LeighsFreeSpaceTestIsSevenBeamsThroughAnUnknownCell) {
+  // Their grid: prior 0.5, each beam through a cell evidence 0.4; free below 0.06 occupied.
+  auto occupancy_after = [](std::uint32_t beams) {
+    const double log_odds = beams * std::log(0.4 / 0.6);
+    return 1.0 / (1.0 + std::exp(-log_odds));
+  };
+  EXPECT_GT(occupancy_after(kLeighFreeSpaceBeams - 1), 0.06);
+  EXPECT_LT(occupancy_after(kLeighFreeSpaceBeams), 0.06);
+}
+
 }  // namespace
 }  // namespace socnav::perception

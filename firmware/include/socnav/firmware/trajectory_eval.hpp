@@ -35,6 +35,7 @@ struct TrajectoryEvalOptions {
   double sensor_range_m = 8.0;   // people farther than this are not scored
   double cycle_s = 0.1;          // the loop's period: one scan per cycle
   std::uint64_t seed = 1;
+  std::uint32_t birth_min_free_beams = 0;  // perception::TrackerConfig's
 };
 
 struct TrajectoryEvalResult {

@@ -38,9 +38,19 @@ struct TrackerConfig {
   // weaker ones only update tracks that exist.
   double birth_min_confidence = 0.75;
   // Births only where the lidar has seen through before (Leigh et al. 2015): at least this many
-  // beams crossed the detection's cell (FreeSpaceGrid). 0: anywhere.
+  // beams crossed the detection's cell (FreeSpaceGrid). 0: anywhere, the loop's choice: someone
+  // standing still since the robot arrived must still be a person to the planner.
+  // kLeighFreeSpaceBeams is their test in beams.
   std::uint32_t birth_min_free_beams = 0;
 };
+
+// Leigh et al.'s tracker starts a person only where their local occupancy grid says
+// "free" with probability above 1 - 0.06 (in_free_space_threshold). Their grid starts a cell at
+// 0.5 and counts each beam through it as evidence 0.4 of occupancy (FREE_SPACE), in log-odds
+// ln(0.4 / 0.6) a beam. ln(0.06 / 0.94) / ln(0.4 / 0.6) = 6.79: seven beams take a cell below
+// the threshold from its prior (a hit between them would undo some; FreeSpaceGrid keeps no
+// hits, so this is the count with none).
+inline constexpr std::uint32_t kLeighFreeSpaceBeams = 7;
 
 struct Detection {
   double x_m = 0.0;  // in the tracking frame
