@@ -225,12 +225,51 @@ ValuedAction RockSample::tour(int x, int y, std::size_t worth,
   return {first_action, value};
 }
 
+// A tour that learns each rock before it samples: a check made standing on the rock is exact
+// (accuracy (1 + 2^0) / 2 = 1), so on each rock the node's scenarios disagree about, the rover
+// checks, then samples where it was good and checks once more where it was bad. Two steps a rock
+// whatever it was: every scenario keeps the same clock, so the value is exact for the scenarios
+// from the rocks' good weights alone. A rock all scenarios hold good is sampled at once. The tour
+// leaves after whichever of its rocks gives the most (or at once).
+template <typename NextRock>
+ValuedAction RockSample::checked_tour(int x, int y, std::size_t candidates,
+                                      const std::array<double, kMaxRocks>& expected, double weight,
+                                      NextRock&& next_rock) const {
+  const double gamma = discount();
+  auto exit_value = [&](int from_x, double d) { return d * discount_pow_[size_ - 1 - from_x] * 10.0 * weight; };
+  ValuedAction best{kEast, exit_value(x, 1.0)};
+  int first_action = -1;
+  double value = 0.0;
+  double d = 1.0;
+  for (int visits = 0; visits < rocks_; ++visits) {
+    const int rock = next_rock(x, y, candidates);
+    if (rock == kExitNext) break;
+    const int rx = rock_[rock][0], ry = rock_[rock][1];
+    const double good_weight = 0.5 * (expected[rock] / 10.0 + weight);  // +10 good, -10 bad
+    const bool known_good = good_weight >= weight * (1.0 - 1e-9);
+    if (first_action < 0) {
+      first_action = rx > x ? kEast : rx < x ? kWest : ry > y ? kNorth : ry < y ? kSouth
+                     : known_good ? kSample : kFirstCheck + rock;
+    }
+    d *= discount_pow_[manhattan(x, y, rx, ry)];
+    if (!known_good) d *= gamma;  // the check
+    value += d * 10.0 * good_weight;  // the sample, where it was good
+    d *= gamma;
+    candidates &= ~(std::size_t{1} << rock);
+    x = rx;
+    y = ry;
+    if (value + exit_value(x, d) > best.value) best = {first_action, value + exit_value(x, d)};
+  }
+  return best;
+}
+
 ValuedAction RockSample::analytic_default(std::span<const Particle<State>> particles) const {
-  // Two open-loop policies over the rocks worth sampling in expectation under the node's
-  // particles, the better one taken: the nearest such rock each time (the DESPOT authors' ENT),
-  // and the known-rocks MDP's optimal tour for that set (their mode-MDP, MMAP). Each sample
-  // earns the rock's expected reward, whatever the tour assumed. All particles share the
-  // rover's cell.
+  // The best of four policies. Two open-loop ones over the rocks worth sampling in expectation
+  // under the node's particles: the nearest such rock each time (the DESPOT authors' ENT), and
+  // the known-rocks MDP's optimal tour for that set (their mode-MDP, MMAP); each sample earns the
+  // rock's expected reward, whatever the tour assumed. And the same two orders as checked tours
+  // (above) over every rock some scenario holds good: with the rocks unknown these are the ones
+  // that earn. All particles share the rover's cell.
   if (particles.empty()) return {kEast, 0.0};
   double weight = 0.0;
   std::array<double, kMaxRocks> expected{};
@@ -240,7 +279,7 @@ ValuedAction RockSample::analytic_default(std::span<const Particle<State>> parti
     if (expected[i] > 0.0) worth |= std::size_t{1} << i;
   }
   const int x = particles[0].state.x, y = particles[0].state.y;
-  const ValuedAction nearest = tour(x, y, worth, expected, weight, [&](int cx, int cy, std::size_t left) {
+  auto nearest_rock = [&](int cx, int cy, std::size_t left) {
     int best = kExitNext, best_d = 1 << 20;
     for (int i = 0; i < rocks_; ++i) {
       const int d = manhattan(cx, cy, rock_[i][0], rock_[i][1]);
@@ -250,12 +289,25 @@ ValuedAction RockSample::analytic_default(std::span<const Particle<State>> parti
       }
     }
     return best;
-  });
+  };
   const std::size_t cells = static_cast<std::size_t>(size_) * size_;
-  const ValuedAction optimal = tour(x, y, worth, expected, weight, [&](int cx, int cy, std::size_t left) {
+  auto optimal_next = [&](int cx, int cy, std::size_t left) {
     return int{(*known_rocks_next_)[left * cells + static_cast<std::size_t>(cy * size_ + cx)]};
-  });
-  return optimal.value >= nearest.value ? optimal : nearest;
+  };
+  const ValuedAction nearest = tour(x, y, worth, expected, weight, nearest_rock);
+  const ValuedAction optimal = tour(x, y, worth, expected, weight, optimal_next);
+  // Checking first: over the rocks some scenario holds good, in the same two orders.
+  std::size_t candidates = 0;
+  for (int i = 0; i < rocks_; ++i) {
+    if (expected[i] > -10.0 * weight * (1.0 - 1e-9)) candidates |= std::size_t{1} << i;
+  }
+  const ValuedAction nearest_checked = checked_tour(x, y, candidates, expected, weight, nearest_rock);
+  const ValuedAction optimal_checked = checked_tour(x, y, candidates, expected, weight, optimal_next);
+  ValuedAction best = optimal.value >= nearest.value ? optimal : nearest;
+  for (const ValuedAction& other : {optimal_checked, nearest_checked}) {
+    if (other.value > best.value) best = other;
+  }
+  return best;
 }
 
 }  // namespace socnav::planner::despot

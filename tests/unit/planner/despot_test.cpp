@@ -256,38 +256,49 @@ TEST(RockSampleModel, TheDefaultPolicyCountsEqualParticlesAsItWeighsUnequalOnes)
   EXPECT_NEAR(counted.value, weighed.value, 1e-9);
 }
 
-// The default policy's value is what playing it earns: its moves and samples are deterministic,
-// and taken again from where it leads, it goes on the same way (the tail of an optimal tour is
-// optimal, and a sampled rock is no longer worth sampling).
-TEST(RockSampleModel, TheDefaultPolicysValueIsWhatPlayingItEarns) {
+// The default policy's value is one a policy earns on the scenarios: its moves and samples are
+// deterministic, and its checks are made standing on the rock, where they are exact. Played
+// closed-loop (each group of scenarios that saw the same thing asks it again), it earns at least
+// that value: taken again from where it leads it can only find its own plan's rest or better.
+TEST(RockSampleModel, TheDefaultPolicyEarnsAtLeastItsValueWhenPlayed) {
   auto made = RockSample::make(11, 11);
   ASSERT_TRUE(made);
   const RockSample& rs = made.value();
-  std::vector<Particle<RockSample::State>> particles;
+  using Group = std::vector<Particle<RockSample::State>>;
+  Group start;
   hal::Random rng(5);
   for (std::uint32_t i = 0; i < 40; ++i) {
     StepRandom r(rng.next_u64());
-    particles.push_back({rs.sample_initial(r), 1.0 / 40, i});
+    start.push_back({rs.sample_initial(r), 1.0 / 40, i});
   }
-  const ValuedAction planned = rs.analytic_default(particles);
+  const ValuedAction planned = rs.analytic_default(start);
+  std::vector<Group> groups{start};
   double earned = 0.0, discount = 1.0;
-  for (int step = 0; step < 200 && !particles.empty(); ++step) {
-    const int action = rs.analytic_default(particles).action;
-    ASSERT_LT(action, RockSample::kFirstCheck);  // it never checks
-    std::vector<Particle<RockSample::State>> going_on;
-    for (auto p : particles) {
-      StepRandom r(1);
-      double reward = 0.0;
-      Observation obs = 0;
-      const bool ended = rs.step(p.state, r, action, reward, obs);
-      earned += p.weight * discount * reward;
-      if (!ended) going_on.push_back(p);
+  bool checked = false;
+  for (int step = 0; step < 300 && !groups.empty(); ++step) {
+    std::vector<Group> next;
+    for (const Group& g : groups) {
+      const int action = rs.analytic_default(g).action;
+      checked |= action >= RockSample::kFirstCheck;
+      Group saw_good, saw_other;
+      for (auto p : g) {
+        StepRandom r(p.scenario * 1000u + static_cast<std::uint32_t>(step));
+        double reward = 0.0;
+        Observation obs = 0;
+        const bool ended = rs.step(p.state, r, action, reward, obs);
+        earned += p.weight * discount * reward;
+        if (!ended) (obs == RockSample::kGood ? saw_good : saw_other).push_back(p);
+      }
+      for (Group* h : {&saw_good, &saw_other}) {
+        if (!h->empty()) next.push_back(std::move(*h));
+      }
     }
-    particles = going_on;
+    groups = std::move(next);
     discount *= rs.discount();
   }
-  EXPECT_TRUE(particles.empty());
-  EXPECT_NEAR(earned, planned.value, 1e-9);
+  EXPECT_TRUE(groups.empty());
+  EXPECT_TRUE(checked);  // the rocks are unknown: it learns them where it stands
+  EXPECT_GE(earned, planned.value - 1e-9);
   EXPECT_GT(planned.value, 10.0 * std::pow(rs.discount(), 10));  // better than leaving at once
 }
 

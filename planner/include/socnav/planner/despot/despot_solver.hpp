@@ -386,9 +386,11 @@ class Solver {
         return;
       }
       const Observation pivot = first->obs;
-      Outcome* kept = first;
+      // The run already in place: often all of it (a move observes nothing new).
+      Outcome* kept = std::find_if(first, last, [pivot](const Outcome& o) { return o.obs != pivot; });
+      if (kept == last) return;
       Outcome* other = spare_.get();
-      for (Outcome* o = first; o != last; ++o) {
+      for (Outcome* o = kept; o != last; ++o) {
         if (o->obs == pivot) {
           *kept++ = *o;  // kept <= o
         } else {

@@ -84,6 +84,9 @@ class RockSample {
   template <typename NextRock>
   ValuedAction tour(int x, int y, std::size_t worth, const std::array<double, kMaxRocks>& expected,
                     double weight, NextRock&& next_rock) const;
+  template <typename NextRock>
+  ValuedAction checked_tour(int x, int y, std::size_t candidates, const std::array<double, kMaxRocks>& expected,
+                            double weight, NextRock&& next_rock) const;
 };
 
 inline double RockSample::check_accuracy(const State& s, int rock) const {
