@@ -193,6 +193,12 @@ void RockSample::expected_sample_rewards(std::span<const Particle<State>> partic
   for (int i = 0; i < rocks_; ++i) expected[i] = 10.0 * w * (2.0 * good[i] - n);
 }
 
+// The first move from (x, y) toward the rock: east or west, then north or south; `there` once on it.
+int RockSample::move_toward(int x, int y, int rock, int there) const {
+  const int rx = rock_[rock][0], ry = rock_[rock][1];
+  return rx > x ? kEast : rx < x ? kWest : ry > y ? kNorth : ry < y ? kSouth : there;
+}
+
 // Where a tour of the rocks leads: its first action and its value, exact for the node's
 // scenarios since moves and samples are deterministic. `next_rock(x, y, worth)` picks the rock
 // the tour goes to from (x, y) while `worth` (the rocks still worth a sample) is left, or
@@ -208,10 +214,7 @@ ValuedAction RockSample::tour(int x, int y, std::size_t worth,
   for (int visits = 0; visits < rocks_; ++visits) {
     const int rock = next_rock(x, y, worth);
     if (rock == kExitNext) break;
-    if (first_action < 0) {
-      first_action = rock_[rock][0] > x ? kEast : rock_[rock][0] < x ? kWest
-                     : rock_[rock][1] > y ? kNorth : rock_[rock][1] < y ? kSouth : kSample;
-    }
+    if (first_action < 0) first_action = move_toward(x, y, rock, kSample);
     discount *= discount_pow_[manhattan(x, y, rock_[rock][0], rock_[rock][1])];  // the moves
     value += discount * expected[rock];  // the sample, one step later than the last move
     discount *= discount_pow_[1];
@@ -247,10 +250,7 @@ ValuedAction RockSample::checked_tour(int x, int y, std::size_t candidates,
     const int rx = rock_[rock][0], ry = rock_[rock][1];
     const double good_weight = 0.5 * (expected[rock] / 10.0 + weight);  // +10 good, -10 bad
     const bool known_good = good_weight >= weight * (1.0 - 1e-9);
-    if (first_action < 0) {
-      first_action = rx > x ? kEast : rx < x ? kWest : ry > y ? kNorth : ry < y ? kSouth
-                     : known_good ? kSample : kFirstCheck + rock;
-    }
+    if (first_action < 0) first_action = move_toward(x, y, rock, known_good ? kSample : kFirstCheck + rock);
     d *= discount_pow_[manhattan(x, y, rx, ry)];
     if (!known_good) d *= gamma;  // the check
     value += d * 10.0 * good_weight;  // the sample, where it was good

@@ -81,6 +81,7 @@ class RockSample {
   // and their total weight.
   void expected_sample_rewards(std::span<const Particle<State>> particles,
                                std::array<double, kMaxRocks>& expected, double& weight) const;
+  int move_toward(int x, int y, int rock, int there) const;
   template <typename NextRock>
   ValuedAction tour(int x, int y, std::size_t worth, const std::array<double, kMaxRocks>& expected,
                     double weight, NextRock&& next_rock) const;
