@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace socnav::planner::despot {
 namespace {
@@ -200,65 +201,43 @@ int RockSample::move_toward(int x, int y, int rock, int there) const {
 }
 
 // Where a tour of the rocks leads: its first action and its value, exact for the node's
-// scenarios since moves and samples are deterministic. `next_rock(x, y, worth)` picks the rock
-// the tour goes to from (x, y) while `worth` (the rocks still worth a sample) is left, or
-// kExitNext to leave east.
+// scenarios. `next_rock(x, y, left)` picks the rock the tour goes to from (x, y) while `left` is
+// left, or kExitNext to leave east.
+// Blind (learn false), it samples each rock on arrival, earning the rock's expected reward, and
+// leaves after the last one. Learning, it first checks each rock the scenarios disagree about,
+// standing on it, where a check is exact (accuracy (1 + 2^0) / 2 = 1); it then samples where it
+// was good and checks once more where it was bad. That is two steps a rock whatever it was, so
+// every scenario keeps the same clock and the value is exact from the rocks' good weights alone.
+// A rock all scenarios hold good is sampled at once. A learning tour leaves after whichever of its
+// rocks gives the most (or at once).
 template <typename NextRock>
-ValuedAction RockSample::tour(int x, int y, std::size_t worth,
-                              const std::array<double, kMaxRocks>& expected, double weight,
-                              NextRock&& next_rock) const {
+ValuedAction RockSample::tour(int x, int y, std::size_t left, const std::array<double, kMaxRocks>& expected,
+                              double weight, bool learn, NextRock&& next_rock) const {
+  // Leave: size - x moves east, the last of which exits with +10.
+  auto exit_value = [&](int from_x, double d) { return d * discount_pow_[size_ - 1 - from_x] * 10.0 * weight; };
+  ValuedAction best{kEast, learn ? exit_value(x, 1.0) : -std::numeric_limits<double>::infinity()};
   int first_action = -1;
   double value = 0.0;
   double discount = 1.0;
-  // Each visit takes a rock out of `worth`: at most `rocks_` of them.
+  // Each visit takes a rock out of `left`: at most `rocks_` of them.
   for (int visits = 0; visits < rocks_; ++visits) {
-    const int rock = next_rock(x, y, worth);
-    if (rock == kExitNext) break;
-    if (first_action < 0) first_action = move_toward(x, y, rock, kSample);
-    discount *= discount_pow_[manhattan(x, y, rock_[rock][0], rock_[rock][1])];  // the moves
-    value += discount * expected[rock];  // the sample, one step later than the last move
-    discount *= discount_pow_[1];
-    worth &= ~(std::size_t{1} << rock);
-    x = rock_[rock][0];
-    y = rock_[rock][1];
-  }
-  if (first_action < 0) first_action = kEast;
-  // Leave: size - x moves east, the last of which exits with +10.
-  value += discount * discount_pow_[size_ - 1 - x] * 10.0 * weight;
-  return {first_action, value};
-}
-
-// A tour that learns each rock before it samples: a check made standing on the rock is exact
-// (accuracy (1 + 2^0) / 2 = 1), so on each rock the node's scenarios disagree about, the rover
-// checks, then samples where it was good and checks once more where it was bad. Two steps a rock
-// whatever it was: every scenario keeps the same clock, so the value is exact for the scenarios
-// from the rocks' good weights alone. A rock all scenarios hold good is sampled at once. The tour
-// leaves after whichever of its rocks gives the most (or at once).
-template <typename NextRock>
-ValuedAction RockSample::checked_tour(int x, int y, std::size_t candidates,
-                                      const std::array<double, kMaxRocks>& expected, double weight,
-                                      NextRock&& next_rock) const {
-  const double gamma = discount();
-  auto exit_value = [&](int from_x, double d) { return d * discount_pow_[size_ - 1 - from_x] * 10.0 * weight; };
-  ValuedAction best{kEast, exit_value(x, 1.0)};
-  int first_action = -1;
-  double value = 0.0;
-  double d = 1.0;
-  for (int visits = 0; visits < rocks_; ++visits) {
-    const int rock = next_rock(x, y, candidates);
+    const int rock = next_rock(x, y, left);
     if (rock == kExitNext) break;
     const int rx = rock_[rock][0], ry = rock_[rock][1];
     const double good_weight = 0.5 * (expected[rock] / 10.0 + weight);  // +10 good, -10 bad
-    const bool known_good = good_weight >= weight * (1.0 - 1e-9);
-    if (first_action < 0) first_action = move_toward(x, y, rock, known_good ? kSample : kFirstCheck + rock);
-    d *= discount_pow_[manhattan(x, y, rx, ry)];
-    if (!known_good) d *= gamma;  // the check
-    value += d * 10.0 * good_weight;  // the sample, where it was good
-    d *= gamma;
-    candidates &= ~(std::size_t{1} << rock);
+    const bool sure = !learn || good_weight >= weight * (1.0 - 1e-9);
+    if (first_action < 0) first_action = move_toward(x, y, rock, sure ? kSample : kFirstCheck + rock);
+    discount *= discount_pow_[manhattan(x, y, rx, ry)];  // the moves
+    if (!sure) discount *= discount_pow_[1];             // the check
+    value += discount * (learn ? 10.0 * good_weight : expected[rock]);  // the sample
+    discount *= discount_pow_[1];
+    left &= ~(std::size_t{1} << rock);
     x = rx;
     y = ry;
-    if (value + exit_value(x, d) > best.value) best = {first_action, value + exit_value(x, d)};
+    if (learn && value + exit_value(x, discount) > best.value) best = {first_action, value + exit_value(x, discount)};
+  }
+  if (value + exit_value(x, discount) > best.value) {
+    best = {first_action < 0 ? kEast : first_action, value + exit_value(x, discount)};
   }
   return best;
 }
@@ -267,7 +246,7 @@ ValuedAction RockSample::analytic_default(std::span<const Particle<State>> parti
   // The best of four policies. Two open-loop ones over the rocks worth sampling in expectation
   // under the node's particles: the nearest such rock each time (the DESPOT authors' ENT), and
   // the known-rocks MDP's optimal tour for that set (their mode-MDP, MMAP); each sample earns the
-  // rock's expected reward, whatever the tour assumed. And the same two orders as checked tours
+  // rock's expected reward, whatever the tour assumed. And the same two orders as learning tours
   // (above) over every rock some scenario holds good: with the rocks unknown these are the ones
   // that earn. All particles share the rover's cell.
   if (particles.empty()) return {kEast, 0.0};
@@ -294,15 +273,15 @@ ValuedAction RockSample::analytic_default(std::span<const Particle<State>> parti
   auto optimal_next = [&](int cx, int cy, std::size_t left) {
     return int{(*known_rocks_next_)[left * cells + static_cast<std::size_t>(cy * size_ + cx)]};
   };
-  const ValuedAction nearest = tour(x, y, worth, expected, weight, nearest_rock);
-  const ValuedAction optimal = tour(x, y, worth, expected, weight, optimal_next);
+  const ValuedAction nearest = tour(x, y, worth, expected, weight, false, nearest_rock);
+  const ValuedAction optimal = tour(x, y, worth, expected, weight, false, optimal_next);
   // Checking first: over the rocks some scenario holds good, in the same two orders.
   std::size_t candidates = 0;
   for (int i = 0; i < rocks_; ++i) {
     if (expected[i] > -10.0 * weight * (1.0 - 1e-9)) candidates |= std::size_t{1} << i;
   }
-  const ValuedAction nearest_checked = checked_tour(x, y, candidates, expected, weight, nearest_rock);
-  const ValuedAction optimal_checked = checked_tour(x, y, candidates, expected, weight, optimal_next);
+  const ValuedAction nearest_checked = tour(x, y, candidates, expected, weight, true, nearest_rock);
+  const ValuedAction optimal_checked = tour(x, y, candidates, expected, weight, true, optimal_next);
   ValuedAction best = optimal.value >= nearest.value ? optimal : nearest;
   for (const ValuedAction& other : {optimal_checked, nearest_checked}) {
     if (other.value > best.value) best = other;

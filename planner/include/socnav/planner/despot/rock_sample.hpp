@@ -83,11 +83,8 @@ class RockSample {
                                std::array<double, kMaxRocks>& expected, double& weight) const;
   int move_toward(int x, int y, int rock, int there) const;
   template <typename NextRock>
-  ValuedAction tour(int x, int y, std::size_t worth, const std::array<double, kMaxRocks>& expected,
-                    double weight, NextRock&& next_rock) const;
-  template <typename NextRock>
-  ValuedAction checked_tour(int x, int y, std::size_t candidates, const std::array<double, kMaxRocks>& expected,
-                            double weight, NextRock&& next_rock) const;
+  ValuedAction tour(int x, int y, std::size_t left, const std::array<double, kMaxRocks>& expected,
+                    double weight, bool learn, NextRock&& next_rock) const;
 };
 
 inline double RockSample::check_accuracy(const State& s, int rock) const {
