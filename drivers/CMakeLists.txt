@@ -1,5 +1,6 @@
 # socnav::drivers: one folder per device, each implementing a hal interface over the real
-# protocol. Built so far: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/). The Xtion
+# protocol. Built so far: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/) and the
+# operator's command channel over UDP (drivers/udp/). The Xtion
 # (OpenNI2) and the CANopen base are not built yet: socnav_fw names them and exits non-zero.
 socnav_add_library(drivers
   hokuyo/src/reply_framer.cpp
@@ -8,8 +9,10 @@ socnav_add_library(drivers
   hokuyo/src/hokuyo_lidar.cpp
   hokuyo/src/sensor_clock.cpp
   hokuyo/src/sensor_info.cpp
-  hokuyo/src/tcp_client.cpp)
-target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include)
+  hokuyo/src/tcp_client.cpp
+  udp/src/udp_command_link.cpp)
+target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/udp/include)
 target_link_libraries(socnav_drivers PUBLIC socnav::hal)
 
 # The SCIP 2.0 sensor emulator: the host-side stand-in for the lidar that serves simulated scans

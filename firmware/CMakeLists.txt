@@ -1,38 +1,53 @@
-# socnav::firmware: the executive, the supervisor, configuration, reports, and the programs.
+# socnav::firmware: the executive, the stages, the supervisor, the command channel,
+# configuration and reports: everything the robot program runs, and nothing of the simulator.
 socnav_add_library(firmware
+  src/camera_people.cpp
+  src/command.cpp
+  src/command_channel.cpp
   src/config_file.cpp
   src/config_schema.cpp
+  src/dry_run_base.cpp
   src/executive.cpp
   src/firmware.cpp
   src/json_writer.cpp
   src/latency_histogram.cpp
+  src/map_frame.cpp
   src/memory_report.cpp
   src/navigation.cpp
-  src/navigation_summary.cpp
+  src/operator_commands.cpp
   src/people_stages.cpp
   src/protective_field.cpp
+  src/realtime_start.cpp
   src/report_file.cpp
-  src/run_svg.cpp
-  src/sim_lidar_link.cpp
   src/social_planner.cpp
-  src/sim_session.cpp
   src/stage_stats.cpp
   src/stages.cpp
   src/supervisor.cpp
-  src/timing_report.cpp
-  src/trajectory_eval.cpp)
+  src/timing_report.cpp)
 target_link_libraries(socnav_firmware
-  PUBLIC socnav::hal socnav::hal_sim socnav::drivers socnav::scip_emulator socnav::perception
-         socnav::planner
+  PUBLIC socnav::hal socnav::drivers socnav::perception socnav::planner
   PRIVATE yaml-cpp)
 # yaml-cpp reports errors by throwing: its one user is built with exceptions and RTTI.
 set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fexceptions;-frtti")
+
+# socnav::sim_session: the firmware on the simulated world (the session, the SCIP link to the
+# emulator) and the simulator's evaluation (wait distances, navigation figures, pictures, the
+# trajectory replay). socnav_sim and the tools link it; socnav_fw does not.
+add_subdirectory(sim)
 
 add_library(socnav_cli STATIC app/cli.cpp app/scan_file.cpp)
 target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
 target_include_directories(socnav_cli PUBLIC app)
 
-foreach(program socnav_sim socnav_fw despot_bench scip_probe laser_eval leg_train trajectory_eval)
+# The robot program: the loop on the configured devices.
+add_executable(socnav_fw app/socnav_fw.cpp)
+target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_loop_options)
+
+# The operator's client of the command channel (both programs).
+add_executable(socnav_ctl app/socnav_ctl.cpp)
+target_link_libraries(socnav_ctl PRIVATE socnav::drivers socnav_cli socnav_loop_options)
+
+foreach(program socnav_sim despot_bench scip_probe laser_eval leg_train trajectory_eval)
   add_executable(${program} app/${program}.cpp)
-  target_link_libraries(${program} PRIVATE socnav::firmware socnav_cli socnav_loop_options)
+  target_link_libraries(${program} PRIVATE socnav::sim_session socnav_cli socnav_loop_options)
 endforeach()

@@ -8,6 +8,7 @@ socnav_add_library(planner
   src/despot/tag.cpp
   src/despot/tag_floor.cpp
   src/grid_path.cpp
+  src/grid_regions.cpp
   src/local_replanner.cpp
   src/map_loader.cpp
   src/map_metadata.cpp

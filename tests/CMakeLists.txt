@@ -86,13 +86,17 @@ socnav_add_test(firmware_tests
     unit/firmware/executive_test.cpp
     unit/firmware/json_writer_test.cpp
     unit/firmware/latency_histogram_test.cpp
-    unit/firmware/navigation_summary_test.cpp
     unit/firmware/navigation_test.cpp
     unit/firmware/protective_field_test.cpp
-    unit/firmware/sim_session_test.cpp
     unit/firmware/supervisor_test.cpp
-    unit/firmware/trajectory_eval_test.cpp
   LIBS socnav::firmware socnav_cli)
+
+socnav_add_test(sim_session_tests
+  SOURCES
+    unit/firmware/navigation_summary_test.cpp
+    unit/firmware/sim_session_test.cpp
+    unit/firmware/trajectory_eval_test.cpp
+  LIBS socnav::sim_session)
 
 if(NOT CMAKE_CROSSCOMPILING)
   # The programs, as a user runs them (host only: they are the same code as above).
@@ -114,16 +118,32 @@ if(NOT CMAKE_CROSSCOMPILING)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim_map.cmake)
   add_test(NAME socnav_fw_names_missing_devices
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
-            -DCONFIG=${PROJECT_SOURCE_DIR}/firmware/config/robot.yaml
+            -DMAP=${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_devices.cmake)
   add_test(NAME laser_eval_scores_as_the_benchmark
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:laser_eval>
             -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data/laser_eval
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_laser_eval.cmake)
-  add_test(NAME socnav_fw_sim_realtime
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
-            -DCONFIG=${PROJECT_SOURCE_DIR}/firmware/config/sim.yaml -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fw.json
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_sim.cmake)
+  # The two programs with their command channel, in real time, as an operator runs them.
+  math(EXPR command_port "${emulator_port} + 1")
+  math(EXPR robot_lidar_port "${emulator_port} + 2")
+  math(EXPR robot_command_port "${emulator_port} + 3")
+  add_test(NAME socnav_sim_realtime_command_channel
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim_realtime.sh
+            $<TARGET_FILE:socnav_sim> $<TARGET_FILE:socnav_ctl> ${command_port}
+            ${CMAKE_CURRENT_BINARY_DIR}/sim_realtime)
+  add_test(NAME socnav_fw_dry_run_against_scip_peer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_robot.sh
+            $<TARGET_FILE:socnav_fw> $<TARGET_FILE:socnav_ctl> $<TARGET_FILE:scip_emulator_server>
+            ${robot_lidar_port} ${robot_command_port} ${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml
+            ${CMAKE_CURRENT_BINARY_DIR}/fw_robot)
+  set_tests_properties(socnav_sim_realtime_command_channel socnav_fw_dry_run_against_scip_peer
+                       PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  # The robot program carries no simulator: no symbol of the simulated world, the session or the
+  # SCIP emulator is in its binary.
+  add_test(NAME socnav_fw_links_no_simulator
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw> -DSIM=$<TARGET_FILE:socnav_sim>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_no_simulator.cmake)
 endif()
 
 if(SOCNAV_BUILD_BENCHMARKS)

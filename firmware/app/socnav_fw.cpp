@@ -1,8 +1,9 @@
-// socnav_fw: the robot program. Reads the configuration, opens the devices it names, and runs the
-// loop in real time until stopped (SIGINT / SIGTERM) or for --cycles cycles. A device that cannot
-// be opened is named, and the program exits non-zero without moving anything.
+// socnav_fw: the robot program. Reads the configuration, opens the devices it names and the map,
+// binds the command channel, and runs the loop in real time until SIGINT or SIGTERM (or for
+// --cycles cycles). Then it stops the base, closes the devices and writes its report. A device
+// that cannot be opened is named, and the program exits non-zero without moving anything.
+// It links no simulator code: the simulated world runs under socnav_sim --realtime.
 #include <csignal>
-#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
@@ -10,15 +11,14 @@
 
 #include "cli.hpp"
 #include "socnav/drivers/hokuyo/hokuyo_lidar.hpp"
+#include "socnav/drivers/udp/udp_command_link.hpp"
 #include "socnav/firmware/config_file.hpp"
+#include "socnav/firmware/dry_run_base.hpp"
 #include "socnav/firmware/firmware.hpp"
-#include "socnav/firmware/report_file.hpp"
 #include "socnav/firmware/pacer.hpp"
-#include "socnav/firmware/sim_session.hpp"
+#include "socnav/firmware/realtime_start.hpp"
+#include "socnav/firmware/report_file.hpp"
 #include "socnav/firmware/timing_report.hpp"
-#include "socnav/hal/realtime.hpp"
-#include "socnav/hal/sim/scenario.hpp"
-#include "socnav/hal/sim/sim_world.hpp"
 
 namespace {
 
@@ -26,7 +26,6 @@ using socnav::app::Cli;
 using socnav::app::CliOption;
 namespace fw = socnav::firmware;
 namespace hal = socnav::hal;
-namespace sim = socnav::hal::sim;
 namespace drivers = socnav::drivers;
 
 constexpr int kExitConfig = 2;
@@ -36,46 +35,48 @@ constexpr CliOption kOptions[] = {
     {"config", "FILE", "configuration file (YAML); required"},
     {"print-config", nullptr, "print the default configuration with its documentation and exit"},
     {"cycles", "N", "stop after N cycles (default: run until SIGINT or SIGTERM)"},
-    {"json", "FILE", "write the timing and memory report to FILE on exit"},
+    {"json", "FILE", "write the timing, memory and command report to FILE on exit"},
 };
 
 volatile std::sig_atomic_t g_stop_requested = 0;
 void request_stop(int) { g_stop_requested = 1; }
 
-hal::MonotonicClock g_timing_clock;
-sim::SimWorld g_world;  // used when the configuration names the simulated devices
+// Static storage: the firmware holds a camera frame and the planner's grids.
+hal::MonotonicClock g_clock;
+drivers::hokuyo::HokuyoLidar g_lidar;
+drivers::udp::UdpCommandLink g_command_link;
+fw::DryRunBase g_dry_run_base(g_clock);
+// The devices socnav_fw runs with today: the Hokuyo lidar, no camera, the dry-run base. The
+// command link is dropped at start-up when the configuration turns it off.
+fw::RobotIo g_io{&g_lidar, nullptr, nullptr, &g_dry_run_base, &g_clock, &g_clock, &g_command_link};
+fw::Firmware g_firmware(g_io);
 
 // Connects to the configured lidar and waits (bounded: start-up, not the loop) until it streams.
-bool lidar_streams(const fw::DeviceConfig& d) {
+bool start_lidar(const fw::DeviceConfig& d) {
   drivers::hokuyo::HokuyoConfig config;
   config.address = d.lidar_host.view();
   config.port = static_cast<std::uint16_t>(d.lidar_port);
-  static drivers::hokuyo::HokuyoLidar lidar;
-  if (auto s = lidar.init(config, g_timing_clock); !s) {
+  if (auto s = g_lidar.init(config, g_clock); !s) {
     std::fprintf(stderr, "socnav_fw: lidar: driver 'hokuyo_scip': %s\n", s.error().message.c_str());
     return false;
   }
-  const hal::TimeNs give_up = g_timing_clock.now_ns() + 3 * hal::kNsPerS;
-  while (!lidar.streaming() && g_timing_clock.now_ns() < give_up) {
-    lidar.service();
-    if (lidar.phase() == drivers::hokuyo::HokuyoLidar::Phase::kPaused) break;  // it failed
-    hal::sleep_until_monotonic_ns(g_timing_clock.now_ns() + hal::kNsPerMs);
+  const hal::TimeNs give_up = g_clock.now_ns() + 3 * hal::kNsPerS;
+  while (!g_lidar.streaming() && g_clock.now_ns() < give_up) {
+    g_lidar.service();
+    if (g_lidar.phase() == drivers::hokuyo::HokuyoLidar::Phase::kPaused) break;  // it failed
+    hal::sleep_until_monotonic_ns(g_clock.now_ns() + hal::kNsPerMs);
   }
-  const bool ok = lidar.streaming();
-  if (!ok) {
-    const std::string_view problem = lidar.last_error().empty() ? "no reply" : lidar.last_error();
-    std::fprintf(stderr, "socnav_fw: lidar: driver 'hokuyo_scip' at %s:%u does not stream: %.*s\n",
-                 d.lidar_host.c_str(), d.lidar_port, static_cast<int>(problem.size()),
-                 problem.data());
-  }
-  lidar.shutdown();
-  return ok;
+  if (g_lidar.streaming()) return true;
+  const std::string_view problem = g_lidar.last_error().empty() ? "no reply" : g_lidar.last_error();
+  std::fprintf(stderr, "socnav_fw: lidar: driver 'hokuyo_scip' at %s:%u does not stream: %.*s\n",
+               d.lidar_host.c_str(), d.lidar_port, static_cast<int>(problem.size()), problem.data());
+  g_lidar.shutdown();
+  return false;
 }
 
-// Says which configured devices this build cannot open. Returns how many.
+// Says which configured devices this build cannot run with. Returns how many.
 int report_unavailable(const fw::DeviceConfig& d) {
   int missing = 0;
-  if (d.lidar_driver == "hokuyo_scip" && !lidar_streams(d)) ++missing;
   if (d.camera_driver == "openni2") {
     std::fprintf(stderr,
                  "socnav_fw: camera: driver 'openni2' (device '%s') is not available in this "
@@ -86,19 +87,66 @@ int report_unavailable(const fw::DeviceConfig& d) {
   if (d.base_driver == "canopen") {
     std::fprintf(stderr,
                  "socnav_fw: base: driver 'canopen' (node %u on %s) is not available in this "
-                 "build\n",
+                 "build; set devices.base.driver to none for a dry run that moves nothing\n",
                  d.base_node_id, d.base_can_interface.c_str());
     ++missing;
   }
   return missing;
 }
 
-bool uses_sim(const fw::DeviceConfig& d) {
-  return d.lidar_driver == "sim" || d.camera_driver == "sim" || d.base_driver == "sim";
+// map.yaml as given, or beside the configuration file when relative.
+fw::ConfigText map_path(const char* config_path, const fw::ConfigText& yaml) {
+  fw::ConfigText path;
+  const char* slash = std::strrchr(config_path, '/');
+  if (yaml.view().front() == '/' || slash == nullptr) {
+    path = yaml;
+  } else {
+    path.format("%.*s/%s", static_cast<int>(slash - config_path), config_path, yaml.c_str());
+  }
+  return path;
 }
-bool all_sim(const fw::DeviceConfig& d) {
-  return d.lidar_driver == "sim" && d.base_driver == "sim" &&
-         (d.camera_driver == "sim" || d.camera_driver == "none");
+
+// The program's own section of the report: the command channel and the dry run.
+class RobotSection final : public fw::ReportSection {
+ public:
+  void write(fw::JsonWriter& json) const override {
+    const fw::CommandCounters& c = g_firmware.command_channel().counters();
+    json.begin_object("commands");
+    json.value("received", c.received);
+    json.value("executed", c.executed);
+    json.value("errors", c.errors());
+    json.value("malformed", c.malformed);
+    json.value("unknown", c.unknown);
+    json.value("oversized", c.oversized);
+    json.value("unauthenticated", c.unauthenticated);
+    json.value("flood", c.flood);
+    json.value("refused", c.refused);
+    json.value("telemetry_sent", c.telemetry_sent);
+    json.end_object();
+    json.begin_object("base");
+    json.value("driver", g_firmware.config().devices.base_driver.view());
+    json.value("commands", g_dry_run_base.commands());
+    json.value("moving_commands", g_dry_run_base.moving_commands());
+    json.value("stops", g_dry_run_base.stops());
+    json.end_object();
+    json.begin_object("lidar");
+    json.value("scans", g_lidar.counters().scans);
+    json.value("scans_used", g_firmware.snapshot().scans_received);
+    json.value("missed_scans", g_lidar.counters().missed_scans);
+    json.end_object();
+    json.value("goal_state", fw::to_string(fw::goal_state(g_firmware.navigation().state())));
+  }
+};
+
+// The dry run's log: each change of command, printed between cycles.
+void print_dry_run_log() {
+  hal::VelocityCommand cmd;
+  while (g_dry_run_base.take_logged(cmd)) {
+    std::printf("socnav_fw: dry run: t=%.2f s vx=%.3f m/s vy=%.3f m/s wz=%.3f rad/s\n",
+                hal::ns_to_s(cmd.stamp_ns), static_cast<double>(cmd.vx_mps),
+                static_cast<double>(cmd.vy_mps), static_cast<double>(cmd.wz_radps));
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -126,12 +174,15 @@ int main(int argc, char** argv) {
   }
   const fw::Config& config = loaded.value();
   const fw::DeviceConfig& devices = config.devices;
-
-  if (uses_sim(devices) && !all_sim(devices)) {
+  if (devices.lidar_driver == "sim" || devices.camera_driver == "sim" || devices.base_driver == "sim") {
     std::fprintf(stderr,
-                 "socnav_fw: %s: the simulated devices come as one world: set lidar and base "
-                 "(and camera, or none) to sim together\n",
+                 "socnav_fw: %s: the simulated devices run under socnav_sim --realtime (with "
+                 "--command HOST:PORT for the command channel); socnav_fw drives real ones\n",
                  config_path);
+    return kExitConfig;
+  }
+  if (config.map.yaml.empty()) {
+    std::fprintf(stderr, "socnav_fw: %s: map.yaml: the robot needs a map to navigate on\n", config_path);
     return kExitConfig;
   }
   if (report_unavailable(devices) > 0) {
@@ -139,70 +190,72 @@ int main(int argc, char** argv) {
     return kExitDevice;
   }
 
-  // Only the simulated world is available so far: run the loop against it in real time.
-  auto scenario = sim::make_scenario(config.sim.scenario.view(), 1);
-  if (!scenario) {
-    std::fprintf(stderr, "socnav_fw: %s\n", scenario.error().message.c_str());
+  g_io.command = nullptr;
+  if (config.command.port != 0) {
+    if (auto opened = g_command_link.open(config.command.address.view(),
+                                          static_cast<std::uint16_t>(config.command.port));
+        !opened) {
+      std::fprintf(stderr, "socnav_fw: %s\n", opened.error().message.c_str());
+      return kExitDevice;
+    }
+    g_io.command = &g_command_link;
+  }
+  if (auto status = g_firmware.init(config); !status) {
+    std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
     return kExitConfig;
   }
-  if (auto status = g_world.load(scenario.value(), fw::world_settings(config), 1); !status) {
-    std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
+  const fw::ConfigText map = map_path(config_path, config.map.yaml);
+  if (auto map_loaded = g_firmware.navigation().load_map_file(map.c_str()); !map_loaded) {
+    std::fprintf(stderr, "socnav_fw: map.yaml: %s\n", map_loaded.error().message.c_str());
+    return kExitConfig;
+  }
+  if (auto free = g_firmware.navigation().check_free(config.map.initial_x_m, config.map.initial_y_m);
+      !free) {
+    std::fprintf(stderr, "socnav_fw: map.initial_pose: %s\n", free.error().message.c_str());
+    return kExitConfig;
+  }
+  if (!start_lidar(devices)) {
+    std::fprintf(stderr, "socnav_fw: not starting: the robot does not move without its devices\n");
     return kExitDevice;
   }
-  fw::RobotIo io{&g_world.lidar(), devices.camera_driver == "sim" ? &g_world.camera() : nullptr,
-                 &g_world.base(), &g_world.clock(), &g_timing_clock};
-  static fw::Firmware firmware(io);
-  if (auto status = firmware.init(config); !status) {
-    std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
+  // Last of the set-up: from here on nothing else may take the loop's CPU or page its memory.
+  if (!fw::enter_realtime_if_asked("socnav_fw", config)) {
+    g_lidar.shutdown();
     return kExitConfig;
   }
 
-  // Last of the set-up: from here on nothing else may take the loop's CPU or page its memory.
-  if (config.loop.realtime_priority > 0) {
-    // The planner spends the cycle up to loop.plan_margin_us before its end, and the control and
-    // report stages run in that margin: it is the only idle time of the loop. If it is less than
-    // what the kernel keeps back from real-time threads, the loop is held off the CPU for tens of
-    // milliseconds once a second.
-    const double share = hal::realtime_runtime_share();
-    const double idle_share = static_cast<double>(config.loop.plan_margin_us) / config.loop.period_us;
-    if (share > 0.0 && share < 1.0 && idle_share <= 1.0 - share) {
-      std::fprintf(stderr,
-                   "socnav_fw: not starting: under SCHED_FIFO the kernel holds real-time threads off the "
-                   "CPU once they have run %.1f %% of a second (kernel.sched_rt_runtime_us), and "
-                   "loop.plan_margin_us = %u leaves only %.1f %% of each cycle idle: raise it above "
-                   "%.0f us, or set kernel.sched_rt_runtime_us to -1\n",
-                   100.0 * share, config.loop.plan_margin_us, 100.0 * idle_share,
-                   (1.0 - share) * config.loop.period_us);
-      return kExitConfig;
-    }
-    if (auto status = hal::enter_realtime(static_cast<int>(config.loop.realtime_priority)); !status) {
-      std::fprintf(stderr, "socnav_fw: not starting: loop.realtime_priority: %s\n", status.error().message.c_str());
-      return kExitConfig;
-    }
-    std::printf("socnav_fw: SCHED_FIFO at priority %u, memory locked\n", config.loop.realtime_priority);
-  }
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  std::printf("socnav_fw: running on the simulated world '%s' at %u us per cycle%s\n",
-              config.sim.scenario.c_str(), config.loop.period_us,
-              max_cycles ? "" : " (Ctrl-C stops)");
-  const hal::TimeNs period_ns = hal::us_to_ns(config.loop.period_us);
-  fw::RealTimePacer pacer(g_timing_clock, period_ns);
+  std::printf("socnav_fw: running at %u us per cycle on %s; lidar %s:%u, camera %s, base %s; "
+              "commands on %s:%u; pose: %s%s\n",
+              config.loop.period_us, map.c_str(), devices.lidar_host.c_str(), devices.lidar_port,
+              devices.camera_driver.c_str(), devices.base_driver.c_str(),
+              config.command.port != 0 ? config.command.address.c_str() : "(none)",
+              g_command_link.port(), "odometry from the configured initial pose (no localiser yet)",
+              max_cycles ? "" : " (SIGINT or SIGTERM stops)");
+  std::fflush(stdout);
+  fw::RealTimePacer pacer(g_clock, hal::us_to_ns(config.loop.period_us));
   for (std::uint64_t cycle = 0; !g_stop_requested && (max_cycles == 0 || cycle < max_cycles);
        ++cycle) {
     const hal::TimeNs scheduled = pacer.wait_for_next_cycle();
-    firmware.run_cycle(scheduled);
-    g_world.step(period_ns);
+    g_firmware.run_cycle(scheduled);
+    print_dry_run_log();
   }
-  (void)g_world.base().stop(g_world.clock().now_ns());
+  (void)g_dry_run_base.stop(g_clock.now_ns());
+  print_dry_run_log();
+  g_lidar.shutdown();
+  g_command_link.close();
+  std::printf("socnav_fw: stopped%s; the base commanded to stop\n",
+              g_stop_requested ? " by signal" : "");
 
-  const fw::PlannerReport planner = firmware.planner_report();
-  fw::print_timing_report(firmware.executive(), stdout, &planner);
+  const fw::PlannerReport planner = g_firmware.planner_report();
+  fw::print_timing_report(g_firmware.executive(), stdout, &planner);
   if (const char* json_path = cli.text("json", nullptr)) {
+    const RobotSection section;
     fw::ReportContents report;
     report.program = "socnav_fw";
-    report.firmware = &firmware;
-    report.host_stub = true;  // only the simulated devices run so far
+    report.firmware = &g_firmware;
+    report.section = &section;
     if (auto status = fw::write_report_file(json_path, report); !status) {
       std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
       return 1;

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <array>
+#include <csignal>
 #include <cerrno>
 #include <cinttypes>
 #include <cmath>
@@ -11,11 +12,14 @@
 #include <cstring>
 
 #include "cli.hpp"
+#include "socnav/drivers/udp/udp_command_link.hpp"
+#include "socnav/firmware/pacer.hpp"
+#include "socnav/firmware/realtime_start.hpp"
 #include "socnav/firmware/config_file.hpp"
-#include "socnav/firmware/navigation_summary.hpp"
+#include "socnav/sim/navigation_summary.hpp"
 #include "socnav/firmware/report_file.hpp"
-#include "socnav/firmware/run_svg.hpp"
-#include "socnav/firmware/sim_session.hpp"
+#include "socnav/sim/run_svg.hpp"
+#include "socnav/sim/sim_session.hpp"
 #include "socnav/firmware/timing_report.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 
@@ -40,7 +44,17 @@ constexpr CliOption kOptions[] = {
     {"json", "FILE", "write the machine-readable report to FILE"},
     {"svg", "DIR", "write a picture of each run into DIR (created if missing)"},
     {"events", nullptr, "print the supervisor's events of the last run"},
+    {"realtime", nullptr,
+     "one run paced in real time (as on the robot) until SIGINT or SIGTERM, or --cycles"},
+    {"command", "HOST:PORT",
+     "with --realtime: the command channel (UDP) to take goals from, as socnav_fw does; "
+     "without it the scenario's goal is sent at the start"},
 };
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+void request_stop(int) { g_stop_requested = 1; }
+
+socnav::drivers::udp::UdpCommandLink g_command_link;
 
 // Static storage: the session holds the world, the firmware and their buffers.
 fw::SimSession g_session;
@@ -69,6 +83,37 @@ void print_run_row(const fw::SimRunResult& r) {
   std::printf("%5" PRIu64 " %4u/%-4u %-4s %7" PRIu64 " %10u %6u %7" PRIu64 " %8.2f %9s\n", r.seed,
               r.people_looking, r.people, r.reached_goal ? "yes" : "no", r.cycles,
               r.person_collisions, r.wall_contacts, r.stopped_cycles, r.path_length_m, closest);
+}
+
+// One run paced in real time on the monotonic clock, the world stepped between cycles, goals
+// from the operator's channel when there is one. Returns the exit status (0: ran).
+int run_realtime(const sim::Scenario& scenario, std::uint64_t seed, std::uint64_t max_cycles,
+                 const fw::Config& config, const char* command, fw::SimRunResult& result) {
+  if (auto status = g_session.begin_run(scenario, seed); !status) {
+    std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
+    return 2;
+  }
+  if (!fw::enter_realtime_if_asked("socnav_sim", config)) return 2;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  if (command != nullptr) {
+    std::printf("socnav_sim: real time, commands on %s:%u (SIGINT or SIGTERM stops)\n",
+                config.command.address.c_str(), g_command_link.port());
+  } else {
+    std::printf("socnav_sim: real time, the scenario's goal sent at the start\n");
+  }
+  std::fflush(stdout);
+  const socnav::hal::MonotonicClock clock;
+  fw::RealTimePacer pacer(clock, socnav::hal::us_to_ns(config.loop.period_us));
+  g_session.start_result(result);
+  for (std::uint64_t cycle = 0; !g_stop_requested && (max_cycles == 0 || cycle < max_cycles);
+       ++cycle) {
+    g_session.run_cycle(result, pacer.wait_for_next_cycle());
+  }
+  g_session.finish_result(result);
+  (void)g_session.world().base().stop(g_session.world().now_ns());
+  g_command_link.close();
+  return 0;
 }
 
 }  // namespace
@@ -118,7 +163,44 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "socnav_sim: %s: cannot create: %s\n", svg_dir, std::strerror(errno));
     return 2;
   }
-  if (auto status = g_session.init(config); !status) {
+  const bool realtime = cli.has("realtime");
+  const char* command = cli.text("command", nullptr);
+  if (command != nullptr && !realtime) {
+    std::fprintf(stderr, "socnav_sim: --command goes with --realtime\n");
+    return 2;
+  }
+  if (realtime && runs != 1) {
+    std::fprintf(stderr, "socnav_sim: --realtime runs one run\n");
+    return 2;
+  }
+  if (command != nullptr) {
+    // The channel binds where the operator's client will send: HOST:PORT, IPv4.
+    const char* colon = std::strrchr(command, ':');
+    char* end = nullptr;
+    const unsigned long port = colon != nullptr ? std::strtoul(colon + 1, &end, 10) : 0;
+    if (colon == nullptr || end == colon + 1 || *end != '\0' || port > 65535) {
+      std::fprintf(stderr, "socnav_sim: --command '%s': expected HOST:PORT\n", command);
+      return 2;
+    }
+    config.command.address.assign(std::string_view(command, static_cast<std::size_t>(colon - command)));
+    config.command.port = static_cast<std::uint32_t>(port);
+    std::uint32_t address = 0;
+    if (!socnav::drivers::udp::parse_ipv4(config.command.address.view(), address) ||
+        (!socnav::drivers::udp::is_loopback(address) && config.command.secret.empty())) {
+      std::fprintf(stderr,
+                   "socnav_sim: --command %s: an IPv4 address, and off loopback the configuration "
+                   "must set command.secret\n",
+                   command);
+      return 2;
+    }
+    if (auto opened = g_command_link.open(config.command.address.view(),
+                                          static_cast<std::uint16_t>(port));
+        !opened) {
+      std::fprintf(stderr, "socnav_sim: %s\n", opened.error().message.c_str());
+      return 3;
+    }
+  }
+  if (auto status = g_session.init(config, command != nullptr ? &g_command_link : nullptr); !status) {
     std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
     return 2;
   }
@@ -149,7 +231,12 @@ int main(int argc, char** argv) {
       return 2;
     }
     fw::SimRunResult& result = g_results[k];
-    if (auto status = g_session.run(scenario.value(), seed + k, max_cycles, result); !status) {
+    if (realtime) {
+      if (auto status = run_realtime(scenario.value(), seed, max_cycles, config, command, result);
+          status != 0) {
+        return status;
+      }
+    } else if (auto status = g_session.run(scenario.value(), seed + k, max_cycles, result); !status) {
       // An unreachable goal or a start in an obstacle: said before the robot moves.
       std::fprintf(stderr, "socnav_sim: run %" PRIu64 ": %s\n", k, status.error().message.c_str());
       return 2;
@@ -204,11 +291,12 @@ int main(int argc, char** argv) {
     fw::ReportContents report;
     report.program = "socnav_sim";
     report.firmware = &g_session.firmware();
-    report.navigation = &nav;
+    const fw::NavigationSection section(nav);
+    report.section = &section;
     report.planner = &planner;
     report.scenario = scenario_name;
     report.seed = seed;
-    report.host_stub = true;
+    report.host_stub_bytes = sizeof(sim::SimWorld);
     report.host_stub_heap_allocations = g_session.world_heap_allocations();
     if (auto status = fw::write_report_file(json_path, report); !status) {
       std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());

@@ -6,7 +6,7 @@
 
 #include "cli.hpp"
 #include "socnav/firmware/json_writer.hpp"
-#include "socnav/firmware/trajectory_eval.hpp"
+#include "socnav/sim/trajectory_eval.hpp"
 
 namespace {
 

@@ -1,5 +1,6 @@
 # socnav_fw on the robot: a UST-20LX on Ethernet, the Xtion on USB, the base's CANopen drive.
 # Every key is optional; `socnav_fw --print-config` lists them all with defaults and ranges.
+# This file names the robot's real lidar address: run it on the robot only.
 loop:
   period_us: 100000
 
@@ -13,10 +14,24 @@ devices:
     host: "192.168.0.10"
     port: 10940
   camera:
-    driver: openni2
+    # openni2 (the Xtion) once its driver is in the build; none tracks people by laser alone.
+    driver: none
     uri: ""
   base:
-    driver: canopen
+    # canopen once its driver is in the build; none is a dry run: commands logged, nothing moves.
+    driver: none
     can_interface: "can0"
     node_id: 1
     command_timeout_ms: 150
+
+# The robot's map (ROS map_server), and where it stands on it when the program starts.
+map:
+  yaml: "/etc/socnav/map.yaml"
+  initial_pose: {x_m: 0.0, y_m: 0.0, yaw_rad: 0.0}
+
+# Goals and telemetry: socnav_ctl --connect 127.0.0.1:7460 status. On another address every
+# command must carry command.secret.
+command:
+  address: "127.0.0.1"
+  port: 7460
+  telemetry_period_ms: 500

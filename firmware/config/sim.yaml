@@ -1,12 +1,11 @@
-# socnav_fw against the simulated world, paced in real time: the robot program end to end with no
-# hardware attached.
-devices:
-  lidar:
-    driver: sim
-  camera:
-    driver: sim
-  base:
-    driver: sim
+# socnav_sim in real time with the command channel, as the robot program runs:
+#   socnav_sim --scenario paper --realtime --command 127.0.0.1:7460 --config firmware/config/sim.yaml
+# then socnav_ctl --connect 127.0.0.1:7460 goal 5.625 5.625, status, watch.
+loop:
+  period_us: 100000
+
+command:
+  telemetry_period_ms: 500
 
 sim:
-  scenario: paper
+  lidar_link: scip

@@ -100,7 +100,7 @@ class LoadVisitor final : public ConfigVisitor {
     }
   }
 
-  void text(std::string_view path, hal::FixedString<64>& value, const char* doc) override {
+  void text(std::string_view path, ConfigText& value, const char* doc) override {
     const YAML::Node node = scalar(path);
     if (!node) return;
     if (!value.assign(node.Scalar())) {
@@ -281,7 +281,7 @@ class PrintVisitor final : public ConfigVisitor {
   void boolean(std::string_view path, bool& value, const char* doc) override {
     emit(path, value ? "true" : "false", doc, "true or false");
   }
-  void text(std::string_view path, hal::FixedString<64>& value, const char* doc) override {
+  void text(std::string_view path, ConfigText& value, const char* doc) override {
     std::string quoted = "\"";
     for (char c : value.view()) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
     quoted += "\"";

@@ -1,5 +1,7 @@
 #include "socnav/firmware/config_schema.hpp"
 
+#include "socnav/drivers/udp/udp_command_link.hpp"
+
 namespace socnav::firmware {
 
 void visit_config(Config& c, ConfigVisitor& v) {
@@ -38,6 +40,10 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("robot.lidar_x_m", c.robot.lidar_x_m, -1.0, 1.0, "lidar position on the base, forward");
   v.f64("robot.lidar_y_m", c.robot.lidar_y_m, -1.0, 1.0, "lidar position on the base, left");
   v.f64("robot.lidar_yaw_rad", c.robot.lidar_yaw_rad, -3.1416, 3.1416, "lidar heading on the base");
+  v.f64("robot.camera_x_m", c.robot.camera_x_m, -1.0, 1.0, "camera position on the base, forward");
+  v.f64("robot.camera_y_m", c.robot.camera_y_m, -1.0, 1.0, "camera position on the base, left");
+  v.f64("robot.camera_yaw_rad", c.robot.camera_yaw_rad, -3.1416, 3.1416,
+        "camera heading on the base");
 
   v.f64("planner.resolution_m", c.planner.resolution_m, 0.05, 5.0,
         "planning cell size (the paper: 0.75 m, one robot per cell)");
@@ -98,11 +104,28 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.text("devices.camera.uri", c.devices.camera_uri,
          "OpenNI2 device URI; empty for the first device found");
   v.choice("devices.base.driver", c.devices.base_driver, kBaseDrivers,
-           "base driver: CANopen (CiA 402) over SocketCAN, or the simulated world");
+           "base driver: CANopen (CiA 402) over SocketCAN; none, a dry run (commands are logged, "
+           "nothing moves); or the simulated world");
   v.text("devices.base.can_interface", c.devices.base_can_interface, "SocketCAN interface");
   v.u32("devices.base.node_id", c.devices.base_node_id, 1, 127, "CANopen node id of the drive");
   v.u32("devices.base.command_timeout_ms", c.devices.base_command_timeout_ms, 20, 2'000,
         "the base stops when no command arrived for this long");
+
+  v.text("map.yaml", c.map.yaml,
+         "ROS map_server map (YAML) to navigate on; a relative path is taken from the "
+         "configuration's folder (socnav_fw needs one)");
+  v.f64("map.initial_pose.x_m", c.map.initial_x_m, -1e5, 1e5, "where the robot starts, in the map");
+  v.f64("map.initial_pose.y_m", c.map.initial_y_m, -1e5, 1e5, "where the robot starts, in the map");
+  v.f64("map.initial_pose.yaw_rad", c.map.initial_yaw_rad, -3.1416, 3.1416,
+        "the robot's heading at the start, in the map");
+
+  v.text("command.address", c.command.address,
+         "IPv4 address the command channel (UDP) binds to; other than loopback it needs a secret");
+  v.u32("command.port", c.command.port, 0, 65'535, "UDP port of the command channel (0: none)");
+  v.text("command.secret", c.command.secret,
+         "shared secret every command must carry (\"secret\"); required off loopback");
+  v.u32("command.telemetry_period_ms", c.command.telemetry_period_ms, 0, 60'000,
+        "telemetry to each watcher every this many milliseconds (0: none)");
 
   v.f64("perception.static_map_tolerance_m", c.perception.static_map_tolerance_m, 0.0, 1.0,
         "leg candidates this near an obstacle of the static map are taken for it, not tracked "
@@ -141,6 +164,12 @@ hal::FixedString<256> cross_check(const Config& c) {
   } else if (c.loop.plan_margin_us >= c.loop.period_us) {
     problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
                    c.loop.plan_margin_us, c.loop.period_us);
+  } else if (std::uint32_t address = 0; !drivers::udp::parse_ipv4(c.command.address.view(), address)) {
+    problem.format("command.address = '%s' is not an IPv4 address", c.command.address.c_str());
+  } else if (!drivers::udp::is_loopback(address) && c.command.port != 0 && c.command.secret.empty()) {
+    problem.format("command.address = %s is reachable from other machines: set command.secret, "
+                   "which every command must then carry",
+                   c.command.address.c_str());
   } else if (std::uint64_t{c.devices.base_command_timeout_ms} * 1000 <= c.loop.period_us) {
     problem.format("devices.base.command_timeout_ms = %u must be longer than one cycle "
                    "(loop.period_us = %u), or the base stops between commands",

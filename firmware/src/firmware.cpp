@@ -24,14 +24,17 @@ Firmware::Firmware(const RobotIo& io)
     : io_(io),
       supervisor_(*io.base, events_),
       executive_(*io.timing_clock),
-      sense_(io_, snapshot_),
+      sense_(io_, snapshot_, frame_, channel_, operator_),
       legs_(snapshot_, people_),
-      track_(snapshot_, camera_people_, people_),
-      awareness_(camera_people_, people_, track_),
+      track_(snapshot_, frame_, people_),
+      awareness_(snapshot_, frame_, people_, track_),
       belief_(snapshot_, navigation_, people_, awareness_, social_),
       plan_(snapshot_, navigation_, motion_target_, events_, social_, people_, awareness_),
       control_(io_, snapshot_, motion_target_, navigation_, supervisor_),
-      report_(snapshot_, control_, supervisor_, telemetry_) {}
+      report_(snapshot_, control_, supervisor_, telemetry_, channel_, operator_),
+      operator_(navigation_, supervisor_, frame_,
+                OperatorView{&snapshot_, &plan_, &control_, &people_, &awareness_, &executive_,
+                             &channel_, false}) {}
 
 hal::Status Firmware::init(const Config& config) {
   if (!io_.complete()) {
@@ -58,6 +61,16 @@ hal::Status Firmware::init(const Config& config) {
 
   executive_.configure(config.stage_table(), config.loop.period_us);
   const perception::Pose2 lidar_mount{config.robot.lidar_x_m, config.robot.lidar_y_m, config.robot.lidar_yaw_rad};
+  SenseConfig sense;
+  sense.camera_mount = {config.robot.camera_x_m, config.robot.camera_y_m, config.robot.camera_yaw_rad};
+  sense.lidar_mount = lidar_mount;
+  sense.camera_timeout_ns = hal::ms_to_ns(config.supervisor.camera_timeout_ms);
+  sense_.configure(sense);
+  CommandChannelConfig channel;
+  channel.secret.assign(config.command.secret.view());
+  channel.telemetry_period_ns = hal::ms_to_ns(config.command.telemetry_period_ms);
+  channel_.configure(io_.command, channel);
+  operator_.set_social(config.planner.social);
   track_.set_lidar_mount(lidar_mount);
   track_.set_static_map(&navigation_.map(), config.perception.static_map_tolerance_m);
   ProtectiveFieldConfig field;
@@ -112,8 +125,18 @@ hal::Status Firmware::init(const Config& config) {
 }
 
 void Firmware::begin_run() {
+  begin_run({config_.map.initial_x_m, config_.map.initial_y_m, config_.map.initial_yaw_rad});
+}
+
+void Firmware::begin_run(const MapPose& initial_pose) {
   supervisor_.reset(io_.world_clock->now_ns());
+  frame_.reset();
+  sense_.set_initial_pose(initial_pose);
+  channel_.reset();
+  operator_.reset();
   snapshot_.status = SensorStatus{};
+  snapshot_.camera_people = CameraPeople{};
+  snapshot_.detected = hal::DetectedPeople{};
   snapshot_.scans_received = snapshot_.frames_received = 0;
   motion_target_ = MotionTarget{};
   people_.reset();

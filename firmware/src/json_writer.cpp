@@ -2,44 +2,70 @@
 
 #include <cinttypes>
 #include <cmath>
+#include <cstdarg>
 
 namespace socnav::firmware {
 
+void JsonWriter::put(char c) {
+  if (out_ != nullptr) {
+    std::fputc(c, out_);
+  } else if (used_ < buffer_.size()) {
+    buffer_[used_++] = c;
+  } else {
+    overflowed_ = true;
+  }
+}
+
+void JsonWriter::put(std::string_view s) {
+  for (const char c : s) put(c);
+}
+
+void JsonWriter::print(const char* fmt, ...) {
+  char text[64];
+  va_list args;
+  va_start(args, fmt);
+  const int n = std::vsnprintf(text, sizeof text, fmt, args);
+  va_end(args);
+  if (n > 0) put(std::string_view(text, static_cast<std::size_t>(n) < sizeof text ? n : sizeof text - 1));
+}
+
 void JsonWriter::prefix(std::string_view key) {
   if (depth_ > 0) {
-    if (!first_[depth_]) std::fputc(',', out_);
-    std::fputc('\n', out_);
-    std::fprintf(out_, "%*s", 2 * depth_, "");
+    if (!first_[depth_]) put(',');
+    if (!compact_) {
+      put('\n');
+      for (int i = 0; i < 2 * depth_; ++i) put(' ');
+    }
     first_[depth_] = false;
   }
   if (!key.empty()) {
     write_string(key);
-    std::fputs(": ", out_);
+    put(compact_ ? ":" : ": ");
   }
 }
 
 void JsonWriter::write_string(std::string_view s) {
-  std::fputc('"', out_);
+  put('"');
   for (const char c : s) {
     switch (c) {
-      case '"': std::fputs("\\\"", out_); break;
-      case '\\': std::fputs("\\\\", out_); break;
-      case '\n': std::fputs("\\n", out_); break;
-      case '\t': std::fputs("\\t", out_); break;
+      case '"': put("\\\""); break;
+      case '\\': put("\\\\"); break;
+      case '\n': put("\\n"); break;
+      case '\t': put("\\t"); break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
-          std::fprintf(out_, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+          print("\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
         } else {
-          std::fputc(c, out_);
+          put(c);
         }
     }
   }
-  std::fputc('"', out_);
+  put('"');
 }
 
 void JsonWriter::open(char bracket, std::string_view key) {
   prefix(key);
-  std::fputc(bracket, out_);
+  put(bracket);
   if (depth_ + 1 < kMaxDepth) ++depth_;
   first_[depth_] = true;
 }
@@ -47,11 +73,11 @@ void JsonWriter::open(char bracket, std::string_view key) {
 void JsonWriter::close(char bracket) {
   const bool empty = first_[depth_];
   if (depth_ > 0) --depth_;
-  if (!empty) {
-    std::fputc('\n', out_);
-    std::fprintf(out_, "%*s", 2 * depth_, "");
+  if (!empty && !compact_) {
+    put('\n');
+    for (int i = 0; i < 2 * depth_; ++i) put(' ');
   }
-  std::fputc(bracket, out_);
+  put(bracket);
 }
 
 void JsonWriter::begin_object(std::string_view key) { open('{', key); }
@@ -62,25 +88,25 @@ void JsonWriter::end_array() { close(']'); }
 void JsonWriter::value(std::string_view key, double v) {
   prefix(key);
   if (std::isfinite(v)) {
-    std::fprintf(out_, "%.6g", v);
+    print("%.6g", v);
   } else {
-    std::fputs("null", out_);
+    put("null");
   }
 }
 
 void JsonWriter::value(std::string_view key, std::uint64_t v) {
   prefix(key);
-  std::fprintf(out_, "%" PRIu64, v);
+  print("%" PRIu64, v);
 }
 
 void JsonWriter::value(std::string_view key, std::int64_t v) {
   prefix(key);
-  std::fprintf(out_, "%" PRId64, v);
+  print("%" PRId64, v);
 }
 
 void JsonWriter::value(std::string_view key, bool v) {
   prefix(key);
-  std::fputs(v ? "true" : "false", out_);
+  put(v ? "true" : "false");
 }
 
 void JsonWriter::value(std::string_view key, std::string_view v) {
@@ -90,9 +116,9 @@ void JsonWriter::value(std::string_view key, std::string_view v) {
 
 void JsonWriter::null(std::string_view key) {
   prefix(key);
-  std::fputs("null", out_);
+  put("null");
 }
 
-void JsonWriter::finish() { std::fputc('\n', out_); }
+void JsonWriter::finish() { put('\n'); }
 
 }  // namespace socnav::firmware

@@ -12,6 +12,31 @@ const char* to_string(NavigationState state) {
     case NavigationState::kFollowing: return "following";
     case NavigationState::kArrived: return "arrived";
     case NavigationState::kFailed: return "failed";
+    case NavigationState::kCancelled: return "cancelled";
+  }
+  return "?";
+}
+
+GoalState goal_state(NavigationState state) {
+  switch (state) {
+    case NavigationState::kNoMap:
+    case NavigationState::kIdle: return GoalState::kNone;
+    case NavigationState::kPlanPending:
+    case NavigationState::kFollowing: return GoalState::kActive;
+    case NavigationState::kArrived: return GoalState::kReached;
+    case NavigationState::kFailed: return GoalState::kUnreachable;
+    case NavigationState::kCancelled: return GoalState::kCancelled;
+  }
+  return GoalState::kNone;
+}
+
+const char* to_string(GoalState state) {
+  switch (state) {
+    case GoalState::kNone: return "none";
+    case GoalState::kActive: return "active";
+    case GoalState::kReached: return "reached";
+    case GoalState::kUnreachable: return "unreachable";
+    case GoalState::kCancelled: return "cancelled";
   }
   return "?";
 }
@@ -19,7 +44,10 @@ const char* to_string(NavigationState state) {
 hal::Result<planner::LoadedMap> Navigation::load_map_file(const char* yaml_path) {
   state_ = NavigationState::kNoMap;
   auto loaded = planner::load_map(yaml_path, options_.map, map_, grid_);
-  if (loaded) state_ = NavigationState::kIdle;
+  if (loaded) {
+    regions_.label(grid_);
+    state_ = NavigationState::kIdle;
+  }
   return loaded;
 }
 
@@ -32,11 +60,39 @@ hal::Status Navigation::set_map(std::uint32_t width, std::uint32_t height, doubl
   map_.inflate(options_.map.robot_radius_m);
   hal::Status built = grid_.build(map_, options_.map.planning_resolution_m);
   if (!built) return built;
+  regions_.label(grid_);
   state_ = NavigationState::kIdle;
   return hal::Status::success();
 }
 
-hal::Status Navigation::set_goal(double x_m, double y_m) {
+hal::Status Navigation::check_goal(double x_m, double y_m, double robot_x_m,
+                                   double robot_y_m) const {
+  if (hal::Status on_map = check_free(x_m, y_m); !on_map) return on_map;
+  const std::uint32_t goal_region = regions_.region(grid_.cell_at(x_m, y_m));
+  // The robot's region: its own cell's, or (standing clear in a cell whose centre is too close
+  // to an obstacle) that of any neighbour it can drive to in a straight line.
+  const planner::GridCell robot = grid_.cell_at(robot_x_m, robot_y_m);
+  if (regions_.region(robot) == goal_region) return hal::Status::success();
+  for (const planner::Move& m : planner::kMoves) {
+    const planner::GridCell n{robot.i + m.di, robot.j + m.dj};
+    if (regions_.region(n) == goal_region &&
+        map_.segment_clear(robot_x_m, robot_y_m, grid_.centre_x_m(n), grid_.centre_y_m(n))) {
+      return hal::Status::success();
+    }
+  }
+  return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                          "the goal (%.2f, %.2f) m cannot be reached from the robot at (%.2f, "
+                          "%.2f) m: no way through the map",
+                          x_m, y_m, robot_x_m, robot_y_m);
+}
+
+void Navigation::cancel() {
+  if (state_ == NavigationState::kNoMap) return;
+  state_ = NavigationState::kCancelled;
+  follower_.reset();
+}
+
+hal::Status Navigation::check_free(double x_m, double y_m) const {
   if (state_ == NavigationState::kNoMap) {
     return hal::Error::make(hal::ErrorCode::kUnavailable, "a goal needs a map first");
   }
@@ -51,6 +107,11 @@ hal::Status Navigation::set_goal(double x_m, double y_m) {
                             "the robot's radius)",
                             x_m, y_m);
   }
+  return hal::Status::success();
+}
+
+hal::Status Navigation::set_goal(double x_m, double y_m) {
+  if (hal::Status on_map = check_free(x_m, y_m); !on_map) return on_map;
   goal_x_m_ = x_m;
   goal_y_m_ = y_m;
   state_ = NavigationState::kPlanPending;
@@ -58,7 +119,8 @@ hal::Status Navigation::set_goal(double x_m, double y_m) {
 }
 
 hal::Status Navigation::plan(double x_m, double y_m) {
-  if (state_ == NavigationState::kNoMap || state_ == NavigationState::kIdle) {
+  if (state_ == NavigationState::kNoMap || state_ == NavigationState::kIdle ||
+      state_ == NavigationState::kCancelled) {
     return hal::Error::make(hal::ErrorCode::kUnavailable, "no goal to plan for");
   }
   ++plans_;
@@ -91,7 +153,7 @@ hal::Status Navigation::smooth_and_follow(double x_m, double y_m) {
 }
 
 hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m, double y_m) {
-  if (state_ == NavigationState::kNoMap || state_ == NavigationState::kIdle) {
+  if (state_ != NavigationState::kFollowing) {
     return hal::Error::make(hal::ErrorCode::kUnavailable, "no goal to replan for");
   }
   grid_.clear_people();

@@ -7,6 +7,10 @@ void LegsStage::run(const CycleContext&) {
 }
 
 void TrackStage::run(const CycleContext&) {
+  if (frame_.version() != frame_version_) {  // re-anchored: the old tracks are in another frame
+    people_.reset();
+    frame_version_ = frame_.version();
+  }
   if (!snapshot_.scan_is_new) return;
   const hal::Odometry& o = snapshot_.odometry;
   const perception::Pose2 base{o.x_m, o.y_m, o.yaw_rad};
@@ -23,7 +27,8 @@ void TrackStage::run(const CycleContext&) {
     }
     (void)unexplained_.try_push_back(c);  // same capacity as the detector's list
   }
-  fusion_.fuse(unexplained_.span(), camera_.people.span(), camera_.valid, fused_);
+  const CameraPeople& camera = snapshot_.camera_people;
+  fusion_.fuse(unexplained_.span(), camera.people.span(), camera.valid, fused_);
   people_.track(snapshot_.scan.stamp_ns, sensor, fused_.people.span());
 }
 
@@ -33,15 +38,20 @@ void AwarenessStage::configure(const perception::AwarenessConfig& config, double
 }
 
 void AwarenessStage::run(const CycleContext&) {
+  if (frame_.version() != frame_version_) {  // the tracks started afresh, and their ids
+    integrator_.reset();
+    frame_version_ = frame_.version();
+  }
+  const CameraPeople& camera = snapshot_.camera_people;
   samples_.clear();
   const perception::FusionResult& fused = track_.fused();
   for (const perception::Track& t : people_.tracker().tracks()) {
     perception::GazeSample s{t.id, -1.0};
-    if (camera_.valid && t.updated && t.detection >= 0 &&
+    if (camera.valid && t.updated && t.detection >= 0 &&
         static_cast<std::size_t>(t.detection) < fused.people.size()) {
       const int c = fused.camera_of[static_cast<std::size_t>(t.detection)];
-      if (c >= 0 && static_cast<std::size_t>(c) < camera_.people.size()) {
-        s.p_gaze = camera_.people[static_cast<std::size_t>(c)].p_gaze;
+      if (c >= 0 && static_cast<std::size_t>(c) < camera.people.size()) {
+        s.p_gaze = camera.people[static_cast<std::size_t>(c)].p_gaze;
       }
     }
     (void)samples_.try_push_back(s);

@@ -7,7 +7,6 @@
 #include "socnav/firmware/json_writer.hpp"
 #include "socnav/firmware/memory_report.hpp"
 #include "socnav/firmware/timing_report.hpp"
-#include "socnav/hal/sim/sim_world.hpp"
 
 namespace socnav::firmware {
 
@@ -24,12 +23,12 @@ hal::Status write_report_file(const char* path, const ReportContents& c) {
     json.value("scenario", c.scenario);
     json.value("seed", c.seed);
   }
-  if (c.navigation != nullptr) write_navigation_json(*c.navigation, json);
+  if (c.section != nullptr) c.section->write(json);
   const PlannerReport planner = c.planner != nullptr ? *c.planner : c.firmware->planner_report();
   write_timing_json(c.firmware->executive(), json, &planner);
   MemoryFigures memory = memory_figures(*c.firmware);
-  if (c.host_stub) {
-    memory.host_stub_bytes = sizeof(hal::sim::SimWorld);
+  if (c.host_stub_bytes > 0) {
+    memory.host_stub_bytes = c.host_stub_bytes;
     memory.host_stub_heap_allocations = c.host_stub_heap_allocations;
   }
   write_memory_json(memory, json);

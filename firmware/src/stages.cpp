@@ -24,10 +24,34 @@ void SenseStage::run(const CycleContext& ctx) {
     s.status.camera = io_.camera->health();
   }
 
-  s.odometry_is_new = io_.base->read_odometry(s.odometry) == hal::ReadResult::kNew;
-  if (s.odometry_is_new) s.status.last_odometry_ns = s.odometry.stamp_ns;
+  read_people(ctx.world_now_ns);
+
+  s.odometry_is_new = io_.base->read_odometry(s.odometry_raw) == hal::ReadResult::kNew;
+  if (s.odometry_is_new) {
+    s.status.last_odometry_ns = s.odometry_raw.stamp_ns;
+    if (!frame_.anchored()) frame_.anchor(initial_pose_, s.odometry_raw, PoseSource::kConfiguration);
+  }
   s.status.base = io_.base->health();
-  (void)ctx;
+  s.odometry = frame_.anchored() ? frame_.to_map(s.odometry_raw) : s.odometry_raw;
+
+  // Commands last, so that they see this cycle's pose; set_pose moves it at once.
+  const std::uint32_t frame_version = frame_.version();
+  channel_.service(commands_, ctx.world_now_ns);
+  if (frame_.version() != frame_version) s.odometry = frame_.to_map(s.odometry_raw);
+}
+
+void SenseStage::read_people(hal::TimeNs now_ns) {
+  SensorSnapshot& s = snapshot_;
+  if (io_.people == nullptr) {
+    s.camera_people.valid = false;
+    return;
+  }
+  if (io_.people->read_latest(s.detected) == hal::ReadResult::kNew) {
+    to_lidar_frame(s.detected, config_.camera_mount, config_.lidar_mount, s.camera_people);
+  }
+  // Fresh only: the detector delivering, and its newest frame within the camera's timeout.
+  s.camera_people.valid = io_.people->health().ok() && s.detected.stamp_ns >= 0 &&
+                          now_ns - s.detected.stamp_ns <= config_.camera_timeout_ns;
 }
 
 namespace {
@@ -154,6 +178,7 @@ void ReportStage::run(const CycleContext& ctx) {
   sample.wz_cmd_radps = control_.last_command().wz_radps;
   sample.motion_allowed = supervisor_.motion_allowed();
   (void)history_.push(sample);  // full: the oldest sample goes, and the ring counts it
+  channel_.publish(status_, ctx.world_now_ns);
 }
 
 }  // namespace socnav::firmware

@@ -31,6 +31,7 @@ const char* to_string(StopReason reason) {
     case StopReason::kOdometryStale: return "odometry-stale";
     case StopReason::kBaseFault: return "base-fault";
     case StopReason::kCommandRejected: return "command-rejected";
+    case StopReason::kOperatorStop: return "operator-stop";
     case StopReason::kCount: break;
   }
   return "?";
@@ -44,6 +45,7 @@ void Supervisor::reset(hal::TimeNs world_now_ns) {
   forced_stops_ = 0;
   deadline_missed_since_evaluate_ = false;
   command_rejected_since_evaluate_ = false;
+  operator_stop_ = false;
   started_ns_ = world_now_ns;
 }
 
@@ -100,6 +102,20 @@ bool Supervisor::evaluate(const SensorStatus& status, hal::TimeNs now_ns) {
                      now_ns, "no odometry within the timeout");
   if (active_mask_ != 0) ++stopped_cycles_;
   return active_mask_ == 0;
+}
+
+void Supervisor::set_operator_stop(bool stopped, hal::TimeNs now_ns) {
+  operator_stop_ = stopped;
+  if (stopped) {
+    raise(StopReason::kOperatorStop, now_ns, "stop command");
+  } else if (active(StopReason::kOperatorStop)) {
+    // The operator's word is enough: no recovery cycles to wait out.
+    active_mask_ &= ~bit(StopReason::kOperatorStop);
+    events_.record(now_ns, hal::Severity::kInfo,
+                   static_cast<std::uint16_t>(kEventClearedBase +
+                                              static_cast<std::size_t>(StopReason::kOperatorStop)),
+                   "clear: operator-stop (resume command)");
+  }
 }
 
 void Supervisor::on_command_result(hal::CommandResult result, hal::TimeNs now_ns) {

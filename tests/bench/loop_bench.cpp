@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "socnav/firmware/executive.hpp"
-#include "socnav/firmware/sim_session.hpp"
+#include "socnav/sim/sim_session.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/hal/sim/sim_world.hpp"
 

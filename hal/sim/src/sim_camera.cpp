@@ -29,7 +29,7 @@ Rgb shade(Rgb c, double depth_m) {
 
 }  // namespace
 
-void SimCamera::reset(const CameraModel& model) {
+void SimCamera::reset(const CameraModel& model, std::uint64_t noise_seed) {
   model_ = model;
   model_.width_px = std::min(model_.width_px, RgbdFrame::kMaxWidthPx);
   model_.height_px = std::min(model_.height_px, RgbdFrame::kMaxHeightPx);
@@ -41,6 +41,8 @@ void SimCamera::reset(const CameraModel& model) {
   latest_.intrinsics = intrinsics_;
   visible_.clear();
   link_.reset();
+  detections_.reset();
+  detector_noise_ = Random(noise_seed);
 }
 
 void SimCamera::render(const SimMap& map, std::span<const SimPerson> people,
@@ -52,6 +54,7 @@ void SimCamera::render(const SimMap& map, std::span<const SimPerson> people,
   if (with_image) render_image(map, people, robot);
   find_visible(map, people, robot);
   link_.publish(latest_.sequence);
+  detections_.publish(latest_.sequence);
 }
 
 void SimCamera::render_image(const SimMap& map, std::span<const SimPerson> people,
@@ -145,6 +148,22 @@ ReadResult SimCamera::read_latest(RgbdFrame& out) {
   out.intrinsics = latest_.intrinsics;
   std::copy_n(latest_.rgb.begin(), 3 * pixels, out.rgb.begin());
   std::copy_n(latest_.depth_mm.begin(), pixels, out.depth_mm.begin());
+  return ReadResult::kNew;
+}
+
+ReadResult SimCamera::read_latest(DetectedPeople& out) {
+  const ReadResult result = detections_.take();
+  if (result != ReadResult::kNew) return result;
+  out.stamp_ns = latest_.stamp_ns;
+  out.people.clear();
+  for (const VisiblePerson& seen : visible_) {
+    // A detector's error: a few degrees in bearing, depth worse with range.
+    DetectedPerson p;
+    p.bearing_rad = seen.bearing_rad + 0.03 * detector_noise_.normal();
+    p.range_m = seen.range_m * (1.0 + 0.02 * detector_noise_.normal());
+    p.p_gaze = seen.p_gaze;
+    if (!out.people.try_push_back(p)) break;  // the same capacity as kMaxVisible
+  }
   return ReadResult::kNew;
 }
 

@@ -54,7 +54,7 @@ Status SimWorld::load(const Scenario& scenario, const WorldSettings& settings,
   robot_.reset(scenario.robot_start, settings.robot);
   base_.reset(settings.base_command_timeout_ns);
   lidar_.reset(settings.lidar, seed ^ kLidarSeedSalt);
-  camera_.reset(settings.camera);
+  camera_.reset(settings.camera, seed * 31 + 7);  // the detector's error, drawn per frame
   people_.clear();
   for (std::size_t k = 0; k < scenario.people.size(); ++k) {
     SimPerson person;

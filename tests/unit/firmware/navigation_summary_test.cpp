@@ -1,4 +1,4 @@
-#include "socnav/firmware/navigation_summary.hpp"
+#include "socnav/sim/navigation_summary.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "socnav/firmware/sim_session.hpp"
+#include "socnav/sim/sim_session.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "socnav/firmware/trajectory_eval.hpp"
+#include "socnav/sim/trajectory_eval.hpp"
 
 #include <gtest/gtest.h>
 

@@ -36,7 +36,7 @@ class SimCameraTest : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(map_.assign_ascii(kRoom, 1.0, 0.0, 0.0));
     camera_ = std::make_unique<SimCamera>();
-    camera_->reset(CameraModel{});
+    camera_->reset(CameraModel{}, 1);
     frame_ = std::make_unique<RgbdFrame>();
   }
   static inline SimMap map_;

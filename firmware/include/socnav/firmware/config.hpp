@@ -12,6 +12,9 @@
 
 namespace socnav::firmware {
 
+// A text value of the configuration: an address, a device name, a file path.
+using ConfigText = hal::FixedString<256>;
+
 struct LoopConfig {
   std::uint32_t period_us = 100'000;      // 10 Hz, the paper's planning rate
   std::uint32_t plan_margin_us = 5'000;   // kept free after the planner for control and report
@@ -39,6 +42,11 @@ struct RobotConfig {
   double lidar_x_m = 0.1675;
   double lidar_y_m = 0.0;
   double lidar_yaw_rad = 0.0;
+  // Where the camera's optical centre sits on the base: the simulated Xtion looks from the
+  // base's centre, and the HSR's head camera sits above it.
+  double camera_x_m = 0.0;
+  double camera_y_m = 0.0;
+  double camera_yaw_rad = 0.0;
 };
 
 struct PlannerConfig {
@@ -101,16 +109,17 @@ struct PerceptionConfig {
 
 inline constexpr std::string_view kLidarDrivers[] = {"hokuyo_scip", "sim"};
 inline constexpr std::string_view kCameraDrivers[] = {"none", "openni2", "sim"};
-inline constexpr std::string_view kBaseDrivers[] = {"canopen", "sim"};
+// none: a dry run; the loop plans and its commands are logged, nothing moves.
+inline constexpr std::string_view kBaseDrivers[] = {"canopen", "none", "sim"};
 
 struct DeviceConfig {
   hal::FixedString<32> lidar_driver{"hokuyo_scip"};
-  hal::FixedString<64> lidar_host{"192.168.0.10"};  // the UST-20LX's factory address
+  ConfigText lidar_host{"192.168.0.10"};  // the UST-20LX's factory address
   std::uint32_t lidar_port = 10940;
   hal::FixedString<32> camera_driver{"openni2"};
-  hal::FixedString<64> camera_uri{""};  // empty: the first OpenNI2 device found
+  ConfigText camera_uri{""};  // empty: the first OpenNI2 device found
   hal::FixedString<32> base_driver{"canopen"};
-  hal::FixedString<64> base_can_interface{"can0"};
+  ConfigText base_can_interface{"can0"};
   std::uint32_t base_node_id = 1;
   // The drive stops when commands stop: 1.5 cycles, so one missing command stops the base within
   // the next cycle.
@@ -130,6 +139,24 @@ struct SimConfig {
   hal::FixedString<32> lidar_link{"scip"};
 };
 
+// The map the robot navigates on, and where it starts on it. Until a localiser runs, the pose is
+// the base's odometry carried from this initial pose (or one set over the command channel).
+struct MapConfig {
+  ConfigText yaml{""};  // a ROS map_server map; a relative path is taken from the config's folder
+  double initial_x_m = 0.0;
+  double initial_y_m = 0.0;
+  double initial_yaw_rad = 0.0;
+};
+
+// The operator's command and telemetry channel (UDP, one JSON line a datagram).
+struct CommandConfig {
+  ConfigText address{"127.0.0.1"};
+  std::uint32_t port = 7460;  // 0: no channel
+  // Required on any address but loopback: every command must carry it.
+  ConfigText secret{""};
+  std::uint32_t telemetry_period_ms = 500;  // to each watcher; 0: none
+};
+
 struct Config {
   LoopConfig loop;
   std::array<StageConfig, kStageCount> stages = default_stage_configs(kTargetStageTable);
@@ -139,6 +166,8 @@ struct Config {
   ControllerConfig controller;
   PerceptionConfig perception;
   DeviceConfig devices;
+  MapConfig map;
+  CommandConfig command;
   SimConfig sim;
 
   static std::array<StageConfig, kStageCount> default_stage_configs(const StageTable& table) {

@@ -17,7 +17,7 @@ class ConfigVisitor {
   virtual void f64(std::string_view path, double& value, double min, double max,
                    const char* doc) = 0;
   virtual void boolean(std::string_view path, bool& value, const char* doc) = 0;
-  virtual void text(std::string_view path, hal::FixedString<64>& value, const char* doc) = 0;
+  virtual void text(std::string_view path, ConfigText& value, const char* doc) = 0;
   virtual void choice(std::string_view path, hal::FixedString<32>& value,
                       std::span<const std::string_view> allowed, const char* doc) = 0;
 };

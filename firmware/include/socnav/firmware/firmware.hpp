@@ -5,9 +5,12 @@
 #include <cstdint>
 
 #include "socnav/firmware/config.hpp"
+#include "socnav/firmware/command_channel.hpp"
 #include "socnav/firmware/executive.hpp"
+#include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/navigation.hpp"
+#include "socnav/firmware/operator_commands.hpp"
 #include "socnav/firmware/people_stages.hpp"
 #include "socnav/firmware/planner_report.hpp"
 #include "socnav/firmware/robot_io.hpp"
@@ -25,7 +28,8 @@ NavigationOptions navigation_options(const Config& config);
 
 class Firmware {
  public:
-  // `io` must be complete and outlive the firmware. The object is large (it holds a camera
+  // `io` must outlive the firmware. Its base and clocks are bound here; the other devices and
+  // the command link are read when init() is called. The object is large (it holds a camera
   // frame): give it static storage.
   explicit Firmware(const RobotIo& io);
   Firmware(const Firmware&) = delete;
@@ -34,8 +38,11 @@ class Firmware {
   // Applies the configuration, resets every statistic and starts counting allocations.
   hal::Status init(const Config& config);
   // Starts a new run on the same devices (a new simulated episode): clears the supervisor, the
-  // sensor snapshot and the telemetry, keeps the timing statistics.
+  // sensor snapshot, the map frame and the telemetry, keeps the timing statistics. The robot
+  // stands at `initial_pose` (map frame) when the base's first odometry arrives; without it, at
+  // the configured map.initial_pose.
   void begin_run();
+  void begin_run(const MapPose& initial_pose);
   // One cycle of the loop. `scheduled_start_ns` as for Executive::run_cycle.
   bool run_cycle(hal::TimeNs scheduled_start_ns = -1);
 
@@ -52,17 +59,18 @@ class Firmware {
   const SocialPlanner& social_planner() const { return social_; }
   // The social planner's figures for the timing report (not wired without the social planner).
   PlannerReport planner_report() const;
-  // The camera's people for the track stage. No person detector runs in the loop yet; in
-  // simulation the simulated camera's list of people in view stands in for it (SimSession).
-  CameraPeople& camera_people() { return camera_people_; }
-  // Maps and goals are set between runs (initialisation); planning happens in the plan stage.
+  const MapFrame& map_frame() const { return frame_; }
+  const CommandChannel& command_channel() const { return channel_; }
+  const OperatorCommands& operator_commands() const { return operator_; }
+  // The map is loaded or set before the loop runs (initialisation); goals come over the command
+  // channel, and planning happens in the plan stage.
   Navigation& navigation() { return navigation_; }
   const Navigation& navigation() const { return navigation_; }
   const Config& config() const { return config_; }
   void clear_telemetry() { telemetry_.clear(); }
 
  private:
-  RobotIo io_;
+  const RobotIo& io_;
   Config config_;
   hal::EventLog events_;
   Supervisor supervisor_;
@@ -72,7 +80,8 @@ class Firmware {
   TelemetryHistory telemetry_;
   Navigation navigation_;
   perception::LaserPeople people_;
-  CameraPeople camera_people_;
+  MapFrame frame_;
+  CommandChannel channel_;
   SocialPlanner social_;
   SenseStage sense_;
   LegsStage legs_;
@@ -82,6 +91,7 @@ class Firmware {
   PlanStage plan_;
   ControlStage control_;
   ReportStage report_;
+  OperatorCommands operator_;
 };
 
 }  // namespace socnav::firmware

@@ -1,8 +1,10 @@
 #pragma once
-// A small streaming JSON writer for the machine-readable reports: it tracks commas and nesting,
-// escapes strings, and writes non-finite numbers as null. Runs after the loop, never inside it.
+// A small streaming JSON writer: it tracks commas and nesting, escapes strings, and writes
+// non-finite numbers as null. To a file, indented (the reports, after the loop), or into a fixed
+// buffer on one line (the command channel's replies and telemetry, inside the loop: no heap).
 #include <cstdint>
 #include <cstdio>
+#include <span>
 #include <string_view>
 
 namespace socnav::firmware {
@@ -12,6 +14,8 @@ class JsonWriter {
   static constexpr int kMaxDepth = 16;
 
   explicit JsonWriter(std::FILE* out) : out_(out) {}
+  // One line into `buffer`; what does not fit is cut and overflowed() says so.
+  explicit JsonWriter(std::span<char> buffer) : buffer_(buffer), compact_(true) {}
 
   void begin_object(std::string_view key = {});
   void end_object();
@@ -30,13 +34,24 @@ class JsonWriter {
   // Ends the document with a newline.
   void finish();
 
+  // The buffer's text so far (buffer mode).
+  std::string_view text() const { return {buffer_.data(), used_}; }
+  bool overflowed() const { return overflowed_; }
+
  private:
+  void put(char c);
+  void put(std::string_view s);
+  __attribute__((format(printf, 2, 3))) void print(const char* fmt, ...);
   void prefix(std::string_view key);
   void write_string(std::string_view s);
   void open(char bracket, std::string_view key);
   void close(char bracket);
 
-  std::FILE* out_;
+  std::FILE* out_ = nullptr;
+  std::span<char> buffer_;
+  std::size_t used_ = 0;
+  bool compact_ = false;
+  bool overflowed_ = false;
   int depth_ = 0;
   bool first_[kMaxDepth] = {true};
 };

@@ -8,6 +8,7 @@
 
 #include "socnav/hal/result.hpp"
 #include "socnav/planner/grid_path.hpp"
+#include "socnav/planner/grid_regions.hpp"
 #include "socnav/planner/local_replanner.hpp"
 #include "socnav/planner/map_loader.hpp"
 #include "socnav/planner/mdp_planner.hpp"
@@ -25,8 +26,14 @@ enum class NavigationState : std::uint8_t {
   kFollowing,
   kArrived,
   kFailed,     // the goal cannot be reached from where the robot is
+  kCancelled,  // the operator cancelled the goal
 };
 const char* to_string(NavigationState state);
+
+// The goal's state as the operator sees it (the command channel's telemetry).
+enum class GoalState : std::uint8_t { kNone, kActive, kReached, kUnreachable, kCancelled };
+GoalState goal_state(NavigationState state);
+const char* to_string(GoalState state);
 
 // A person as the planner sees one: a position in the map's frame, in metres.
 struct PersonPosition {
@@ -54,8 +61,15 @@ class Navigation {
   hal::Status set_map(std::uint32_t width, std::uint32_t height, double resolution_m,
                       double origin_x_m, double origin_y_m, std::span<const std::uint8_t> states);
 
+  // Whether a goal at (x, y) could be set and reached from the robot at (robot_x, robot_y): on
+  // the map, clear of obstacles, in the robot's region of the grid. Changes nothing.
+  hal::Status check_goal(double x_m, double y_m, double robot_x_m, double robot_y_m) const;
+  // Whether (x, y) is on the map and clear of obstacles by the robot's radius.
+  hal::Status check_free(double x_m, double y_m) const;
   // A new goal in world metres: checked against the grid now, planned by the next plan().
   hal::Status set_goal(double x_m, double y_m);
+  // Drops the goal: the robot holds where it is (kCancelled until the next goal).
+  void cancel();
   // Plans from (x, y) to the goal: MDP policy, grid path, smoothed path. Fixed memory.
   hal::Status plan(double x_m, double y_m);
   // The Avoid action: marks `people` in the grid's dynamic layer and replans round them from the
@@ -93,6 +107,7 @@ class Navigation {
   std::uint32_t path_version_ = 0;
   planner::ObstacleMap map_;
   planner::PlanningGrid grid_;
+  planner::GridRegions regions_;
   planner::MdpPlanner mdp_;
   planner::PathSmoother smoother_;
   planner::GridPath grid_path_;

@@ -1,11 +1,12 @@
 #pragma once
 // The laser path in the loop: `legs` finds leg patterns in the new scan; `track` fuses them with
-// the camera's people (when a person detector delivers them: CameraPeople), carries them into the
+// the camera's people (when a person detector delivers them: the snapshot's CameraPeople), carries them into the
 // odometry frame (odometry times the lidar's mount) and updates the Kalman tracks. Both run only
 // on a new scan; the tracks are what the planner will read. Leg candidates the static map explains
 // (a table leg, a post, the edge of a shelf next to a mapped wall) are dropped before tracking: a
 // person standing still there could not be told from the furniture by the laser anyway, and a
 // phantom "person" tracked at a doorway would hold the robot there for good.
+#include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
 #include "socnav/hal/static_vector.hpp"
@@ -27,17 +28,12 @@ class LegsStage final : public StageHook {
   perception::LaserPeople& people_;
 };
 
-// The people the camera's detector found in the newest frame, in the lidar's frame. `valid` is
-// false while no detector runs or its frame is stale: the laser then works alone.
-struct CameraPeople {
-  hal::StaticVector<perception::CameraPerson, 16> people;
-  bool valid = false;
-};
-
 class TrackStage final : public StageHook {
  public:
-  TrackStage(const SensorSnapshot& snapshot, const CameraPeople& camera, perception::LaserPeople& people)
-      : snapshot_(snapshot), camera_(camera), people_(people) {}
+  // Tracks live in the odometry frame carried into the map (`frame`): a new anchor starts them
+  // afresh.
+  TrackStage(const SensorSnapshot& snapshot, const MapFrame& frame, perception::LaserPeople& people)
+      : snapshot_(snapshot), frame_(frame), people_(people) {}
   void set_lidar_mount(const perception::Pose2& mount) { mount_ = mount; }
   // Candidates within `tolerance_m` of an obstacle of `map` (in the odometry frame) are the map's;
   // no map (nullptr), or a tolerance of 0, keeps them all.
@@ -49,12 +45,16 @@ class TrackStage final : public StageHook {
   const perception::FusionResult& fused() const { return fused_; }
   // Leg candidates dropped because the static map explains them, since the last reset.
   std::uint64_t map_explained() const { return map_explained_; }
-  void reset() { map_explained_ = 0; }
+  void reset() {
+    map_explained_ = 0;
+    frame_version_ = frame_.version();
+  }
 
  private:
   const SensorSnapshot& snapshot_;
-  const CameraPeople& camera_;
+  const MapFrame& frame_;
   perception::LaserPeople& people_;
+  std::uint32_t frame_version_ = 0;
   perception::MeasurementFusion fusion_;
   perception::FusionResult fused_;
   perception::Pose2 mount_;
@@ -68,17 +68,23 @@ class TrackStage final : public StageHook {
 // (none: out of the camera's view, the integral keeps), integrated into G(t).
 class AwarenessStage final : public StageHook {
  public:
-  AwarenessStage(const CameraPeople& camera, const perception::LaserPeople& people, const TrackStage& track)
-      : camera_(camera), people_(people), track_(track) {}
+  AwarenessStage(const SensorSnapshot& snapshot, const MapFrame& frame,
+                 const perception::LaserPeople& people, const TrackStage& track)
+      : snapshot_(snapshot), frame_(frame), people_(people), track_(track) {}
   void configure(const perception::AwarenessConfig& config, double period_s);
-  void reset() { integrator_.reset(); }
+  void reset() {
+    integrator_.reset();
+    frame_version_ = frame_.version();
+  }
   void run(const CycleContext& ctx) override;
   const perception::AwarenessIntegrator& integrator() const { return integrator_; }
 
  private:
-  const CameraPeople& camera_;
+  const SensorSnapshot& snapshot_;
+  const MapFrame& frame_;
   const perception::LaserPeople& people_;
   const TrackStage& track_;
+  std::uint32_t frame_version_ = 0;
   perception::AwarenessIntegrator integrator_;
   double period_s_ = 0.1;
   hal::StaticVector<perception::GazeSample, perception::PersonTracker::kMaxTracks> samples_;

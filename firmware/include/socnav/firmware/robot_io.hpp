@@ -3,7 +3,9 @@
 // firmware/ is the one place that picks them.
 #include "socnav/hal/base.hpp"
 #include "socnav/hal/clock.hpp"
+#include "socnav/hal/command_link.hpp"
 #include "socnav/hal/lidar.hpp"
+#include "socnav/hal/people_detector.hpp"
 #include "socnav/hal/rgbd_camera.hpp"
 
 namespace socnav::firmware {
@@ -11,9 +13,11 @@ namespace socnav::firmware {
 struct RobotIo {
   hal::Lidar* lidar = nullptr;
   hal::RgbdCamera* camera = nullptr;  // optional: people are then tracked by laser alone
+  hal::PeopleDetector* people = nullptr;  // optional: the camera path's people and their gaze
   hal::Base* base = nullptr;
   const hal::Clock* world_clock = nullptr;  // the robot's time: monotonic, or virtual in sim
   const hal::Clock* timing_clock = nullptr;  // always the real monotonic clock
+  hal::CommandLink* command = nullptr;       // optional: the operator's channel
 
   bool complete() const {
     return lidar != nullptr && base != nullptr && world_clock != nullptr && timing_clock != nullptr;

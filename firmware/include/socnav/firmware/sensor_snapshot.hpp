@@ -1,6 +1,7 @@
 #pragma once
-// What the sense stage read this cycle: the latest scan, frame and odometry, and their freshness.
-// Later stages read it; only the sense stage writes it.
+// What the sense stage read this cycle: the latest scan, frame, camera people and odometry, and
+// their freshness. Later stages read it; only the sense stage writes it.
+#include "socnav/firmware/camera_people.hpp"
 #include "socnav/firmware/supervisor.hpp"
 #include "socnav/hal/base.hpp"
 #include "socnav/hal/lidar_scan.hpp"
@@ -11,7 +12,10 @@ namespace socnav::firmware {
 struct SensorSnapshot {
   hal::LidarScan scan;
   hal::RgbdFrame frame;
-  hal::Odometry odometry;
+  hal::DetectedPeople detected;  // the detector's newest, as it gave them
+  CameraPeople camera_people;    // the same in the lidar's frame, valid while fresh
+  hal::Odometry odometry_raw;    // as the base reports it, in its odometry frame
+  hal::Odometry odometry;        // the robot's pose in the map (MapFrame), the one stages use
   SensorStatus status;
   bool scan_is_new = false;
   bool frame_is_new = false;

@@ -1,5 +1,7 @@
 #pragma once
 // The stages this firmware runs so far. Each is a StageHook the executive calls by the table.
+#include "socnav/firmware/command_channel.hpp"
+#include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/robot_io.hpp"
@@ -13,15 +15,37 @@
 
 namespace socnav::firmware {
 
-// sense: copies the latest complete scan, frame and odometry out of the drivers (non-blocking).
+// How the sense stage reads the camera's people: where the camera and lidar sit on the base, and
+// how old the people may be.
+struct SenseConfig {
+  perception::Pose2 camera_mount;
+  perception::Pose2 lidar_mount;
+  hal::TimeNs camera_timeout_ns = 500 * hal::kNsPerMs;
+};
+
+// sense: copies the latest complete scan, frame, camera people and odometry out of the drivers
+// (non-blocking), carries the odometry into the map frame (anchored at the initial pose on its
+// first reading), then services the command channel.
 class SenseStage final : public StageHook {
  public:
-  SenseStage(const RobotIo& io, SensorSnapshot& snapshot) : io_(io), snapshot_(snapshot) {}
+  SenseStage(const RobotIo& io, SensorSnapshot& snapshot, MapFrame& frame,
+             CommandChannel& channel, CommandTarget& commands)
+      : io_(io), snapshot_(snapshot), frame_(frame), channel_(channel), commands_(commands) {}
+  void configure(const SenseConfig& config) { config_ = config; }
+  // Where the robot stands on the map when the base's first odometry arrives.
+  void set_initial_pose(const MapPose& pose) { initial_pose_ = pose; }
   void run(const CycleContext& ctx) override;
 
  private:
+  void read_people(hal::TimeNs now_ns);
+
   const RobotIo& io_;
   SensorSnapshot& snapshot_;
+  MapFrame& frame_;
+  CommandChannel& channel_;
+  CommandTarget& commands_;
+  SenseConfig config_;
+  MapPose initial_pose_;
 };
 
 // belief: the social planner's scenarios from this cycle's tracks and awareness.
@@ -137,12 +161,15 @@ class ControlStage final : public StageHook {
   hal::VelocityCommand last_command_;
 };
 
-// report: appends the cycle's state to the telemetry history.
+// report: appends the cycle's state to the telemetry history and sends the command channel's
+// telemetry when it is due.
 class ReportStage final : public StageHook {
  public:
   ReportStage(const SensorSnapshot& snapshot, const ControlStage& control,
-              const Supervisor& supervisor, TelemetryHistory& history)
-      : snapshot_(snapshot), control_(control), supervisor_(supervisor), history_(history) {}
+              const Supervisor& supervisor, TelemetryHistory& history, CommandChannel& channel,
+              const CommandTarget& status)
+      : snapshot_(snapshot), control_(control), supervisor_(supervisor), history_(history),
+        channel_(channel), status_(status) {}
   void run(const CycleContext& ctx) override;
 
  private:
@@ -150,6 +177,8 @@ class ReportStage final : public StageHook {
   const ControlStage& control_;
   const Supervisor& supervisor_;
   TelemetryHistory& history_;
+  CommandChannel& channel_;
+  const CommandTarget& status_;
 };
 
 }  // namespace socnav::firmware

@@ -20,6 +20,7 @@ enum class StopReason : std::uint8_t {
   kOdometryStale,
   kBaseFault,
   kCommandRejected,
+  kOperatorStop,  // the command channel's stop, until its resume
   kCount,
 };
 inline constexpr std::size_t kStopReasonCount = static_cast<std::size_t>(StopReason::kCount);
@@ -55,6 +56,8 @@ class Supervisor final : public DeadlineHandler {
   bool evaluate(const SensorStatus& status, hal::TimeNs world_now_ns);
   // A command the base refused counts as a fault of the base link.
   void on_command_result(hal::CommandResult result, hal::TimeNs world_now_ns);
+  // The operator's stop (held until resumed) and resume, from the command channel.
+  void set_operator_stop(bool stopped, hal::TimeNs world_now_ns);
   // From the executive, the moment a cycle overran: stop now, say why.
   void on_deadline_miss(hal::TimeNs world_now_ns, std::int64_t overrun_us) override;
 
@@ -83,6 +86,7 @@ class Supervisor final : public DeadlineHandler {
   std::uint64_t forced_stops_ = 0;
   bool deadline_missed_since_evaluate_ = false;
   bool command_rejected_since_evaluate_ = false;
+  bool operator_stop_ = false;
   hal::TimeNs started_ns_ = 0;
 };
 

@@ -1,10 +1,14 @@
 #pragma once
 // The simulated RGB-D camera (an Xtion on the robot's head). It renders a registered depth and
 // colour image of the walls, floor and people, and lists the people in its field of view with
-// whether each is looking at the robot: the simulated counterpart of person and gaze detection.
+// whether each is looking at the robot. As a PeopleDetector it stands in for the robot's person
+// and gaze detectors: it hands the loop the people in view with a detector's error (a few degrees
+// in bearing, depth worse with range) and each one's eye contact.
 #include <cstdint>
 #include <span>
 
+#include "socnav/hal/people_detector.hpp"
+#include "socnav/hal/random.hpp"
 #include "socnav/hal/rgbd_camera.hpp"
 #include "socnav/hal/sim/sensor_link.hpp"
 #include "socnav/hal/sim/sim_person.hpp"
@@ -35,19 +39,24 @@ struct VisiblePerson {
   double p_gaze = 0.0;
 };
 
-class SimCamera final : public RgbdCamera {
+class SimCamera final : public RgbdCamera, public PeopleDetector {
  public:
   static constexpr std::size_t kMaxVisible = 16;
   using VisibleList = StaticVector<VisiblePerson, kMaxVisible>;
 
-  void reset(const CameraModel& model);
+  // `noise_seed` seeds the detector's error.
+  void reset(const CameraModel& model, std::uint64_t noise_seed);
   // Renders the frame taken at `stamp_ns`; with_image false lists the people only.
   void render(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot,
               TimeNs stamp_ns, bool with_image);
-  void set_fault(SensorFault fault) { link_.set_fault(fault); }
+  void set_fault(SensorFault fault) {
+    link_.set_fault(fault);
+    detections_.set_fault(fault);
+  }
 
   ReadResult read_latest(RgbdFrame& out) override;
   CameraIntrinsics intrinsics() const override { return intrinsics_; }
+  ReadResult read_latest(DetectedPeople& out) override;
   DeviceHealth health() const override { return link_.health(); }
 
   // People in view in the latest frame (occluded ones excluded).
@@ -63,6 +72,8 @@ class SimCamera final : public RgbdCamera {
   RgbdFrame latest_;
   VisibleList visible_;
   SensorLink link_;
+  SensorLink detections_;  // the people list is taken apart from the images
+  Random detector_noise_;
 };
 
 }  // namespace socnav::hal::sim

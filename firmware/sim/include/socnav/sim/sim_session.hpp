@@ -8,11 +8,12 @@
 #include "socnav/firmware/config.hpp"
 #include "socnav/firmware/firmware.hpp"
 #include "socnav/firmware/robot_io.hpp"
-#include "socnav/firmware/sim_lidar_link.hpp"
-#include "socnav/firmware/wait_distance.hpp"
+#include "socnav/sim/sim_lidar_link.hpp"
+#include "socnav/sim/wait_distance.hpp"
 #include "socnav/hal/clock.hpp"
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/ring_buffer.hpp"
+#include "socnav/hal/sim/memory_command_link.hpp"
 #include "socnav/hal/sim/sim_world.hpp"
 #include "socnav/hal/static_vector.hpp"
 #include "socnav/perception/awareness.hpp"
@@ -62,19 +63,28 @@ class SimSession {
   SimSession(const SimSession&) = delete;
   SimSession& operator=(const SimSession&) = delete;
 
-  hal::Status init(const Config& config);
+  // `operator_link`: the command channel the operator uses (socnav_sim --realtime --command);
+  // without one, each run's goal is posted on an in-memory link. Either way goals reach the
+  // firmware through its command channel, as on the robot.
+  hal::Status init(const Config& config, hal::CommandLink* operator_link = nullptr);
   // Loads a map_server map for the runs on it (initialisation).
   hal::Result<planner::LoadedMap> load_map_file(const char* yaml_path);
   // A scenario on the loaded map: the start and goal in the map's frame, nobody about.
   hal::Result<hal::sim::Scenario> map_scenario(double start_x_m, double start_y_m,
                                                double goal_x_m, double goal_y_m) const;
 
-  // One episode from `seed`, in two parts: begin_run sets up the world, the robot's map, the
-  // goal and the first plan (initialisation: it may allocate, and it reports an unreachable goal
-  // or a start in an obstacle); run_cycles runs at most `max_cycles` cycles (0: the scenario's
-  // time limit) without the heap. run() does both.
+  // One episode from `seed`, in two parts: begin_run sets up the world, the robot's map and
+  // initial pose, and (without an operator's link) posts the scenario's goal as a command line
+  // (initialisation: it may allocate, and it reports an unreachable goal or a start in an
+  // obstacle); run_cycles runs at most `max_cycles` cycles (0: the scenario's time limit)
+  // without the heap. run() does both.
   hal::Status begin_run(const hal::sim::Scenario& scenario, std::uint64_t seed);
   void run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool stop_at_goal = true);
+  // The same a cycle at a time (socnav_sim --realtime): start_result, then run_cycle as often as
+  // wanted (`scheduled_start_ns` as for Firmware::run_cycle), then finish_result.
+  void start_result(SimRunResult& result) const;
+  void run_cycle(SimRunResult& result, hal::TimeNs scheduled_start_ns = -1);
+  void finish_result(SimRunResult& result) const;
   hal::Status run(const hal::sim::Scenario& scenario, std::uint64_t seed,
                   std::uint64_t max_cycles, SimRunResult& result);
 
@@ -83,6 +93,8 @@ class SimSession {
   const hal::sim::SimWorld& world() const { return world_; }
   hal::sim::SimWorld& world() { return world_; }  // for fault injection
   SimLidarLink& lidar_link() { return lidar_link_; }
+  // The in-memory command link (runs without an operator's link): the goal's reply, for tests.
+  hal::sim::MemoryCommandLink& command_link() { return command_link_; }
   const PersonTrail& trail(std::size_t person) const { return trails_[person]; }
   // Heap allocations made while stepping the world (outside the firmware's cycles).
   std::uint64_t world_heap_allocations() const { return world_allocations_; }
@@ -92,6 +104,7 @@ class SimSession {
   hal::MonotonicClock timing_clock_;
   hal::sim::SimWorld world_;
   SimLidarLink lidar_link_{world_};
+  hal::sim::MemoryCommandLink command_link_;
   RobotIo io_;
   Firmware firmware_;
   hal::sim::WorldSettings settings_;
@@ -99,13 +112,9 @@ class SimSession {
   std::uint64_t world_allocations_ = 0;
   hal::sim::Scenario scenario_;
   std::uint64_t seed_ = 0;
-  hal::Random camera_noise_;
   // Each person's true eye contact with the camera (keyed by person index), for the figures.
   perception::AwarenessIntegrator eye_contact_;
   hal::StaticVector<perception::GazeSample, hal::sim::Scenario::kMaxPeople> true_gaze_;
-  // The simulated camera's people in view, with a detector's noise, as the track stage's camera
-  // input (in the lidar's frame), while no person detector runs on the images.
-  void report_camera_people();
   // The people's true eye contact this cycle, integrated into their G.
   void integrate_true_gaze();
   // The wait-distance figures of the paper, from this cycle's decision and the world's truth.

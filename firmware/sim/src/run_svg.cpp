@@ -1,4 +1,4 @@
-#include "socnav/firmware/run_svg.hpp"
+#include "socnav/sim/run_svg.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "socnav/firmware/sim_lidar_link.hpp"
+#include "socnav/sim/sim_lidar_link.hpp"
 
 #include <algorithm>
 

@@ -1,6 +1,7 @@
-#include "socnav/firmware/sim_session.hpp"
+#include "socnav/sim/sim_session.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "socnav/hal/alloc_counter.hpp"
@@ -20,10 +21,12 @@ hal::sim::WorldSettings world_settings(const Config& config) {
 }
 
 SimSession::SimSession()
-    : io_{&lidar_link_, &world_.camera(), &world_.base(), &world_.clock(), &timing_clock_},
+    : io_{&lidar_link_, &world_.camera(), &world_.camera(), &world_.base(), &world_.clock(),
+          &timing_clock_, &command_link_},
       firmware_(io_) {}
 
-hal::Status SimSession::init(const Config& config) {
+hal::Status SimSession::init(const Config& config, hal::CommandLink* operator_link) {
+  io_.command = operator_link != nullptr ? operator_link : &command_link_;
   settings_ = world_settings(config);
   world_allocations_ = 0;
   hal::Status link = lidar_link_.init(config.sim.lidar_link == "scip");
@@ -85,12 +88,25 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
     if (!set) return set;
     map_loaded_ = false;  // the cells now hold the built-in map, not a loaded one
   }
-  hal::Status goal = nav.set_goal(scenario.goal.x_m, scenario.goal.y_m);
-  if (!goal) return goal;
-  hal::Status planned = nav.plan(scenario.robot_start.x_m, scenario.robot_start.y_m);
-  if (!planned) return planned;
-  firmware_.begin_run();
-  camera_noise_ = hal::Random(seed * 31 + 7);
+  // Said before anything moves: a start off the free map, or a goal the robot cannot reach.
+  const hal::sim::RobotPose& start = scenario.robot_start;
+  if (hal::Status free = nav.check_free(start.x_m, start.y_m); !free) {
+    return hal::Error::make(free.error().code, "the start: %s", free.error().message.c_str());
+  }
+  if (io_.command == &command_link_) {
+    hal::Status goal = nav.check_goal(scenario.goal.x_m, scenario.goal.y_m, start.x_m, start.y_m);
+    if (!goal) return goal;
+  }
+  firmware_.begin_run(MapPose{start.x_m, start.y_m, start.yaw_rad});
+  command_link_.clear();
+  if (io_.command == &command_link_) {
+    // The goal as an operator sends it; the first cycle's sense stage carries it out. %.17g: the
+    // same double comes back.
+    char line[160];
+    std::snprintf(line, sizeof line, "{\"cmd\":\"goal\",\"x\":%.17g,\"y\":%.17g}",
+                  scenario.goal.x_m, scenario.goal.y_m);
+    (void)command_link_.post(line);
+  }
   eye_contact_ = perception::AwarenessIntegrator(firmware_.awareness().config());
   for (PersonTrail& t : trails_) t.points.clear();
   return hal::Status::success();
@@ -99,26 +115,37 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
 void SimSession::run_cycles(std::uint64_t max_cycles, SimRunResult& result, bool stop_at_goal) {
   const hal::TimeNs period_ns = hal::us_to_ns(firmware_.config().loop.period_us);
   if (max_cycles == 0) max_cycles = static_cast<std::uint64_t>(scenario_.time_limit_ns / period_ns);
+  start_result(result);
+  for (std::uint64_t cycle = 0; cycle < max_cycles; ++cycle) {
+    run_cycle(result);
+    if (stop_at_goal && world_.stats().reached_goal) break;
+  }
+  finish_result(result);
+}
 
+void SimSession::start_result(SimRunResult& result) const {
   result = SimRunResult{};
   result.seed = seed_;
   for (const hal::sim::PersonSpec& p : scenario_.people) {
     ++result.people;
     if (p.looks_at_robot) ++result.people_looking;
   }
-  for (std::uint64_t cycle = 0; cycle < max_cycles; ++cycle) {
-    report_camera_people();
-    integrate_true_gaze();
-    firmware_.run_cycle();
-    record_wait(result);
-    const auto people = world_.people();
-    for (std::size_t k = 0; k < people.size(); ++k) (void)trails_[k].points.push(people[k].position());
-    const hal::alloc::Scope step_allocations;
-    lidar_link_.step_world(period_ns);
-    world_allocations_ += step_allocations.allocations();
-    ++result.cycles;
-    if (stop_at_goal && world_.stats().reached_goal) break;
-  }
+}
+
+void SimSession::run_cycle(SimRunResult& result, hal::TimeNs scheduled_start_ns) {
+  const hal::TimeNs period_ns = hal::us_to_ns(firmware_.config().loop.period_us);
+  integrate_true_gaze();
+  firmware_.run_cycle(scheduled_start_ns);
+  record_wait(result);
+  const auto people = world_.people();
+  for (std::size_t k = 0; k < people.size(); ++k) (void)trails_[k].points.push(people[k].position());
+  const hal::alloc::Scope step_allocations;
+  lidar_link_.step_world(period_ns);
+  world_allocations_ += step_allocations.allocations();
+  ++result.cycles;
+}
+
+void SimSession::finish_result(SimRunResult& result) const {
   const hal::sim::WorldStats& stats = world_.stats();
   result.reached_goal = stats.reached_goal;
   result.goal_time_s = hal::ns_to_s(stats.goal_time_ns);
@@ -185,31 +212,6 @@ void SimSession::integrate_true_gaze() {
     (void)true_gaze_.try_push_back(sample);  // the same capacity as the scenario's people
   }
   eye_contact_.update(true_gaze_.span(), hal::ns_to_s(hal::us_to_ns(firmware_.config().loop.period_us)));
-}
-
-void SimSession::report_camera_people() {
-  CameraPeople& out = firmware_.camera_people();
-  out.people.clear();
-  const hal::sim::SimCamera& camera = world_.camera();
-  // Fresh only: the camera delivering, and its newest frame within the supervisor's timeout.
-  const hal::TimeNs age = world_.clock().now_ns() - camera.latest().stamp_ns;
-  out.valid = camera.health().ok() &&
-              age <= hal::ms_to_ns(firmware_.config().supervisor.camera_timeout_ms);
-  if (!out.valid) return;
-  const Config& c = firmware_.config();
-  for (const hal::sim::VisiblePerson& seen : camera.visible_people()) {
-    // A detector's error: a few degrees in bearing, depth worse with range.
-    const double bearing = seen.bearing_rad + 0.03 * camera_noise_.normal();
-    const double range = seen.range_m * (1.0 + 0.02 * camera_noise_.normal());
-    // The camera looks from the base's centre; the fusion works in the lidar's frame.
-    const double x = range * std::cos(bearing) - c.robot.lidar_x_m;
-    const double y = range * std::sin(bearing) - c.robot.lidar_y_m;
-    const double lx = std::cos(c.robot.lidar_yaw_rad) * x + std::sin(c.robot.lidar_yaw_rad) * y;
-    const double ly = -std::sin(c.robot.lidar_yaw_rad) * x + std::cos(c.robot.lidar_yaw_rad) * y;
-    (void)out.people.try_push_back(perception::CameraPerson{static_cast<float>(std::atan2(ly, lx)),
-                                                            static_cast<float>(std::hypot(lx, ly)),
-                                                            static_cast<float>(seen.p_gaze)});
-  }
 }
 
 hal::Status SimSession::run(const hal::sim::Scenario& scenario, std::uint64_t seed,

@@ -5,7 +5,8 @@
 #include <span>
 
 #include "socnav/firmware/json_writer.hpp"
-#include "socnav/firmware/sim_session.hpp"
+#include "socnav/firmware/report_file.hpp"
+#include "socnav/sim/sim_session.hpp"
 
 namespace socnav::firmware {
 
@@ -35,5 +36,15 @@ struct NavigationSummary {
 
 NavigationSummary summarise(std::span<const SimRunResult> runs);
 void write_navigation_json(const NavigationSummary& s, JsonWriter& json);
+
+// The navigation block as a section of the report file.
+class NavigationSection final : public ReportSection {
+ public:
+  explicit NavigationSection(const NavigationSummary& summary) : summary_(summary) {}
+  void write(JsonWriter& json) const override { write_navigation_json(summary_, json); }
+
+ private:
+  const NavigationSummary& summary_;
+};
 
 }  // namespace socnav::firmware

@@ -1,0 +1,48 @@
+#pragma once
+// Where the robot is on its map. Until a localiser runs, the pose is the base's odometry carried
+// from an anchor: the configured initial pose at the first odometry reading, or a pose the
+// operator sets over the command channel. Odometry drifts, so the status says which it is.
+#include <cstdint>
+
+#include "socnav/hal/base.hpp"
+
+namespace socnav::firmware {
+
+struct MapPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+enum class PoseSource : std::uint8_t {
+  kNone,           // no odometry yet
+  kConfiguration,  // odometry from the configured initial pose
+  kCommand,        // odometry from a set_pose command
+};
+const char* to_string(PoseSource source);
+
+class MapFrame {
+ public:
+  // The robot stands at `pose` (map frame) while its odometry reads `odometry`.
+  void anchor(const MapPose& pose, const hal::Odometry& odometry, PoseSource source);
+  void reset() { *this = MapFrame{}; }
+  bool anchored() const { return source_ != PoseSource::kNone; }
+  PoseSource source() const { return source_; }
+  // Changes with every anchor: what was kept in the odometry frame (tracks) starts afresh.
+  std::uint32_t version() const { return version_; }
+
+  // The odometry's pose in the map frame; stamps and body-frame velocities are kept.
+  hal::Odometry to_map(const hal::Odometry& odometry) const;
+
+ private:
+  // map = R(yaw) * odometry + (x, y)
+  double cos_ = 1.0;
+  double sin_ = 0.0;
+  double yaw_rad_ = 0.0;
+  double x_m_ = 0.0;
+  double y_m_ = 0.0;
+  PoseSource source_ = PoseSource::kNone;
+  std::uint32_t version_ = 0;
+};
+
+}  // namespace socnav::firmware

@@ -1,0 +1,35 @@
+#include "socnav/firmware/map_frame.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace socnav::firmware {
+
+const char* to_string(PoseSource source) {
+  switch (source) {
+    case PoseSource::kNone: return "none";
+    case PoseSource::kConfiguration: return "odometry from the configured initial pose";
+    case PoseSource::kCommand: return "odometry from a set_pose command";
+  }
+  return "?";
+}
+
+void MapFrame::anchor(const MapPose& pose, const hal::Odometry& odometry, PoseSource source) {
+  yaw_rad_ = pose.yaw_rad - odometry.yaw_rad;
+  cos_ = std::cos(yaw_rad_);
+  sin_ = std::sin(yaw_rad_);
+  x_m_ = pose.x_m - (cos_ * odometry.x_m - sin_ * odometry.y_m);
+  y_m_ = pose.y_m - (sin_ * odometry.x_m + cos_ * odometry.y_m);
+  source_ = source;
+  ++version_;
+}
+
+hal::Odometry MapFrame::to_map(const hal::Odometry& odometry) const {
+  hal::Odometry out = odometry;
+  out.x_m = cos_ * odometry.x_m - sin_ * odometry.y_m + x_m_;
+  out.y_m = sin_ * odometry.x_m + cos_ * odometry.y_m + y_m_;
+  out.yaw_rad = std::remainder(odometry.yaw_rad + yaw_rad_, 2.0 * std::numbers::pi);
+  return out;
+}
+
+}  // namespace socnav::firmware
