@@ -82,14 +82,18 @@ socnav_add_test(planner_tests
 socnav_add_test(firmware_tests
   SOURCES
     unit/firmware/cli_test.cpp
+    unit/firmware/command_channel_test.cpp
+    unit/firmware/command_test.cpp
     unit/firmware/config_file_test.cpp
+    unit/firmware/dry_run_base_test.cpp
     unit/firmware/executive_test.cpp
     unit/firmware/json_writer_test.cpp
     unit/firmware/latency_histogram_test.cpp
+    unit/firmware/map_frame_test.cpp
     unit/firmware/navigation_test.cpp
     unit/firmware/protective_field_test.cpp
     unit/firmware/supervisor_test.cpp
-  LIBS socnav::firmware socnav_cli)
+  LIBS socnav::firmware socnav::hal_sim socnav_cli)
 
 socnav_add_test(sim_session_tests
   SOURCES

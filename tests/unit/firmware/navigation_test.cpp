@@ -88,3 +88,51 @@ TEST_F(NavigationTest, AGoalInsideAWallIsRefused) {
 
 }  // namespace
 }  // namespace socnav::firmware
+
+namespace socnav::firmware {
+namespace {
+
+// A 12 x 8 room of 0.75 m cells with a wall down column 6: two rooms, no way between them.
+class GoalCheckTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::vector<std::uint8_t> states(12 * 8, 0);
+    for (int j = 0; j < 8; ++j) states[static_cast<std::size_t>(j) * 12 + 6] = 1;
+    ASSERT_TRUE(nav_->set_map(12, 8, 0.75, 0.0, 0.0, states));
+  }
+  static double centre(int cell) { return (cell + 0.5) * 0.75; }
+  std::unique_ptr<Navigation> nav_ = std::make_unique<Navigation>();
+};
+
+TEST_F(GoalCheckTest, AGoalInTheOtherRoomIsUnreachableAndChangesNothing) {
+  const hal::Status across = nav_->check_goal(centre(9), centre(4), centre(1), centre(4));
+  ASSERT_FALSE(across);
+  EXPECT_NE(across.error().message.view().find("cannot be reached"), std::string_view::npos);
+  EXPECT_EQ(nav_->state(), NavigationState::kIdle);
+  EXPECT_TRUE(nav_->check_goal(centre(4), centre(7), centre(1), centre(4)));
+  EXPECT_TRUE(nav_->check_goal(centre(9), centre(0), centre(11), centre(7)));
+}
+
+TEST_F(GoalCheckTest, AGoalInAWallOrOffTheMapIsRefusedByName) {
+  const hal::Status wall = nav_->check_goal(centre(6), centre(4), centre(1), centre(4));
+  ASSERT_FALSE(wall);
+  EXPECT_NE(wall.error().message.view().find("obstacle"), std::string_view::npos);
+  const hal::Status outside = nav_->check_goal(20.0, 2.0, centre(1), centre(4));
+  ASSERT_FALSE(outside);
+  EXPECT_NE(outside.error().message.view().find("outside the map"), std::string_view::npos);
+}
+
+TEST_F(GoalCheckTest, CancelHoldsAndReportsCancelledUntilTheNextGoal) {
+  ASSERT_TRUE(nav_->set_goal(centre(4), centre(4)));
+  ASSERT_TRUE(nav_->plan(centre(1), centre(4)));
+  EXPECT_EQ(goal_state(nav_->state()), GoalState::kActive);
+  nav_->cancel();
+  EXPECT_EQ(goal_state(nav_->state()), GoalState::kCancelled);
+  EXPECT_FALSE(nav_->plan(centre(1), centre(4)));  // nothing to plan for
+  EXPECT_DOUBLE_EQ(nav_->follow(centre(1), centre(4), 0.0).v_mps, 0.0);
+  ASSERT_TRUE(nav_->set_goal(centre(2), centre(2)));
+  EXPECT_EQ(goal_state(nav_->state()), GoalState::kActive);
+}
+
+}  // namespace
+}  // namespace socnav::firmware

@@ -107,6 +107,47 @@ TEST(SimSession, AnUnreachableGoalIsReportedBeforeTheRobotMoves) {
   EXPECT_NE(status.error().message.view().find("obstacle"), std::string_view::npos);
 }
 
+// The operator's commands in the middle of a run, through the same channel as on the robot: a
+// goal in a wall is refused and the run goes on as before; stop holds the base until resume;
+// none of it touches the heap.
+TEST(SimSession, CommandsDuringARunActAndNeverTouchTheHeap) {
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.sim.lidar_link.assign("direct");
+  ASSERT_TRUE(session->init(config));
+  auto scenario = hal::sim::make_scenario("empty", 1);
+  ASSERT_TRUE(session->begin_run(scenario.value(), 1));
+  hal::sim::MemoryCommandLink& link = session->command_link();
+  hal::sim::MemoryCommandLink::Message reply;
+  SimRunResult result;
+  const hal::alloc::Scope scope;
+  session->run_cycles(20, result, false);
+  ASSERT_TRUE(link.take_reply(reply));  // the scenario's goal, posted at the start
+  EXPECT_EQ(reply.view().rfind("{\"ok\":true,\"cmd\":\"goal\",\"goal_state\":\"active\"", 0), 0u)
+      << reply.c_str();
+  const double goal_x = session->firmware().navigation().goal_x_m();
+
+  ASSERT_TRUE(link.post(R"({"cmd":"goal","x":4.875,"y":3.375,"id":1})"));  // cell (6, 4): the wall
+  session->run_cycles(1, result, false);
+  ASSERT_TRUE(link.take_reply(reply));
+  EXPECT_NE(reply.view().find("\"id\":1,\"error\":\"refused\""), std::string_view::npos) << reply.c_str();
+  EXPECT_EQ(session->firmware().navigation().state(), NavigationState::kFollowing);
+  EXPECT_EQ(session->firmware().navigation().goal_x_m(), goal_x);
+
+  ASSERT_TRUE(link.post(R"({"cmd":"stop"})"));
+  session->run_cycles(1, result, false);
+  const double held_at_m = session->world().robot().distance_travelled_m();
+  session->run_cycles(30, result, false);
+  EXPECT_TRUE(session->firmware().supervisor().active(StopReason::kOperatorStop));
+  EXPECT_NEAR(session->world().robot().distance_travelled_m(), held_at_m, 0.02);  // braking only
+  ASSERT_TRUE(link.post(R"({"cmd":"resume"})"));
+  session->run_cycles(0, result);
+  EXPECT_TRUE(result.reached_goal);
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(session->firmware().command_channel().counters().refused, 1u);
+  EXPECT_EQ(session->firmware().command_channel().counters().executed, 3u);
+}
+
 TEST(SimSession, AStalledLidarMakesTheSupervisorHoldTheRobot) {
   auto session = std::make_unique<SimSession>();
   ASSERT_TRUE(session->init(repeatable_config()));

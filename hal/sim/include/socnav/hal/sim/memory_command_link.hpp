@@ -41,7 +41,9 @@ class MemoryCommandLink final : public CommandLink {
     (void)outbox_.push(m);  // full: the oldest reply goes
     return true;
   }
-  bool loopback_only() const override { return true; }
+  bool loopback_only() const override { return loopback_only_; }
+  // As if bound to an address other machines reach (the secret is then required).
+  void set_loopback_only(bool loopback_only) { loopback_only_ = loopback_only; }
 
   // The oldest reply the loop sent and nobody has read; false when none.
   bool take_reply(Message& out) { return outbox_.pop(out); }
@@ -51,6 +53,7 @@ class MemoryCommandLink final : public CommandLink {
   }
 
  private:
+  bool loopback_only_ = true;
   RingBuffer<Message, 16> inbox_;
   RingBuffer<Message, 16> outbox_;
 };
