@@ -22,7 +22,7 @@ apt_install() {
 }
 
 host_packages=(
-  build-essential cmake ninja-build ccache pkg-config
+  build-essential cmake ninja-build ccache pkg-config clang-format
   libeigen3-dev libyaml-cpp-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev opencv-data libopenni2-dev

@@ -40,8 +40,8 @@ bool Cli::parse(int argc, char** argv) {
     seen_[i] = true;
     if (options_[i].value_name == nullptr) {
       if (inline_value != nullptr) {
-        std::fprintf(stderr, "%s: --%.*s takes no value\n", program_,
-                     static_cast<int>(name.size()), name.data());
+        std::fprintf(stderr, "%s: --%.*s takes no value\n", program_, static_cast<int>(name.size()),
+                     name.data());
         return false;
       }
       continue;
@@ -88,7 +88,9 @@ bool Cli::number(std::string_view name, std::uint64_t fallback, std::uint64_t mi
                  std::uint64_t max, std::uint64_t& out) const {
   const char* s = text(name, nullptr);
   out = fallback;
-  const auto parse = [](const char* p, char** end) -> std::uint64_t { return std::strtoull(p, end, 10); };
+  const auto parse = [](const char* p, char** end) -> std::uint64_t {
+    return std::strtoull(p, end, 10);
+  };
   if (s == nullptr || (*s != '-' && read_whole(s, min, max, parse, out))) return true;
   std::fprintf(stderr, "%s: --%.*s '%s': expected a whole number from %llu to %llu\n", program_,
                static_cast<int>(name.size()), name.data(), s, static_cast<unsigned long long>(min),

@@ -9,7 +9,7 @@
 namespace socnav::app {
 
 struct CliOption {
-  std::string_view name;  // without the leading dashes
+  std::string_view name;   // without the leading dashes
   const char* value_name;  // nullptr for a switch
   const char* help;
 };

@@ -37,14 +37,18 @@ constexpr CliOption kOptions[] = {
     {"budget-ms", "B", "time per step, search and belief update included (default 100)"},
     {"trials", "N", "a fixed number of trials per step instead of a time budget"},
     {"seed", "S", "seed of the first episode (default 1)"},
-    {"realtime-priority", "N", "run under SCHED_FIFO at N (1-99), memory locked, as the loop can (default 0: not)"},
+    {"realtime-priority", "N",
+     "run under SCHED_FIFO at N (1-99), memory locked, as the loop can (default 0: not)"},
     {"scenarios", "K", "sampled scenarios (default 500)"},
     {"depth", "D", "search depth (default 90)"},
-    {"max-nodes", "N", "belief-node pool (default 200000, RS(15,15) 800000; action nodes the same)"},
+    {"max-nodes", "N",
+     "belief-node pool (default 200000, RS(15,15) 800000; action nodes the same)"},
     {"max-tree-particles", "N", "particle pool of the tree (default 2000000)"},
     {"belief-particles", "N", "particles of the belief (default 5000)"},
     {"max-steps", "N", "steps per episode at most (default 90)"},
-    {"lambda", "L", "regularisation constant: the cost of a policy node (default the model's: 0.01 for Tag and LaserTag, 0 for RockSample)"},
+    {"lambda", "L",
+     "regularisation constant: the cost of a policy node (default the model's: 0.01 for Tag and "
+     "LaserTag, 0 for RockSample)"},
     {"rollouts", "KIND", "split (by observation, the papers' default policy; default) or blind"},
     {"json", "FILE", "write the figures to FILE"},
 };
@@ -66,9 +70,9 @@ struct Options {
 
 struct Figures {
   std::vector<double> returns;
-  fw::StageStats step_us;      // whole steps
+  fw::StageStats step_us;  // whole steps
   fw::StageStats search_us;
-  fw::StageStats update_us;    // belief update and scenario sampling
+  fw::StageStats update_us;  // belief update and scenario sampling
   std::uint64_t steps = 0;
   std::uint64_t steps_over_budget = 0;  // more than 5 % over
   // Of those, the steps whose own CPU time was also more than 5 % over: the rest ran within the
@@ -88,7 +92,8 @@ struct Figures {
   struct SlowestStep {
     double wall_ms = 0.0, cpu_ms = 0.0;
     double search_ms = 0.0, search_past_deadline_ms = 0.0;
-    double update_ms = 0.0, update_allowance_ms = 0.0;  // sampling + belief update, and the room left for it
+    double update_ms = 0.0,
+           update_allowance_ms = 0.0;  // sampling + belief update, and the room left for it
     std::uint64_t episode = 0, step = 0, trials = 0;
   } slowest;
 };
@@ -187,9 +192,15 @@ int run(const M& model, const Options& o, Figures& f) {
       update_estimate_ns = std::max<hal::TimeNs>(update_estimate_ns * 9 / 10, update_ns * 3 / 2);
       const hal::TimeNs step_ns = t1 - t0;
       if (hal::ns_to_ms(step_ns) > f.slowest.wall_ms) {
-        f.slowest = {hal::ns_to_ms(step_ns), hal::ns_to_ms(cpu1 - cpu0), hal::ns_to_ms(s1 - s0),
-                     o.trials > 0 ? 0.0 : hal::ns_to_ms(s1 - limits.deadline_ns), hal::ns_to_ms(update_ns),
-                     hal::ns_to_ms(allowance_ns), e, t, stats.trials};
+        f.slowest = {hal::ns_to_ms(step_ns),
+                     hal::ns_to_ms(cpu1 - cpu0),
+                     hal::ns_to_ms(s1 - s0),
+                     o.trials > 0 ? 0.0 : hal::ns_to_ms(s1 - limits.deadline_ns),
+                     hal::ns_to_ms(update_ns),
+                     hal::ns_to_ms(allowance_ns),
+                     e,
+                     t,
+                     stats.trials};
       }
       f.step_us.record(static_cast<std::uint64_t>(step_ns / 1000), 0, step_ns > budget_ns, 0);
       f.search_us.record(static_cast<std::uint64_t>((s1 - s0) / 1000), 0, false, 0);
@@ -209,14 +220,16 @@ int run(const M& model, const Options& o, Figures& f) {
     f.returns.push_back(discounted);
   }
   f.heap_allocations = allocations.allocations();
-  f.trials_per_s = search_total_ns > 0 ? static_cast<double>(f.trials) / hal::ns_to_s(search_total_ns) : 0.0;
+  f.trials_per_s =
+      search_total_ns > 0 ? static_cast<double>(f.trials) / hal::ns_to_s(search_total_ns) : 0.0;
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Cli cli("despot_bench", "DESPOT on Tag, LaserTag and RockSample with a per-step time budget.", kOptions);
+  Cli cli("despot_bench", "DESPOT on Tag, LaserTag and RockSample with a per-step time budget.",
+          kOptions);
   if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
   Options o;
   if (!cli.number("episodes", 100, 1, 100'000, o.episodes) ||
@@ -260,9 +273,12 @@ int main(int argc, char** argv) {
     }
     // Step after step with no pause between: past the kernel's real-time share the steps stall.
     if (const double share = hal::realtime_runtime_share(); share > 0.0 && share < 1.0) {
-      std::fprintf(stderr, "despot_bench: note: real-time threads may run %.1f %% of each second "
-                   "(kernel.sched_rt_runtime_us); this benchmark runs without a pause and will be held "
-                   "off the CPU for the rest\n", 100.0 * share);
+      std::fprintf(
+          stderr,
+          "despot_bench: note: real-time threads may run %.1f %% of each second "
+          "(kernel.sched_rt_runtime_us); this benchmark runs without a pause and will be held "
+          "off the CPU for the rest\n",
+          100.0 * share);
     }
   }
   // The episodes' vectors are reserved here, before the counted part.
@@ -284,7 +300,8 @@ int main(int argc, char** argv) {
     }
     rc = run(model.value(), o, f);
   } else {
-    std::fprintf(stderr, "despot_bench: unknown model '%.*s' (tag, lasertag, rs78, rs1111, rs1515)\n",
+    std::fprintf(stderr,
+                 "despot_bench: unknown model '%.*s' (tag, lasertag, rs78, rs1111, rs1515)\n",
                  static_cast<int>(name.size()), name.data());
     return 2;
   }
@@ -297,35 +314,39 @@ int main(int argc, char** argv) {
   for (double r : f.returns) var += (r - mean) * (r - mean) / std::max(1.0, n - 1);
   const double stderr_ = std::sqrt(var / n);
   const double ms = 1e-3;
-  std::printf("despot_bench %.*s: %llu episodes, K %llu, lambda %g, %s\n", static_cast<int>(name.size()),
-              name.data(), static_cast<unsigned long long>(o.episodes),
+  std::printf("despot_bench %.*s: %llu episodes, K %llu, lambda %g, %s\n",
+              static_cast<int>(name.size()), name.data(),
+              static_cast<unsigned long long>(o.episodes),
               static_cast<unsigned long long>(o.scenarios), o.lambda,
               o.trials ? "fixed trials" : "time budget");
   std::printf("mean discounted return %.2f +/- %.2f (standard error)\n", mean, stderr_);
-  std::printf("step ms: mean %.2f p99 %.2f max %.2f (budget %llu; %llu of %llu steps over by >5%%, "
-              "%llu of them also on the CPU)\n",
-              f.step_us.mean_us() * ms, f.step_us.p99_us() * ms, f.step_us.max_us() * ms,
-              static_cast<unsigned long long>(o.budget_ms),
-              static_cast<unsigned long long>(f.steps_over_budget),
-              static_cast<unsigned long long>(f.steps),
-              static_cast<unsigned long long>(f.steps_over_budget_on_cpu));
+  std::printf(
+      "step ms: mean %.2f p99 %.2f max %.2f (budget %llu; %llu of %llu steps over by >5%%, "
+      "%llu of them also on the CPU)\n",
+      f.step_us.mean_us() * ms, f.step_us.p99_us() * ms, f.step_us.max_us() * ms,
+      static_cast<unsigned long long>(o.budget_ms),
+      static_cast<unsigned long long>(f.steps_over_budget),
+      static_cast<unsigned long long>(f.steps),
+      static_cast<unsigned long long>(f.steps_over_budget_on_cpu));
   std::printf("search ms mean %.2f, belief update + sampling ms mean %.2f max %.2f\n",
               f.search_us.mean_us() * ms, f.update_us.mean_us() * ms, f.update_us.max_us() * ms);
   const auto& w = f.slowest;
-  std::printf("slowest step (episode %llu, step %llu): %.2f ms wall, %.2f ms on the CPU; search %.2f ms "
-              "(%+.2f ms past its deadline, %llu trials), sampling + update %.2f ms (%.2f ms left for it)\n",
-              static_cast<unsigned long long>(w.episode), static_cast<unsigned long long>(w.step), w.wall_ms,
-              w.cpu_ms, w.search_ms, w.search_past_deadline_ms, static_cast<unsigned long long>(w.trials),
-              w.update_ms, w.update_allowance_ms);
+  std::printf(
+      "slowest step (episode %llu, step %llu): %.2f ms wall, %.2f ms on the CPU; search %.2f ms "
+      "(%+.2f ms past its deadline, %llu trials), sampling + update %.2f ms (%.2f ms left for "
+      "it)\n",
+      static_cast<unsigned long long>(w.episode), static_cast<unsigned long long>(w.step),
+      w.wall_ms, w.cpu_ms, w.search_ms, w.search_past_deadline_ms,
+      static_cast<unsigned long long>(w.trials), w.update_ms, w.update_allowance_ms);
   std::printf("trials/step %.1f, trials/s %.0f, model steps/s %.0f (ratio %.2e)\n",
               f.steps ? static_cast<double>(f.trials) / f.steps : 0.0, f.trials_per_s,
               f.model_steps_per_s, f.trials_per_s / f.model_steps_per_s);
-  std::printf("peak nodes %u, peak tree particles %u, pool exhaustions %llu, depletions %llu, "
-              "pools %.1f MB, heap allocations after init %llu\n",
-              f.peak_vnodes, f.peak_tree_particles,
-              static_cast<unsigned long long>(f.pool_exhaustions),
-              static_cast<unsigned long long>(f.depletions), f.pool_bytes / 1e6,
-              static_cast<unsigned long long>(f.heap_allocations));
+  std::printf(
+      "peak nodes %u, peak tree particles %u, pool exhaustions %llu, depletions %llu, "
+      "pools %.1f MB, heap allocations after init %llu\n",
+      f.peak_vnodes, f.peak_tree_particles, static_cast<unsigned long long>(f.pool_exhaustions),
+      static_cast<unsigned long long>(f.depletions), f.pool_bytes / 1e6,
+      static_cast<unsigned long long>(f.heap_allocations));
 
   if (const char* path = cli.text("json", nullptr)) {
     std::FILE* out = std::fopen(path, "w");

@@ -27,15 +27,23 @@ namespace pc = socnav::perception;
 namespace fw = socnav::firmware;
 
 constexpr CliOption kOptions[] = {
-    {"scans", "FILE", "scans.txt: bag_time stamp seq angle_min increment range_min range_max n r..."},
+    {"scans", "FILE",
+     "scans.txt: bag_time stamp seq angle_min increment range_min range_max n r..."},
     {"truth", "FILE", "ground_truth_people.csv: bag_time,person_id,x,y in the scan's frame"},
-    {"odom", "FILE", "odom.csv beside the scans (default: found there; none: track in the scan frame)"},
+    {"odom", "FILE",
+     "odom.csv beside the scans (default: found there; none: track in the scan frame)"},
     {"threshold", "M", "CLEAR MOT match threshold in metres (default 0.75)"},
-    {"free-births", "N", "start tracks only where N beams saw through before (7: Leigh et al.'s test; default 0: anywhere)"},
-    {"confirm-travel", "M", "confirm a track once it has moved M metres (default the loop's, 0; Leigh et al.: 0.5)"},
-    {"tentative-s", "S", "keep an unconfirmed track S seconds unseen (default the loop's, 0: not at all)"},
-    {"leg-probability", "P", "the classifier's P(leg) a segment needs (default the loop's; 0: size alone)"},
-    {"min-angle", "DEG", "score only people and tracks at bearings from DEG (default -135; the benchmark: -80)"},
+    {"free-births", "N",
+     "start tracks only where N beams saw through before (7: Leigh et al.'s test; default 0: "
+     "anywhere)"},
+    {"confirm-travel", "M",
+     "confirm a track once it has moved M metres (default the loop's, 0; Leigh et al.: 0.5)"},
+    {"tentative-s", "S",
+     "keep an unconfirmed track S seconds unseen (default the loop's, 0: not at all)"},
+    {"leg-probability", "P",
+     "the classifier's P(leg) a segment needs (default the loop's; 0: size alone)"},
+    {"min-angle", "DEG",
+     "score only people and tracks at bearings from DEG (default -135; the benchmark: -80)"},
     {"max-angle", "DEG", "... to DEG in the scan's frame (default 135; the benchmark: 12)"},
     {"occluded", nullptr, "also score tracks not seen in the last scan (the benchmark does not)"},
     {"json", "FILE", "write the figures to FILE"},
@@ -73,7 +81,8 @@ class Trajectory {
       if (line[0] == '#' || line[0] == 'b') continue;  // comments and the header
       Stamped s;
       double stamp = 0.0;
-      if (std::sscanf(line, "%lf,%lf,%lf,%lf,%lf", &s.t, &stamp, &s.pose.x_m, &s.pose.y_m, &s.pose.yaw_rad) == 5) {
+      if (std::sscanf(line, "%lf,%lf,%lf,%lf,%lf", &s.t, &stamp, &s.pose.x_m, &s.pose.y_m,
+                      &s.pose.yaw_rad) == 5) {
         poses_.push_back(s);
       }
     }
@@ -111,8 +120,10 @@ bool load_mount(const std::string& path, const std::string& frame, pc::Pose2& mo
   bool found = false;
   while (!found && std::fgets(line, sizeof line, in)) {
     double tx, ty, tz, qx, qy, qz, qw;
-    if (std::sscanf(line, "%63s %63s %lf %lf %lf %lf %lf %lf %lf", parent, child, &tx, &ty, &tz, &qx, &qy, &qz, &qw) == 9 &&
-        (std::strcmp(parent, "base_link") == 0 || std::strcmp(parent, "/base_link") == 0) && frame == child) {
+    if (std::sscanf(line, "%63s %63s %lf %lf %lf %lf %lf %lf %lf", parent, child, &tx, &ty, &tz,
+                    &qx, &qy, &qz, &qw) == 9 &&
+        (std::strcmp(parent, "base_link") == 0 || std::strcmp(parent, "/base_link") == 0) &&
+        frame == child) {
       mount = {tx, ty, std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))};
       found = true;
     }
@@ -130,8 +141,9 @@ int main(int argc, char** argv) {
   const char* scans_path = cli.text("scans", nullptr);
   const char* truth_path = cli.text("truth", nullptr);
   if (scans_path == nullptr || truth_path == nullptr) {
-    std::fprintf(stderr, "laser_eval: --scans FILE and --truth FILE are required (the data: "
-                         "../shared/data/laser_people/general_tracking_moving_1/)\n");
+    std::fprintf(stderr,
+                 "laser_eval: --scans FILE and --truth FILE are required (the data: "
+                 "../shared/data/laser_people/general_tracking_moving_1/)\n");
     return 2;
   }
   const double threshold = std::strtod(cli.text("threshold", "0.75"), nullptr);
@@ -179,8 +191,10 @@ int main(int argc, char** argv) {
   pc::TrackerConfig tracking;
   tracking.birth_min_free_beams = static_cast<std::uint32_t>(free_births);
   pc::LegDetectorConfig legs;
-  if (!cli.real("confirm-travel", tracking.confirm_travel_m, 0.0, 10.0, tracking.confirm_travel_m) ||
-      !cli.real("tentative-s", tracking.tentative_delete_after_s, 0.0, 10.0, tracking.tentative_delete_after_s)) {
+  if (!cli.real("confirm-travel", tracking.confirm_travel_m, 0.0, 10.0,
+                tracking.confirm_travel_m) ||
+      !cli.real("tentative-s", tracking.tentative_delete_after_s, 0.0, 10.0,
+                tracking.tentative_delete_after_s)) {
     return 2;
   }
   double leg_probability = legs.leg_probability_min;
@@ -220,7 +234,8 @@ int main(int argc, char** argv) {
       if (!track.confirmed || (only_seen && !track.updated)) continue;
       const double dt = at - last_scan_t;  // carry the track to the annotated instant
       double lx = 0.0, ly = 0.0;
-      laser.to_local(track.state(0) + track.state(2) * dt, track.state(1) + track.state(3) * dt, lx, ly);
+      laser.to_local(track.state(0) + track.state(2) * dt, track.state(1) + track.state(3) * dt, lx,
+                     ly);
       if (in_sector(lx, ly)) hyp.push_back({track.id, lx, ly});
     }
     std::erase_if(gt, [&](const pc::MotObject& o) { return !in_sector(o.x_m, o.y_m); });
@@ -257,8 +272,10 @@ int main(int argc, char** argv) {
         }
         use_odometry = false;  // no odometry beside the scans: track in the sensor's frame
       } else if (!load_mount(sibling(scans_path, "tf_first_seen.txt"), frame, mount)) {
-        std::fprintf(stderr, "laser_eval: no base_link -> %s mount in tf_first_seen.txt beside "
-                             "the scans; tracking in the sensor's frame\n", frame.c_str());
+        std::fprintf(stderr,
+                     "laser_eval: no base_link -> %s mount in tf_first_seen.txt beside "
+                     "the scans; tracking in the sensor's frame\n",
+                     frame.c_str());
         use_odometry = false;
       }
     }
@@ -281,16 +298,20 @@ int main(int argc, char** argv) {
   malformed += scans.malformed();
 
   const pc::MotCounts& c = mot.counts();
-  std::printf("laser_eval: %llu scans (%llu malformed), %llu frames (the scans of the annotated span), %llu people-instants, "
-              "tracking in the %s frame\n",
-              static_cast<unsigned long long>(scan_count), static_cast<unsigned long long>(malformed),
-              static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.ground_truth),
-              use_odometry ? "odometry" : "sensor's");
-  std::printf("MOTA %.1f %%  MOTP %.3f m  recall %.1f %%  misses %llu  false positives %llu  id switches %llu  "
-              "(threshold %.2f m)\n",
-              100.0 * c.mota(), c.motp_m(), 100.0 * c.recall(), static_cast<unsigned long long>(c.misses),
-              static_cast<unsigned long long>(c.false_positives), static_cast<unsigned long long>(c.id_switches),
-              threshold);
+  std::printf(
+      "laser_eval: %llu scans (%llu malformed), %llu frames (the scans of the annotated span), "
+      "%llu people-instants, "
+      "tracking in the %s frame\n",
+      static_cast<unsigned long long>(scan_count), static_cast<unsigned long long>(malformed),
+      static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.ground_truth),
+      use_odometry ? "odometry" : "sensor's");
+  std::printf(
+      "MOTA %.1f %%  MOTP %.3f m  recall %.1f %%  misses %llu  false positives %llu  id switches "
+      "%llu  "
+      "(threshold %.2f m)\n",
+      100.0 * c.mota(), c.motp_m(), 100.0 * c.recall(), static_cast<unsigned long long>(c.misses),
+      static_cast<unsigned long long>(c.false_positives),
+      static_cast<unsigned long long>(c.id_switches), threshold);
   std::printf("leg candidates per scan %.2f; legs + tracker %.1f us per scan\n",
               scan_count ? static_cast<double>(candidates) / scan_count : 0.0,
               scan_count ? hal::ns_to_us(busy_ns) / scan_count : 0.0);

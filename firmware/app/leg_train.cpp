@@ -1,9 +1,9 @@
-// leg_train: fits the leg classifier (AdaBoost over decision stumps on segment features) to the leg training
-// data of Leigh et al. (../shared/data/leg_training/): segments at labelled leg clusters are
-// positives, every candidate segment of the people-free scans a negative. Scans 6 and 7 and the
+// leg_train: fits the leg classifier (AdaBoost over decision stumps on segment features) to the leg
+// training data of Leigh et al. (../shared/data/leg_training/): segments at labelled leg clusters
+// are positives, every candidate segment of the people-free scans a negative. Scans 6 and 7 and the
 // rear negative scans are held out and scored. Every segment is also learnt thinned to every
-// 2nd .. Nth point (--thinning), as it would look from farther. --out writes the model as the C++ source
-// perception/src/leg_classifier_model.cpp.
+// 2nd .. Nth point (--thinning), as it would look from farther. --out writes the model as the C++
+// source perception/src/leg_classifier_model.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +27,8 @@ constexpr CliOption kOptions[] = {
     {"data", "DIR", "the leg training data (default ../shared/data/leg_training)"},
     {"out", "FILE", "write the model as C++ source to FILE"},
     {"rounds", "N", "boosting rounds (default 60)"},
-    {"thinning", "N", "also learn each segment with every 2nd .. Nth point, as from farther (default 3; 1: not)"},
+    {"thinning", "N",
+     "also learn each segment with every 2nd .. Nth point, as from farther (default 3; 1: not)"},
 };
 
 struct Sample {
@@ -46,8 +47,8 @@ bool candidate(const pc::ScanSegment& s, const pc::LegDetectorConfig& c) {
          s.width_m <= c.together_width_max_m && s.range_m <= c.max_range_m;
 }
 
-bool read_samples(const std::string& scans_path, const std::string& legs_path, std::uint32_t thinning,
-                  std::vector<Sample>& out) {
+bool read_samples(const std::string& scans_path, const std::string& legs_path,
+                  std::uint32_t thinning, std::vector<Sample>& out) {
   std::vector<Leg> legs;
   if (!legs_path.empty()) {
     std::FILE* in = std::fopen(legs_path.c_str(), "r");
@@ -56,7 +57,9 @@ bool read_samples(const std::string& scans_path, const std::string& legs_path, s
     Leg leg;
     double stamp = 0.0;
     while (std::fgets(line, sizeof line, in)) {
-      if (std::sscanf(line, "%ld,%lf,%63[^,],%lf,%lf", &leg.scan, &stamp, frame, &leg.x, &leg.y) == 5) legs.push_back(leg);
+      if (std::sscanf(line, "%ld,%lf,%63[^,],%lf,%lf", &leg.scan, &stamp, frame, &leg.x, &leg.y) ==
+          5)
+        legs.push_back(leg);
     }
     std::fclose(in);
   }
@@ -73,7 +76,8 @@ bool read_samples(const std::string& scans_path, const std::string& legs_path, s
       if (!candidate(s, config)) continue;
       bool at_leg = false;
       for (const Leg& l : legs) {
-        if (l.scan == static_cast<long>(index) && std::hypot(l.x - s.x_m, l.y - s.y_m) < 0.15) at_leg = true;
+        if (l.scan == static_cast<long>(index) && std::hypot(l.x - s.x_m, l.y - s.y_m) < 0.15)
+          at_leg = true;
       }
       // In a positive scan only the labelled clusters are known: other segments are left out.
       if (!legs_path.empty() && !at_leg) continue;
@@ -90,9 +94,10 @@ bool read_samples(const std::string& scans_path, const std::string& legs_path, s
           x[n] = detector.points_x()[b];
           y[n] = detector.points_y()[b];
         }
-        out.push_back({pc::segment_features(x, y, n, s.features.values[pc::SegmentFeatures::kJumpBefore],
-                                            s.features.values[pc::SegmentFeatures::kJumpAfter]),
-                       at_leg});
+        out.push_back(
+            {pc::segment_features(x, y, n, s.features.values[pc::SegmentFeatures::kJumpBefore],
+                                  s.features.values[pc::SegmentFeatures::kJumpAfter]),
+             at_leg});
       }
     }
   }
@@ -104,7 +109,8 @@ struct Score {
   std::size_t positives = 0, negatives = 0;
 };
 
-Score score(const pc::LegClassifierModel& m, const std::vector<Sample>& samples, float threshold = 0.5f) {
+Score score(const pc::LegClassifierModel& m, const std::vector<Sample>& samples,
+            float threshold = 0.5f) {
   std::size_t tp = 0, fp = 0, fn = 0, correct = 0;
   Score s;
   for (const Sample& x : samples) {
@@ -141,7 +147,8 @@ pc::LegClassifierModel fit(const std::vector<Sample>& samples, std::uint32_t rou
     });
   }
   pc::LegClassifierModel m;
-  for (std::uint32_t round = 0; round < rounds && round < pc::LegClassifierModel::kMaxStumps; ++round) {
+  for (std::uint32_t round = 0; round < rounds && round < pc::LegClassifierModel::kMaxStumps;
+       ++round) {
     double total_pos = 0.0, total_neg = 0.0;
     for (std::size_t i = 0; i < n; ++i) (samples[i].leg ? total_pos : total_neg) += weight[i];
     double best_error = 1.0;
@@ -185,12 +192,17 @@ pc::LegClassifierModel fit(const std::vector<Sample>& samples, std::uint32_t rou
 }
 
 void print_model(std::FILE* out, const pc::LegClassifierModel& m) {
-  std::fprintf(out, "  static const LegClassifierModel model = [] {\n    LegClassifierModel m;\n    // feature, threshold, polarity, alpha\n    const Stump stumps[] = {\n");
+  std::fprintf(out,
+               "  static const LegClassifierModel model = [] {\n    LegClassifierModel m;\n    // "
+               "feature, threshold, polarity, alpha\n    const Stump stumps[] = {\n");
   for (std::uint32_t i = 0; i < m.count; ++i) {
     const pc::Stump& s = m.stumps[i];
-    std::fprintf(out, "        {%u, %.6ef, %.1ff, %.6ef},\n", s.feature, s.threshold, s.polarity, s.alpha);
+    std::fprintf(out, "        {%u, %.6ef, %.1ff, %.6ef},\n", s.feature, s.threshold, s.polarity,
+                 s.alpha);
   }
-  std::fprintf(out, "    };\n    for (const Stump& s : stumps) m.stumps[m.count++] = s;\n    return m;\n  }();\n");
+  std::fprintf(out,
+               "    };\n    for (const Stump& s : stumps) m.stumps[m.count++] = s;\n    return "
+               "m;\n  }();\n");
 }
 
 }  // namespace
@@ -210,11 +222,14 @@ int main(int argc, char** argv) {
   const char* held_positive[] = {"positive_6", "positive_7"};
   bool ok = true;
   for (const char* p : train_positive) {
-    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", thin, train);
+    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", thin,
+                       train);
   }
   for (const char* p : held_positive) {
-    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", 1, held_out);
-    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", thin, held_out_thinned);
+    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", 1,
+                       held_out);
+    ok &= read_samples(dir + p + "_extracted_scans.txt", dir + p + "_extracted_legs.csv", thin,
+                       held_out_thinned);
   }
   ok &= read_samples(dir + "negative_2_left_scan_scans.txt", "", thin, train);
   ok &= read_samples(dir + "negative_2_right_scan_scans.txt", "", thin, train);
@@ -225,16 +240,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   const pc::LegClassifierModel model = fit(train, static_cast<std::uint32_t>(rounds));
-  const Score t = score(model, train), h = score(model, held_out), ht = score(model, held_out_thinned);
+  const Score t = score(model, train), h = score(model, held_out),
+              ht = score(model, held_out_thinned);
   std::printf("train:    %zu legs, %zu other segments: precision %.3f recall %.3f accuracy %.3f\n",
               t.positives, t.negatives, t.precision, t.recall, t.accuracy);
   std::printf("held out: %zu legs, %zu other segments: precision %.3f recall %.3f accuracy %.3f\n",
               h.positives, h.negatives, h.precision, h.recall, h.accuracy);
-  std::printf("held out, also thinned: %zu legs, %zu other segments: precision %.3f recall %.3f accuracy %.3f\n",
-              ht.positives, ht.negatives, ht.precision, ht.recall, ht.accuracy);
+  std::printf(
+      "held out, also thinned: %zu legs, %zu other segments: precision %.3f recall %.3f accuracy "
+      "%.3f\n",
+      ht.positives, ht.negatives, ht.precision, ht.recall, ht.accuracy);
   for (float threshold : {0.6f, 0.7f, 0.8f, 0.9f}) {
     const Score at = score(model, held_out, threshold);
-    std::printf("held out at P(leg) >= %.1f: precision %.3f recall %.3f\n", threshold, at.precision, at.recall);
+    std::printf("held out at P(leg) >= %.1f: precision %.3f recall %.3f\n", threshold, at.precision,
+                at.recall);
   }
   if (const char* path = cli.text("out", nullptr)) {
     std::FILE* out = std::fopen(path, "w");
@@ -242,17 +261,21 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "leg_train: %s: cannot write\n", path);
       return 1;
     }
-    std::fprintf(out,
-                 "// The leg classifier as fitted by leg_train on Leigh et al.'s leg training data (BSD-3,\n"
-                 "// ../shared/data/leg_training/): positive_1..4 and the left and right people-free scans,\n"
-                 "// each segment also with only every k-th of its points, k = 2 .. %u (as seen from farther).\n"
-                 "// Held out (positive_6, positive_7, rear scans): precision %.3f, recall %.3f;\n"
-                 "// with their thinned copies: precision %.3f, recall %.3f.\n"
-                 "// Regenerate: build/host-release/firmware/leg_train --out perception/src/leg_classifier_model.cpp\n"
-                 "#include \"socnav/perception/leg_classifier.hpp\"\n\n"
-                 "namespace socnav::perception {\n\n"
-                 "const LegClassifierModel& trained_leg_classifier() {\n",
-                 thin, h.precision, h.recall, ht.precision, ht.recall);
+    std::fprintf(
+        out,
+        "// The leg classifier as fitted by leg_train on Leigh et al.'s leg training data (BSD-3,\n"
+        "// ../shared/data/leg_training/): positive_1..4 and the left and right people-free "
+        "scans,\n"
+        "// each segment also with only every k-th of its points, k = 2 .. %u (as seen from "
+        "farther).\n"
+        "// Held out (positive_6, positive_7, rear scans): precision %.3f, recall %.3f;\n"
+        "// with their thinned copies: precision %.3f, recall %.3f.\n"
+        "// Regenerate: build/host-release/firmware/leg_train --out "
+        "perception/src/leg_classifier_model.cpp\n"
+        "#include \"socnav/perception/leg_classifier.hpp\"\n\n"
+        "namespace socnav::perception {\n\n"
+        "const LegClassifierModel& trained_leg_classifier() {\n",
+        thin, h.precision, h.recall, ht.precision, ht.recall);
     print_model(out, model);
     std::fprintf(out, "  return model;\n}\n\n}  // namespace socnav::perception\n");
     std::fclose(out);

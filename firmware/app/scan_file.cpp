@@ -21,7 +21,8 @@ bool ScanFile::next(hal::LidarScan& out, double& time) {
       for (const char* key : {"frame_id=", "frame "}) {
         const char* at = std::strstr(line_.data(), key);
         char name[64] = {};
-        if (at != nullptr && std::sscanf(at + std::strlen(key), "%63[^ ,\n]", name) == 1) frame_ = name;
+        if (at != nullptr && std::sscanf(at + std::strlen(key), "%63[^ ,\n]", name) == 1)
+          frame_ = name;
       }
       continue;
     }

@@ -67,13 +67,15 @@ int replay(const char* path) {
           ++failures;
         }
       }
-      if (reply.echo_command() == "VV" || reply.echo_command() == "PP" || reply.echo_command() == "II") {
+      if (reply.echo_command() == "VV" || reply.echo_command() == "PP" ||
+          reply.echo_command() == "II") {
         hk::SensorVersion version;
         hk::SensorParameters parameters;
         hk::SensorState state;
-        const hal::Status parsed = reply.command() == "VV"   ? hk::parse_version(reply, version)
-                                   : reply.command() == "PP" ? hk::parse_parameters(reply, parameters)
-                                                             : hk::parse_state(reply, state);
+        const hal::Status parsed = reply.command() == "VV" ? hk::parse_version(reply, version)
+                                   : reply.command() == "PP"
+                                       ? hk::parse_parameters(reply, parameters)
+                                       : hk::parse_state(reply, state);
         std::printf(", %s", parsed ? "every line's checksum ok" : parsed.error().message.c_str());
         failures += parsed ? 0 : 1;
       }
@@ -103,7 +105,8 @@ int main(int argc, char** argv) {
   if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
   if (const char* path = cli.text("replay", nullptr)) return replay(path);
   std::uint64_t port = 0, scans = 0, timeout_s = 0;
-  if (!cli.number("port", 10940, 1, 65535, port) || !cli.number("scans", 100, 1, 10'000'000, scans) ||
+  if (!cli.number("port", 10940, 1, 65535, port) ||
+      !cli.number("scans", 100, 1, 10'000'000, scans) ||
       !cli.number("timeout-s", 10, 1, 3600, timeout_s)) {
     return 2;
   }

@@ -35,7 +35,9 @@ constexpr const char* kCommands =
     "send LINE";
 
 volatile std::sig_atomic_t g_stop = 0;
-void request_stop(int) { g_stop = 1; }
+void request_stop(int) {
+  g_stop = 1;
+}
 
 bool parse_endpoint(const char* text, hal::LinkPeer& peer) {
   const char* colon = std::strrchr(text, ':');
@@ -44,7 +46,8 @@ bool parse_endpoint(const char* text, hal::LinkPeer& peer) {
   const unsigned long port = std::strtoul(colon + 1, &end, 10);
   if (end == colon + 1 || *end != '\0' || port == 0 || port > 65535) return false;
   peer.port = static_cast<std::uint16_t>(port);
-  return udp::parse_ipv4(std::string_view(text, static_cast<std::size_t>(colon - text)), peer.address);
+  return udp::parse_ipv4(std::string_view(text, static_cast<std::size_t>(colon - text)),
+                         peer.address);
 }
 
 bool parse_number(const char* text, double& out) {
@@ -60,7 +63,9 @@ bool build_line(int argc, char** argv, const char* secret, hal::FixedString<8192
   if (secret != nullptr) {
     for (const char* c = secret; *c != '\0'; ++c) {
       if (*c == '"' || *c == '\\' || static_cast<unsigned char>(*c) < 0x20) {
-        std::fprintf(stderr, "socnav_ctl: --secret: quotes, backslashes and control characters are not allowed\n");
+        std::fprintf(
+            stderr,
+            "socnav_ctl: --secret: quotes, backslashes and control characters are not allowed\n");
         return false;
       }
     }
@@ -70,14 +75,16 @@ bool build_line(int argc, char** argv, const char* secret, hal::FixedString<8192
     double x = 0.0, y = 0.0, yaw = 0.0;
     if ((argc != 3 && argc != 4) || !parse_number(argv[1], x) || !parse_number(argv[2], y) ||
         (argc == 4 && !parse_number(argv[3], yaw))) {
-      std::fprintf(stderr, "socnav_ctl: %s X Y [YAW]: metres and radians, in the map frame\n", argv[0]);
+      std::fprintf(stderr, "socnav_ctl: %s X Y [YAW]: metres and radians, in the map frame\n",
+                   argv[0]);
       return false;
     }
     if (argc == 4) {
       line.format("{\"cmd\":\"%s\",\"x\":%.17g,\"y\":%.17g,\"yaw\":%.17g%s}", argv[0], x, y, yaw,
                   secret_field.c_str());
     } else {
-      line.format("{\"cmd\":\"%s\",\"x\":%.17g,\"y\":%.17g%s}", argv[0], x, y, secret_field.c_str());
+      line.format("{\"cmd\":\"%s\",\"x\":%.17g,\"y\":%.17g%s}", argv[0], x, y,
+                  secret_field.c_str());
     }
     return true;
   }
@@ -116,12 +123,15 @@ bool await_message(udp::UdpCommandLink& link, const hal::LinkPeer& peer, hal::Ti
       out.assign(std::string_view(buffer, length));
       return true;
     }
-    if (got == hal::LinkReceive::kNone) hal::sleep_until_monotonic_ns(clock.now_ns() + hal::kNsPerMs);
+    if (got == hal::LinkReceive::kNone)
+      hal::sleep_until_monotonic_ns(clock.now_ns() + hal::kNsPerMs);
   }
   return false;
 }
 
-bool is_error_reply(std::string_view reply) { return reply.rfind("{\"ok\":true", 0) != 0; }
+bool is_error_reply(std::string_view reply) {
+  return reply.rfind("{\"ok\":true", 0) != 0;
+}
 
 }  // namespace
 
@@ -143,7 +153,8 @@ int main(int argc, char** argv) {
   const char* endpoint = cli.text("connect", nullptr);
   hal::LinkPeer peer;
   if (endpoint == nullptr || !parse_endpoint(endpoint, peer)) {
-    std::fprintf(stderr, "socnav_ctl: --connect HOST:PORT is required (an IPv4 address and port)\n");
+    std::fprintf(stderr,
+                 "socnav_ctl: --connect HOST:PORT is required (an IPv4 address and port)\n");
     return kExitUsage;
   }
   std::uint64_t timeout_ms = 0, count = 0;
@@ -170,7 +181,8 @@ int main(int argc, char** argv) {
   const hal::TimeNs timeout_ns = static_cast<hal::TimeNs>(timeout_ms) * hal::kNsPerMs;
   const bool watching = std::string_view(argv[first_word]) == "watch";
   static hal::FixedString<8192> reply;
-  if (!link.send(peer, {line.c_str(), line.size()}) || !await_message(link, peer, timeout_ns, reply)) {
+  if (!link.send(peer, {line.c_str(), line.size()}) ||
+      !await_message(link, peer, timeout_ns, reply)) {
     std::fprintf(stderr, "socnav_ctl: no reply from %s within %llu ms\n", endpoint,
                  static_cast<unsigned long long>(timeout_ms));
     return kExitNoReply;
@@ -191,7 +203,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "socnav_ctl: telemetry stopped\n");
       return kExitNoReply;
     }
-    if (reply.view().find("\"type\":\"telemetry\"") == std::string_view::npos) continue;  // renewals
+    if (reply.view().find("\"type\":\"telemetry\"") == std::string_view::npos)
+      continue;  // renewals
     std::fputs(reply.c_str(), stdout);
     std::fflush(stdout);
     ++seen;

@@ -3,8 +3,8 @@
 // --cycles cycles). Then it stops the base, closes the devices and writes its report. A device
 // that cannot be opened is named, and the program exits non-zero without moving anything.
 // It links no simulator code: the simulated world runs under socnav_sim --realtime.
-#include <csignal>
 #include <cinttypes>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <string_view>
@@ -39,7 +39,9 @@ constexpr CliOption kOptions[] = {
 };
 
 volatile std::sig_atomic_t g_stop_requested = 0;
-void request_stop(int) { g_stop_requested = 1; }
+void request_stop(int) {
+  g_stop_requested = 1;
+}
 
 // Static storage: the firmware holds a camera frame and the planner's grids.
 hal::MonotonicClock g_clock;
@@ -69,7 +71,8 @@ bool start_lidar(const fw::DeviceConfig& d) {
   if (g_lidar.streaming()) return true;
   const std::string_view problem = g_lidar.last_error().empty() ? "no reply" : g_lidar.last_error();
   std::fprintf(stderr, "socnav_fw: lidar: driver 'hokuyo_scip' at %s:%u does not stream: %.*s\n",
-               d.lidar_host.c_str(), d.lidar_port, static_cast<int>(problem.size()), problem.data());
+               d.lidar_host.c_str(), d.lidar_port, static_cast<int>(problem.size()),
+               problem.data());
   g_lidar.shutdown();
   return false;
 }
@@ -152,8 +155,8 @@ void print_dry_run_log() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Cli cli("socnav_fw", "The socnav robot firmware: runs the control loop on the configured devices.",
-          kOptions);
+  Cli cli("socnav_fw",
+          "The socnav robot firmware: runs the control loop on the configured devices.", kOptions);
   if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : kExitConfig;
   if (cli.has("print-config")) {
     fw::print_config(fw::Config{}, stdout);
@@ -174,7 +177,8 @@ int main(int argc, char** argv) {
   }
   const fw::Config& config = loaded.value();
   const fw::DeviceConfig& devices = config.devices;
-  if (devices.lidar_driver == "sim" || devices.camera_driver == "sim" || devices.base_driver == "sim") {
+  if (devices.lidar_driver == "sim" || devices.camera_driver == "sim" ||
+      devices.base_driver == "sim") {
     std::fprintf(stderr,
                  "socnav_fw: %s: the simulated devices run under socnav_sim --realtime (with "
                  "--command HOST:PORT for the command channel); socnav_fw drives real ones\n",
@@ -182,7 +186,8 @@ int main(int argc, char** argv) {
     return kExitConfig;
   }
   if (config.map.yaml.empty()) {
-    std::fprintf(stderr, "socnav_fw: %s: map.yaml: the robot needs a map to navigate on\n", config_path);
+    std::fprintf(stderr, "socnav_fw: %s: map.yaml: the robot needs a map to navigate on\n",
+                 config_path);
     return kExitConfig;
   }
   if (report_unavailable(devices) > 0) {
@@ -209,7 +214,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "socnav_fw: map.yaml: %s\n", map_loaded.error().message.c_str());
     return kExitConfig;
   }
-  if (auto free = g_firmware.navigation().check_free(config.map.initial_x_m, config.map.initial_y_m);
+  if (auto free =
+          g_firmware.navigation().check_free(config.map.initial_x_m, config.map.initial_y_m);
       !free) {
     std::fprintf(stderr, "socnav_fw: map.initial_pose: %s\n", free.error().message.c_str());
     return kExitConfig;
@@ -226,13 +232,14 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  std::printf("socnav_fw: running at %u us per cycle on %s; lidar %s:%u, camera %s, base %s; "
-              "commands on %s:%u; pose: %s%s\n",
-              config.loop.period_us, map.c_str(), devices.lidar_host.c_str(), devices.lidar_port,
-              devices.camera_driver.c_str(), devices.base_driver.c_str(),
-              config.command.port != 0 ? config.command.address.c_str() : "(none)",
-              g_command_link.port(), "odometry from the configured initial pose (no localiser yet)",
-              max_cycles ? "" : " (SIGINT or SIGTERM stops)");
+  std::printf(
+      "socnav_fw: running at %u us per cycle on %s; lidar %s:%u, camera %s, base %s; "
+      "commands on %s:%u; pose: %s%s\n",
+      config.loop.period_us, map.c_str(), devices.lidar_host.c_str(), devices.lidar_port,
+      devices.camera_driver.c_str(), devices.base_driver.c_str(),
+      config.command.port != 0 ? config.command.address.c_str() : "(none)", g_command_link.port(),
+      "odometry from the configured initial pose (no localiser yet)",
+      max_cycles ? "" : " (SIGINT or SIGTERM stops)");
   std::fflush(stdout);
   fw::RealTimePacer pacer(g_clock, hal::us_to_ns(config.loop.period_us));
   for (std::uint64_t cycle = 0; !g_stop_requested && (max_cycles == 0 || cycle < max_cycles);

@@ -3,25 +3,25 @@
 #include <sys/stat.h>
 
 #include <array>
-#include <csignal>
 #include <cerrno>
 #include <cinttypes>
 #include <cmath>
-#include <cstdlib>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "cli.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
+#include "socnav/firmware/config_file.hpp"
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/realtime_start.hpp"
-#include "socnav/firmware/config_file.hpp"
-#include "socnav/sim/navigation_summary.hpp"
 #include "socnav/firmware/report_file.hpp"
-#include "socnav/sim/run_svg.hpp"
-#include "socnav/sim/sim_session.hpp"
 #include "socnav/firmware/timing_report.hpp"
 #include "socnav/hal/sim/scenario.hpp"
+#include "socnav/sim/navigation_summary.hpp"
+#include "socnav/sim/run_svg.hpp"
+#include "socnav/sim/sim_session.hpp"
 
 namespace {
 
@@ -52,7 +52,9 @@ constexpr CliOption kOptions[] = {
 };
 
 volatile std::sig_atomic_t g_stop_requested = 0;
-void request_stop(int) { g_stop_requested = 1; }
+void request_stop(int) {
+  g_stop_requested = 1;
+}
 
 socnav::drivers::udp::UdpCommandLink g_command_link;
 
@@ -182,7 +184,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "socnav_sim: --command '%s': expected HOST:PORT\n", command);
       return 2;
     }
-    config.command.address.assign(std::string_view(command, static_cast<std::size_t>(colon - command)));
+    config.command.address.assign(
+        std::string_view(command, static_cast<std::size_t>(colon - command)));
     config.command.port = static_cast<std::uint32_t>(port);
     std::uint32_t address = 0;
     if (!socnav::drivers::udp::parse_ipv4(config.command.address.view(), address) ||
@@ -193,14 +196,15 @@ int main(int argc, char** argv) {
                    command);
       return 2;
     }
-    if (auto opened = g_command_link.open(config.command.address.view(),
-                                          static_cast<std::uint16_t>(port));
+    if (auto opened =
+            g_command_link.open(config.command.address.view(), static_cast<std::uint16_t>(port));
         !opened) {
       std::fprintf(stderr, "socnav_sim: %s\n", opened.error().message.c_str());
       return 3;
     }
   }
-  if (auto status = g_session.init(config, command != nullptr ? &g_command_link : nullptr); !status) {
+  if (auto status = g_session.init(config, command != nullptr ? &g_command_link : nullptr);
+      !status) {
     std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
     return 2;
   }
@@ -212,8 +216,7 @@ int main(int argc, char** argv) {
     }
     const auto& grid = g_session.firmware().navigation().grid();
     std::printf("map %s: %s, %ux%u planning cells of %.2f m%s\n", map_path,
-                loaded.value().image_path.c_str(), grid.width(), grid.height(),
-                grid.resolution_m(),
+                loaded.value().image_path.c_str(), grid.width(), grid.height(), grid.resolution_m(),
                 loaded.value().image_path_rewritten ? " (image found beside the YAML)" : "");
   }
 
@@ -236,7 +239,8 @@ int main(int argc, char** argv) {
           status != 0) {
         return status;
       }
-    } else if (auto status = g_session.run(scenario.value(), seed + k, max_cycles, result); !status) {
+    } else if (auto status = g_session.run(scenario.value(), seed + k, max_cycles, result);
+               !status) {
       // An unreachable goal or a start in an obstacle: said before the robot moves.
       std::fprintf(stderr, "socnav_sim: run %" PRIu64 ": %s\n", k, status.error().message.c_str());
       return 2;
@@ -254,16 +258,19 @@ int main(int argc, char** argv) {
     }
   }
 
-  const fw::NavigationSummary nav = fw::summarise({g_results.data(), static_cast<std::size_t>(runs)});
+  const fw::NavigationSummary nav =
+      fw::summarise({g_results.data(), static_cast<std::size_t>(runs)});
   std::printf("\nnavigation: reached goal %" PRIu64 "/%" PRIu64 ", person collisions %" PRIu64
               " (%" PRIu64 " driven into by the robot), wall contacts %" PRIu64,
               nav.reached_goal, nav.runs, nav.collisions, nav.collisions_driven, nav.wall_contacts);
   if (nav.runs_with_steps > 0) {
-    std::printf(", waiting %.2f m from aware people (%.2f when the robot knew it, %.2f before) and %.2f m from"
-                " non-aware (by gaze: %.2f from those who look at the robot, %.2f from those who do not)",
-                nav.wait_distance_aware_mean_m, nav.wait_distance_aware_known_mean_m,
-                nav.wait_distance_aware_unknown_mean_m, nav.wait_distance_non_aware_mean_m,
-                nav.wait_distance_looking_mean_m, nav.wait_distance_not_looking_mean_m);
+    std::printf(
+        ", waiting %.2f m from aware people (%.2f when the robot knew it, %.2f before) and %.2f m "
+        "from"
+        " non-aware (by gaze: %.2f from those who look at the robot, %.2f from those who do not)",
+        nav.wait_distance_aware_mean_m, nav.wait_distance_aware_known_mean_m,
+        nav.wait_distance_aware_unknown_mean_m, nav.wait_distance_non_aware_mean_m,
+        nav.wait_distance_looking_mean_m, nav.wait_distance_not_looking_mean_m);
     std::printf(", steps %.2f +/- %.2f (%.1f s)\n", nav.steps_mean, nav.steps_std,
                 nav.time_to_goal_mean_s);
   } else {

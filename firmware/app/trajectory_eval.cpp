@@ -1,12 +1,14 @@
 // trajectory_eval: the laser path (simulated UST-20LX scans of people walking real recorded
 // trajectories, with clutter) scored with CLEAR MOT against where the people were, at 0 %, 5 % and
-// 20 % clutter. Trajectories in the ETH/UCY layout "frame person x y" (../shared/data/trajectories/).
+// 20 % clutter. Trajectories in the ETH/UCY layout "frame person x y"
+// (../shared/data/trajectories/).
+#include "socnav/sim/trajectory_eval.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 
 #include "cli.hpp"
 #include "socnav/firmware/json_writer.hpp"
-#include "socnav/sim/trajectory_eval.hpp"
 
 namespace {
 
@@ -15,19 +17,23 @@ using socnav::app::CliOption;
 namespace fw = socnav::firmware;
 
 constexpr CliOption kOptions[] = {
-    {"trajectories", "FILE", "frame person x y rows (e.g. ../shared/data/trajectories/crowds_zara01.txt)"},
+    {"trajectories", "FILE",
+     "frame person x y rows (e.g. ../shared/data/trajectories/crowds_zara01.txt)"},
     {"frame-period", "S", "seconds per frame (default 0.04: 10 frames = 0.4 s; obsmat: 0.0667)"},
     {"obsmat", nullptr, "rows are BIWI/EWAP obsmat.txt: frame person x z y vx vz vy"},
     {"duration", "S", "seconds of the file to replay (default 120)"},
     {"seed", "N", "seed of the sensor noise and the clutter (default 1)"},
-    {"free-births", "N", "start tracks only where N beams saw through before (7: Leigh et al.'s test; default 0: anywhere)"},
+    {"free-births", "N",
+     "start tracks only where N beams saw through before (7: Leigh et al.'s test; default 0: "
+     "anywhere)"},
     {"json", "FILE", "write the table to FILE"},
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Cli cli("trajectory_eval", "Scores the laser path on recorded pedestrian trajectories.", kOptions);
+  Cli cli("trajectory_eval", "Scores the laser path on recorded pedestrian trajectories.",
+          kOptions);
   if (!cli.parse(argc, argv)) return cli.help_shown() ? 0 : 2;
   const char* path = cli.text("trajectories", nullptr);
   if (path == nullptr) {
@@ -37,13 +43,14 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1, free_births = 0;
   const bool obsmat = cli.has("obsmat");
   double period = 0.0, duration = 0.0;
-  if (!cli.number("seed", 1, 0, UINT32_MAX, seed) || !cli.number("free-births", 0, 0, 255, free_births) ||
+  if (!cli.number("seed", 1, 0, UINT32_MAX, seed) ||
+      !cli.number("free-births", 0, 0, 255, free_births) ||
       !cli.real("frame-period", obsmat ? 0.0666667 : 0.04, 1e-4, 10.0, period) ||
       !cli.real("duration", 120.0, 0.1, 1e6, duration)) {
     return 2;
   }
-  auto points = fw::load_trajectories(path, period,
-                                      obsmat ? fw::TrajectoryLayout::kObsmat : fw::TrajectoryLayout::kFramePersonXY);
+  auto points = fw::load_trajectories(
+      path, period, obsmat ? fw::TrajectoryLayout::kObsmat : fw::TrajectoryLayout::kFramePersonXY);
   if (!points) {
     std::fprintf(stderr, "trajectory_eval: %s\n", points.error().message.c_str());
     return 2;
@@ -63,8 +70,9 @@ int main(int argc, char** argv) {
     json.value("duration_s", duration);
     json.begin_array("clutter");
   }
-  std::printf("clutter  people  gt-instants   MOTA    MOTP    recall  misses  false-pos  id-switches  "
-              "recall-of-visible\n");
+  std::printf(
+      "clutter  people  gt-instants   MOTA    MOTP    recall  misses  false-pos  id-switches  "
+      "recall-of-visible\n");
   for (double clutter : {0.0, 0.05, 0.20}) {
     fw::TrajectoryEvalOptions o;
     o.clutter = clutter;
@@ -73,13 +81,14 @@ int main(int argc, char** argv) {
     o.birth_min_free_beams = static_cast<std::uint32_t>(free_births);
     const fw::TrajectoryEvalResult r = fw::evaluate_laser_path(points.value(), o);
     const auto& c = r.counts;
-    std::printf("%5.0f %%  %6u  %11llu  %5.1f %%  %.3f m  %5.1f %%  %6llu  %9llu  %11llu  %5.1f %% of %llu\n",
-                clutter * 100,
-                r.people, static_cast<unsigned long long>(c.ground_truth), 100 * c.mota(), c.motp_m(),
-                100 * c.recall(), static_cast<unsigned long long>(c.misses),
-                static_cast<unsigned long long>(c.false_positives),
-                static_cast<unsigned long long>(c.id_switches), 100 * r.visible_recall(),
-                static_cast<unsigned long long>(r.visible));
+    std::printf(
+        "%5.0f %%  %6u  %11llu  %5.1f %%  %.3f m  %5.1f %%  %6llu  %9llu  %11llu  %5.1f %% of "
+        "%llu\n",
+        clutter * 100, r.people, static_cast<unsigned long long>(c.ground_truth), 100 * c.mota(),
+        c.motp_m(), 100 * c.recall(), static_cast<unsigned long long>(c.misses),
+        static_cast<unsigned long long>(c.false_positives),
+        static_cast<unsigned long long>(c.id_switches), 100 * r.visible_recall(),
+        static_cast<unsigned long long>(r.visible));
     if (json_file != nullptr) {
       json.begin_object();
       json.value("clutter", clutter);

@@ -1,29 +1,36 @@
 #include "socnav/firmware/command.hpp"
 
 #include <charconv>
-#include <cstdarg>
 #include <cmath>
+#include <cstdarg>
 
 namespace socnav::firmware {
 
 const char* to_string(CommandKind kind) {
   switch (kind) {
-    case CommandKind::kGoal: return "goal";
-    case CommandKind::kCancel: return "cancel";
-    case CommandKind::kStop: return "stop";
-    case CommandKind::kResume: return "resume";
-    case CommandKind::kSetPose: return "set_pose";
-    case CommandKind::kStatus: return "status";
-    case CommandKind::kWatch: return "watch";
+    case CommandKind::kGoal:
+      return "goal";
+    case CommandKind::kCancel:
+      return "cancel";
+    case CommandKind::kStop:
+      return "stop";
+    case CommandKind::kResume:
+      return "resume";
+    case CommandKind::kSetPose:
+      return "set_pose";
+    case CommandKind::kStatus:
+      return "status";
+    case CommandKind::kWatch:
+      return "watch";
   }
   return "?";
 }
 
 namespace {
 
-constexpr CommandKind kKinds[] = {CommandKind::kGoal,    CommandKind::kCancel, CommandKind::kStop,
-                                  CommandKind::kResume,  CommandKind::kSetPose,
-                                  CommandKind::kStatus,  CommandKind::kWatch};
+constexpr CommandKind kKinds[] = {CommandKind::kGoal,   CommandKind::kCancel,  CommandKind::kStop,
+                                  CommandKind::kResume, CommandKind::kSetPose, CommandKind::kStatus,
+                                  CommandKind::kWatch};
 
 // A cursor over the line; each reader reports the first problem into `parse`.
 class Reader {
@@ -31,8 +38,8 @@ class Reader {
   Reader(std::string_view text, CommandParse& parse) : text_(text), parse_(parse) {}
 
   void skip_space() {
-    while (at_ < text_.size() && (text_[at_] == ' ' || text_[at_] == '\t' || text_[at_] == '\r' ||
-                                  text_[at_] == '\n')) {
+    while (at_ < text_.size() &&
+           (text_[at_] == ' ' || text_[at_] == '\t' || text_[at_] == '\r' || text_[at_] == '\n')) {
       ++at_;
     }
   }
@@ -62,7 +69,8 @@ class Reader {
         }
         c = text_[at_++];
       }
-      if (static_cast<unsigned char>(c) < 0x20) return fail("control character at byte %zu", at_ - 1);
+      if (static_cast<unsigned char>(c) < 0x20)
+        return fail("control character at byte %zu", at_ - 1);
       if (n + 1 >= N) return fail("string longer than %zu characters at byte %zu", N - 1, at_);
       chars[n++] = c;
     }
@@ -87,7 +95,8 @@ class Reader {
     const char* first = text_.data() + at_;
     const char* last = text_.data() + text_.size();
     const auto [end, ec] = std::from_chars(first, last, out);
-    if (ec != std::errc() || end == first || (end < last && (*end == '.' || *end == 'e' || *end == 'E'))) {
+    if (ec != std::errc() || end == first ||
+        (end < last && (*end == '.' || *end == 'e' || *end == 'E'))) {
       return fail("expected a whole number at byte %zu", at_);
     }
     at_ += static_cast<std::size_t>(end - first);
@@ -170,9 +179,10 @@ CommandParse parse_command(std::string_view line, Command& out) {
   }
   if (!known) {
     parse.error = CommandError::kUnknownCommand;
-    parse.message.format("unknown command '%s' (known: goal, cancel, stop, resume, set_pose, "
-                         "status, watch)",
-                         cmd.c_str());
+    parse.message.format(
+        "unknown command '%s' (known: goal, cancel, stop, resume, set_pose, "
+        "status, watch)",
+        cmd.c_str());
     return parse;
   }
   const bool needs_position = out.kind == CommandKind::kGoal || out.kind == CommandKind::kSetPose;

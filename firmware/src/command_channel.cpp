@@ -144,8 +144,8 @@ void CommandChannel::publish(const CommandTarget& target, hal::TimeNs now_ns) {
   }
 }
 
-void CommandChannel::reply_error(const hal::LinkPeer& to, const Command* command,
-                                 const char* error, std::string_view message) {
+void CommandChannel::reply_error(const hal::LinkPeer& to, const Command* command, const char* error,
+                                 std::string_view message) {
   JsonWriter reply(reply_);
   reply.begin_object();
   reply.value("ok", false);

@@ -6,10 +6,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
-#include <cstdarg>
-#include <cstring>
 #include <cmath>
+#include <cstdarg>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -37,7 +37,8 @@ YAML::Node find(const YAML::Node& root, std::string_view path) {
   std::size_t begin = 0;
   while (begin <= path.size()) {
     const std::size_t dot = path.find('.', begin);
-    const std::string key(path.substr(begin, dot == std::string_view::npos ? path.npos : dot - begin));
+    const std::string key(
+        path.substr(begin, dot == std::string_view::npos ? path.npos : dot - begin));
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& const_node = node;
     YAML::Node next = const_node[key];
@@ -71,8 +72,7 @@ class LoadVisitor final : public ConfigVisitor {
     }
   }
 
-  void f64(std::string_view path, double& value, double min, double max,
-           const char* doc) override {
+  void f64(std::string_view path, double& value, double min, double max, const char* doc) override {
     const YAML::Node node = scalar(path);
     if (!node) return;
     const std::string& s = node.Scalar();
@@ -150,7 +150,9 @@ class LoadVisitor final : public ConfigVisitor {
     if (!node.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     if (!node.IsScalar()) {
       fail(node, path, "expected a single value, found a %s",
-           node.IsMap() ? "mapping" : node.IsSequence() ? "list" : "null");
+           node.IsMap()        ? "mapping"
+           : node.IsSequence() ? "list"
+                               : "null");
       return YAML::Node(YAML::NodeType::Undefined);
     }
     return node;
@@ -178,8 +180,8 @@ std::string keys_under(const std::vector<std::string>& known, const std::string&
   std::vector<std::string> keys;
   const std::size_t skip = prefix.empty() ? 0 : prefix.size() + 1;
   for (const std::string& k : known) {
-    if (!prefix.empty() && (k.compare(0, prefix.size(), prefix) != 0 || k.size() <= skip ||
-                            k[prefix.size()] != '.')) {
+    if (!prefix.empty() &&
+        (k.compare(0, prefix.size(), prefix) != 0 || k.size() <= skip || k[prefix.size()] != '.')) {
       continue;
     }
     const std::string child = k.substr(skip, k.find('.', skip) - skip);
@@ -272,8 +274,7 @@ class PrintVisitor final : public ConfigVisitor {
     std::snprintf(line, sizeof line, "%u", value);
     emit(path, line, doc, "range %u to %u", min, max);
   }
-  void f64(std::string_view path, double& value, double min, double max,
-           const char* doc) override {
+  void f64(std::string_view path, double& value, double min, double max, const char* doc) override {
     char line[64];
     std::snprintf(line, sizeof line, "%g", value);
     emit(path, line, doc, "range %g to %g", min, max);
@@ -283,7 +284,8 @@ class PrintVisitor final : public ConfigVisitor {
   }
   void text(std::string_view path, ConfigText& value, const char* doc) override {
     std::string quoted = "\"";
-    for (char c : value.view()) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    for (char c : value.view())
+      quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
     quoted += "\"";
     emit(path, quoted.c_str(), doc, "text");
   }

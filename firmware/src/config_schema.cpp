@@ -53,9 +53,11 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "spacing of the smoothed path's samples");
   v.f64("planner.person_radius_m", c.planner.person_radius_m, 0.0, 3.0,
         "cells within this distance of a tracked person count as taken");
-  v.boolean("planner.social.enabled", c.planner.social,
-            "choose Go, Wait or Avoid among people with DESPOT (off: follow the path whoever is there)");
-  v.u32("planner.social.scenarios", c.planner.social_scenarios, 10, 2'000, "DESPOT's K sampled scenarios");
+  v.boolean(
+      "planner.social.enabled", c.planner.social,
+      "choose Go, Wait or Avoid among people with DESPOT (off: follow the path whoever is there)");
+  v.u32("planner.social.scenarios", c.planner.social_scenarios, 10, 2'000,
+        "DESPOT's K sampled scenarios");
   v.choice("planner.social.model", c.planner.social_model, kSocialModels,
            "grid: the paper's POMDP on 0.75 m cells; continuous: metres, with Slow and side-steps");
   v.u32("planner.social.belief_particles", c.planner.belief_particles, 100, 50'000,
@@ -72,9 +74,12 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "R_aware: the collision penalty's reach round a person who is aware of the robot");
   v.f64("planner.social.non_aware_radius_m", c.planner.non_aware_radius_m, 0.1, 5.0,
         "R_non_aware: its reach round a person who is not (larger)");
-  v.f64("planner.social.goal_reward", c.planner.goal_reward, 0.0, 1e6, "reward for reaching the goal");
-  v.f64("planner.social.step_reward", c.planner.step_reward, -1e4, 0.0, "reward of each step (time)");
-  v.f64("planner.social.wait_reward", c.planner.wait_reward, -1e5, 0.0, "reward of each wait, on top");
+  v.f64("planner.social.goal_reward", c.planner.goal_reward, 0.0, 1e6,
+        "reward for reaching the goal");
+  v.f64("planner.social.step_reward", c.planner.step_reward, -1e4, 0.0,
+        "reward of each step (time)");
+  v.f64("planner.social.wait_reward", c.planner.wait_reward, -1e5, 0.0,
+        "reward of each wait, on top");
   v.f64("planner.social.collision_reward", c.planner.collision_reward, -1e6, 0.0,
         "reward of a step that ends within R of a person");
   v.boolean("planner.social.walker_guard", c.planner.walker_guard,
@@ -83,7 +88,8 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("planner.social.walker_guard_horizon_s", c.planner.walker_guard_horizon_s, 0.5, 10.0,
         "how far ahead the walker guard follows each walker and the base");
   v.f64("planner.social.walker_guard_clearance_m", c.planner.walker_guard_clearance_m, 0.3, 3.0,
-        "the least distance between the base's centre and a walker's that the guard lets the base close to");
+        "the least distance between the base's centre and a walker's that the guard lets the base "
+        "close to");
   v.u32("planner.replan_window_cells", c.planner.replan_window_cells, 3, 32,
         "side of the local window the Avoid replan searches");
   v.f64("controller.lookahead_m", c.controller.lookahead_m, 0.1, 3.0,
@@ -99,8 +105,7 @@ void visit_config(Config& c, ConfigVisitor& v) {
            "lidar driver: Hokuyo SCIP 2.0 over TCP, or the simulated world");
   v.text("devices.lidar.host", c.devices.lidar_host, "lidar address");
   v.u32("devices.lidar.port", c.devices.lidar_port, 1, 65'535, "lidar TCP port");
-  v.choice("devices.camera.driver", c.devices.camera_driver, kCameraDrivers,
-           "RGB-D camera driver");
+  v.choice("devices.camera.driver", c.devices.camera_driver, kCameraDrivers, "RGB-D camera driver");
   v.text("devices.camera.uri", c.devices.camera_uri,
          "OpenNI2 device URI; empty for the first device found");
   v.choice("devices.base.driver", c.devices.base_driver, kBaseDrivers,
@@ -145,9 +150,10 @@ void visit_config(Config& c, ConfigVisitor& v) {
             "render the simulated camera's images (the people list is always made)");
   v.f64("sim.lidar_noise_m", c.sim.lidar_noise_m, 0.0, 0.5,
         "standard deviation of the simulated range noise");
-  v.choice("sim.lidar_link", c.sim.lidar_link, kSimLidarLinks,
-           "socnav_sim: scip, simulated scans reach the firmware through the SCIP 2.0 emulator and the "
-           "Hokuyo driver over loopback TCP; direct: in memory");
+  v.choice(
+      "sim.lidar_link", c.sim.lidar_link, kSimLidarLinks,
+      "socnav_sim: scip, simulated scans reach the firmware through the SCIP 2.0 emulator and the "
+      "Hokuyo driver over loopback TCP; direct: in memory");
 }
 
 hal::FixedString<256> cross_check(const Config& c) {
@@ -158,22 +164,27 @@ hal::FixedString<256> cross_check(const Config& c) {
     problem.format("stages: the budgets add up to %llu us, more than loop.period_us = %u",
                    static_cast<unsigned long long>(budgets_us), c.loop.period_us);
   } else if (c.planner.aware_radius_m > c.planner.non_aware_radius_m) {
-    problem.format("planner.social.aware_radius_m = %.2f must not exceed non_aware_radius_m = %.2f "
-                   "(an unaware person is the one to keep away from)",
-                   c.planner.aware_radius_m, c.planner.non_aware_radius_m);
+    problem.format(
+        "planner.social.aware_radius_m = %.2f must not exceed non_aware_radius_m = %.2f "
+        "(an unaware person is the one to keep away from)",
+        c.planner.aware_radius_m, c.planner.non_aware_radius_m);
   } else if (c.loop.plan_margin_us >= c.loop.period_us) {
     problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
                    c.loop.plan_margin_us, c.loop.period_us);
-  } else if (std::uint32_t address = 0; !drivers::udp::parse_ipv4(c.command.address.view(), address)) {
+  } else if (std::uint32_t address = 0;
+             !drivers::udp::parse_ipv4(c.command.address.view(), address)) {
     problem.format("command.address = '%s' is not an IPv4 address", c.command.address.c_str());
-  } else if (!drivers::udp::is_loopback(address) && c.command.port != 0 && c.command.secret.empty()) {
-    problem.format("command.address = %s is reachable from other machines: set command.secret, "
-                   "which every command must then carry",
-                   c.command.address.c_str());
+  } else if (!drivers::udp::is_loopback(address) && c.command.port != 0 &&
+             c.command.secret.empty()) {
+    problem.format(
+        "command.address = %s is reachable from other machines: set command.secret, "
+        "which every command must then carry",
+        c.command.address.c_str());
   } else if (std::uint64_t{c.devices.base_command_timeout_ms} * 1000 <= c.loop.period_us) {
-    problem.format("devices.base.command_timeout_ms = %u must be longer than one cycle "
-                   "(loop.period_us = %u), or the base stops between commands",
-                   c.devices.base_command_timeout_ms, c.loop.period_us);
+    problem.format(
+        "devices.base.command_timeout_ms = %u must be longer than one cycle "
+        "(loop.period_us = %u), or the base stops between commands",
+        c.devices.base_command_timeout_ms, c.loop.period_us);
   }
   return problem;
 }

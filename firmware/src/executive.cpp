@@ -5,7 +5,9 @@
 namespace socnav::firmware {
 namespace {
 
-std::uint64_t to_us(hal::TimeNs ns) { return ns > 0 ? static_cast<std::uint64_t>(ns / 1000) : 0; }
+std::uint64_t to_us(hal::TimeNs ns) {
+  return ns > 0 ? static_cast<std::uint64_t>(ns / 1000) : 0;
+}
 
 }  // namespace
 

@@ -60,9 +60,11 @@ hal::Status Firmware::init(const Config& config) {
   navigation_.configure(navigation_options(config));
 
   executive_.configure(config.stage_table(), config.loop.period_us);
-  const perception::Pose2 lidar_mount{config.robot.lidar_x_m, config.robot.lidar_y_m, config.robot.lidar_yaw_rad};
+  const perception::Pose2 lidar_mount{config.robot.lidar_x_m, config.robot.lidar_y_m,
+                                      config.robot.lidar_yaw_rad};
   SenseConfig sense;
-  sense.camera_mount = {config.robot.camera_x_m, config.robot.camera_y_m, config.robot.camera_yaw_rad};
+  sense.camera_mount = {config.robot.camera_x_m, config.robot.camera_y_m,
+                        config.robot.camera_yaw_rad};
   sense.lidar_mount = lidar_mount;
   sense.camera_timeout_ns = hal::ms_to_ns(config.supervisor.camera_timeout_ms);
   sense_.configure(sense);
@@ -83,8 +85,9 @@ hal::Status Firmware::init(const Config& config) {
   executive_.attach(StageId::kTrack, track_);
   perception::AwarenessConfig awareness;
   awareness.epsilon_s = config.perception.awareness_epsilon_s;
-  awareness.mode = config.perception.awareness_mode == "decaying" ? perception::AwarenessMode::kDecaying
-                                                                    : perception::AwarenessMode::kLatched;
+  awareness.mode = config.perception.awareness_mode == "decaying"
+                       ? perception::AwarenessMode::kDecaying
+                       : perception::AwarenessMode::kLatched;
   awareness.decay_per_s = config.perception.awareness_decay_per_s;
   awareness_.configure(awareness, hal::ns_to_s(hal::us_to_ns(config.loop.period_us)));
   executive_.attach(StageId::kAwareness, awareness_);
@@ -102,7 +105,8 @@ hal::Status Firmware::init(const Config& config) {
     sp.continuous = config.planner.social_model == "continuous";
     sp.belief.awareness_error = sp.model.awareness_error;
     // G is evidence once per planning step: one cell at the robot's speed.
-    sp.belief.evidence_time_s = config.planner.resolution_m / std::max(0.05, config.robot.max_speed_mps);
+    sp.belief.evidence_time_s =
+        config.planner.resolution_m / std::max(0.05, config.robot.max_speed_mps);
     sp.max_trials = config.planner.social_max_trials;
     sp.split_rollouts = config.planner.social_split_rollouts;
     sp.robot_speed_mps = config.robot.max_speed_mps;
@@ -160,7 +164,8 @@ PlannerReport Firmware::planner_report() const {
   r.wait = plan_.decisions(SocialAction::kWait);
   r.avoid = plan_.decisions(SocialAction::kAvoid);
   r.slow = plan_.decisions(SocialAction::kSlow);
-  r.side_step = plan_.decisions(SocialAction::kSideLeft) + plan_.decisions(SocialAction::kSideRight);
+  r.side_step =
+      plan_.decisions(SocialAction::kSideLeft) + plan_.decisions(SocialAction::kSideRight);
   r.trials_total = plan_.trials_total();
   r.trials_min = r.decisions() > 0 ? plan_.trials_min() : 0;
   r.trials_max = plan_.trials_max();

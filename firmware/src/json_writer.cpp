@@ -26,7 +26,8 @@ void JsonWriter::print(const char* fmt, ...) {
   va_start(args, fmt);
   const int n = std::vsnprintf(text, sizeof text, fmt, args);
   va_end(args);
-  if (n > 0) put(std::string_view(text, static_cast<std::size_t>(n) < sizeof text ? n : sizeof text - 1));
+  if (n > 0)
+    put(std::string_view(text, static_cast<std::size_t>(n) < sizeof text ? n : sizeof text - 1));
 }
 
 void JsonWriter::prefix(std::string_view key) {
@@ -48,10 +49,18 @@ void JsonWriter::write_string(std::string_view s) {
   put('"');
   for (const char c : s) {
     switch (c) {
-      case '"': put("\\\""); break;
-      case '\\': put("\\\\"); break;
-      case '\n': put("\\n"); break;
-      case '\t': put("\\t"); break;
+      case '"':
+        put("\\\"");
+        break;
+      case '\\':
+        put("\\\\");
+        break;
+      case '\n':
+        put("\\n");
+        break;
+      case '\t':
+        put("\\t");
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           print("\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
@@ -80,10 +89,18 @@ void JsonWriter::close(char bracket) {
   put(bracket);
 }
 
-void JsonWriter::begin_object(std::string_view key) { open('{', key); }
-void JsonWriter::end_object() { close('}'); }
-void JsonWriter::begin_array(std::string_view key) { open('[', key); }
-void JsonWriter::end_array() { close(']'); }
+void JsonWriter::begin_object(std::string_view key) {
+  open('{', key);
+}
+void JsonWriter::end_object() {
+  close('}');
+}
+void JsonWriter::begin_array(std::string_view key) {
+  open('[', key);
+}
+void JsonWriter::end_array() {
+  close(']');
+}
 
 void JsonWriter::value(std::string_view key, double v) {
   prefix(key);
@@ -119,6 +136,8 @@ void JsonWriter::null(std::string_view key) {
   put("null");
 }
 
-void JsonWriter::finish() { put('\n'); }
+void JsonWriter::finish() {
+  put('\n');
+}
 
 }  // namespace socnav::firmware

@@ -9,7 +9,8 @@ std::uint32_t LatencyHistogram::bucket_of(std::uint64_t value_us) {
   if (value_us < kLinearLimitUs) return static_cast<std::uint32_t>(value_us);
   const auto exponent = static_cast<std::uint32_t>(std::bit_width(value_us) - 1);  // >= 6
   if (exponent >= kMaxExponent) return kBucketCount - 1;
-  const auto sub = static_cast<std::uint32_t>(value_us >> (exponent - kSubBucketBits)) - kSubBuckets;
+  const auto sub =
+      static_cast<std::uint32_t>(value_us >> (exponent - kSubBucketBits)) - kSubBuckets;
   return kLinearLimitUs + (exponent - kSubBucketBits - 1) * kSubBuckets + sub;
 }
 

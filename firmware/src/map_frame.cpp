@@ -7,9 +7,12 @@ namespace socnav::firmware {
 
 const char* to_string(PoseSource source) {
   switch (source) {
-    case PoseSource::kNone: return "none";
-    case PoseSource::kConfiguration: return "odometry from the configured initial pose";
-    case PoseSource::kCommand: return "odometry from a set_pose command";
+    case PoseSource::kNone:
+      return "none";
+    case PoseSource::kConfiguration:
+      return "odometry from the configured initial pose";
+    case PoseSource::kCommand:
+      return "odometry from a set_pose command";
   }
   return "?";
 }

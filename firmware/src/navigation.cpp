@@ -6,13 +6,20 @@ namespace socnav::firmware {
 
 const char* to_string(NavigationState state) {
   switch (state) {
-    case NavigationState::kNoMap: return "no-map";
-    case NavigationState::kIdle: return "idle";
-    case NavigationState::kPlanPending: return "plan-pending";
-    case NavigationState::kFollowing: return "following";
-    case NavigationState::kArrived: return "arrived";
-    case NavigationState::kFailed: return "failed";
-    case NavigationState::kCancelled: return "cancelled";
+    case NavigationState::kNoMap:
+      return "no-map";
+    case NavigationState::kIdle:
+      return "idle";
+    case NavigationState::kPlanPending:
+      return "plan-pending";
+    case NavigationState::kFollowing:
+      return "following";
+    case NavigationState::kArrived:
+      return "arrived";
+    case NavigationState::kFailed:
+      return "failed";
+    case NavigationState::kCancelled:
+      return "cancelled";
   }
   return "?";
 }
@@ -20,23 +27,33 @@ const char* to_string(NavigationState state) {
 GoalState goal_state(NavigationState state) {
   switch (state) {
     case NavigationState::kNoMap:
-    case NavigationState::kIdle: return GoalState::kNone;
+    case NavigationState::kIdle:
+      return GoalState::kNone;
     case NavigationState::kPlanPending:
-    case NavigationState::kFollowing: return GoalState::kActive;
-    case NavigationState::kArrived: return GoalState::kReached;
-    case NavigationState::kFailed: return GoalState::kUnreachable;
-    case NavigationState::kCancelled: return GoalState::kCancelled;
+    case NavigationState::kFollowing:
+      return GoalState::kActive;
+    case NavigationState::kArrived:
+      return GoalState::kReached;
+    case NavigationState::kFailed:
+      return GoalState::kUnreachable;
+    case NavigationState::kCancelled:
+      return GoalState::kCancelled;
   }
   return GoalState::kNone;
 }
 
 const char* to_string(GoalState state) {
   switch (state) {
-    case GoalState::kNone: return "none";
-    case GoalState::kActive: return "active";
-    case GoalState::kReached: return "reached";
-    case GoalState::kUnreachable: return "unreachable";
-    case GoalState::kCancelled: return "cancelled";
+    case GoalState::kNone:
+      return "none";
+    case GoalState::kActive:
+      return "active";
+    case GoalState::kReached:
+      return "reached";
+    case GoalState::kUnreachable:
+      return "unreachable";
+    case GoalState::kCancelled:
+      return "cancelled";
   }
   return "?";
 }
@@ -160,7 +177,8 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
   for (const PersonPosition& p : people) {
     // A full layer (thousands of cells) leaves the remaining people unmarked: counted, so the
     // caller can report it, and the replan goes on with the people it has.
-    if (!grid_.mark_person(p.x_m, p.y_m, p.radius_m > 0.0 ? p.radius_m : options_.person_radius_m)) {
+    if (!grid_.mark_person(p.x_m, p.y_m,
+                           p.radius_m > 0.0 ? p.radius_m : options_.person_radius_m)) {
       ++person_layer_overflows_;
       break;
     }

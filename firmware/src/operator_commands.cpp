@@ -80,7 +80,8 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
   out.value("frame", "map");
   out.value("pose_source", to_string(frame_.source()));
   out.value("goal_state", to_string(goal_state(navigation_.state())));
-  if (navigation_.state() == NavigationState::kNoMap || navigation_.state() == NavigationState::kIdle) {
+  if (navigation_.state() == NavigationState::kNoMap ||
+      navigation_.state() == NavigationState::kIdle) {
     out.null("goal");
   } else {
     out.begin_object("goal");
@@ -106,7 +107,9 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
     return std::hypot(t->state(0) - s.odometry.x_m, t->state(1) - s.odometry.y_m);
   };
   std::sort(tracks.begin(), tracks.begin() + static_cast<std::ptrdiff_t>(n),
-            [&](const perception::Track* a, const perception::Track* b) { return distance(a) < distance(b); });
+            [&](const perception::Track* a, const perception::Track* b) {
+              return distance(a) < distance(b);
+            });
   out.begin_array("people");
   for (std::size_t k = 0; k < n && k < kMaxPeopleListed; ++k) {
     const perception::Track& t = *tracks[k];
@@ -123,7 +126,8 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
   out.value("motion_allowed", supervisor_.motion_allowed());
   out.begin_array("stops");
   for (std::size_t r = 0; r < kStopReasonCount; ++r) {
-    if (supervisor_.active(static_cast<StopReason>(r))) out.value({}, to_string(static_cast<StopReason>(r)));
+    if (supervisor_.active(static_cast<StopReason>(r)))
+      out.value({}, to_string(static_cast<StopReason>(r)));
   }
   out.end_array();
   out.end_object();

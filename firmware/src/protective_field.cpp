@@ -6,11 +6,13 @@
 namespace socnav::firmware {
 
 bool protective_field_blocked(const hal::LidarScan& scan, const perception::Pose2& mount,
-                              const perception::Pose2& pose, double v_mps, const planner::ObstacleMap& map,
-                              const ProtectiveFieldConfig& config, double* nearest_m) {
+                              const perception::Pose2& pose, double v_mps,
+                              const planner::ObstacleMap& map, const ProtectiveFieldConfig& config,
+                              double* nearest_m) {
   if (!config.enabled) return false;
   const double speed = std::max(0.0, v_mps);
-  const double length = config.robot_radius_m + speed * speed / (2.0 * config.decel_mps2) + config.front_margin_m;
+  const double length =
+      config.robot_radius_m + speed * speed / (2.0 * config.decel_mps2) + config.front_margin_m;
   const double half_width = config.robot_radius_m + config.side_margin_m;
   const perception::Pose2 sensor = pose * mount;
   bool blocked = false;

@@ -29,7 +29,8 @@ bool enter_realtime_if_asked(const char* program, const Config& config) {
                  status.error().message.c_str());
     return false;
   }
-  std::printf("%s: SCHED_FIFO at priority %u, memory locked\n", program, config.loop.realtime_priority);
+  std::printf("%s: SCHED_FIFO at priority %u, memory locked\n", program,
+              config.loop.realtime_priority);
   return true;
 }
 

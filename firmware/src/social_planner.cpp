@@ -15,12 +15,18 @@ constexpr double kSideClearanceM = 0.05;
 
 const char* to_string(SocialAction action) {
   switch (action) {
-    case SocialAction::kGo: return "go";
-    case SocialAction::kWait: return "wait";
-    case SocialAction::kAvoid: return "avoid";
-    case SocialAction::kSlow: return "slow";
-    case SocialAction::kSideLeft: return "side-left";
-    case SocialAction::kSideRight: return "side-right";
+    case SocialAction::kGo:
+      return "go";
+    case SocialAction::kWait:
+      return "wait";
+    case SocialAction::kAvoid:
+      return "avoid";
+    case SocialAction::kSlow:
+      return "slow";
+    case SocialAction::kSideLeft:
+      return "side-left";
+    case SocialAction::kSideRight:
+      return "side-right";
   }
   return "?";
 }
@@ -71,10 +77,12 @@ void SocialPlanner::reset() {
   if (belief_ != nullptr) belief_->reset();
 }
 
-void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path,
-                                 std::uint32_t plan_id, const hal::Odometry& pose,
+void SocialPlanner::build_belief(const planner::PlanningGrid& grid,
+                                 std::span<const planner::GridCell> path, std::uint32_t plan_id,
+                                 const hal::Odometry& pose,
                                  std::span<const perception::Track> tracks,
-                                 const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns) {
+                                 const perception::AwarenessIntegrator& awareness,
+                                 hal::TimeNs world_now_ns) {
   scenario_count_ = 0;
   people_ = 0;
   have_path_ = false;
@@ -107,19 +115,28 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
   for (std::size_t p = 0; p < n; ++p) {
     const perception::Track& t = *near[p].track;
     reports_[p] = {t.id,
-                   t.state(0), t.state(1), t.state(2), t.state(3),
-                   t.covariance(0, 0), t.covariance(0, 1), t.covariance(1, 1),
-                   t.covariance(2, 2), t.covariance(2, 3), t.covariance(3, 3),
+                   t.state(0),
+                   t.state(1),
+                   t.state(2),
+                   t.state(3),
+                   t.covariance(0, 0),
+                   t.covariance(0, 1),
+                   t.covariance(1, 1),
+                   t.covariance(2, 2),
+                   t.covariance(2, 3),
+                   t.covariance(3, 3),
                    awareness.awareness(t.id) == 1};
   }
   const double dt_s = belief_time_ns_ < 0 ? 0.0 : hal::ns_to_s(world_now_ns - belief_time_ns_);
   belief_time_ns_ = world_now_ns;
-  belief_stats_ = belief_->update(std::span<const planner::PersonReport>(reports_.data(), n), dt_s, rng_);
+  belief_stats_ =
+      belief_->update(std::span<const planner::PersonReport>(reports_.data(), n), dt_s, rng_);
 
   base_ = {pose.x_m, pose.y_m, pose.yaw_rad, config_.robot_speed_mps};
   if (path.size() < 2) return;
   const bool new_path = plan_id != plan_id_;
-  belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios), rng_);
+  belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios),
+                  rng_);
   if (config_.continuous) {
     plan_id_ = plan_id;
     build_continuous_scenarios(plan_id, pose);
@@ -132,17 +149,22 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid, std::span<co
       plan_id_ = plan_id;
       path_index_ = 0;
       for (std::size_t k = 1; k < path.size(); ++k) {
-        if (distance(k) < distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
+        if (distance(k) < distance(static_cast<std::size_t>(path_index_)))
+          path_index_ = static_cast<int>(k);
       }
     }
     // Move the index on while the robot is nearer a later cell (the path only goes forward).
-    for (std::size_t k = static_cast<std::size_t>(path_index_) + 1; k < path.size() && k < static_cast<std::size_t>(path_index_) + 8; ++k) {
-      if (distance(k) <= distance(static_cast<std::size_t>(path_index_))) path_index_ = static_cast<int>(k);
+    for (std::size_t k = static_cast<std::size_t>(path_index_) + 1;
+         k < path.size() && k < static_cast<std::size_t>(path_index_) + 8; ++k) {
+      if (distance(k) <= distance(static_cast<std::size_t>(path_index_)))
+        path_index_ = static_cast<int>(k);
     }
-    const std::size_t ahead = std::min(path.size() - static_cast<std::size_t>(path_index_), planner::SocialModel::kMaxPath);
+    const std::size_t ahead = std::min(path.size() - static_cast<std::size_t>(path_index_),
+                                       planner::SocialModel::kMaxPath);
     // In the goal's own cell the path is that one cell: the model ends there, and Go (the final
     // approach) is chosen unless someone is within reach.
-    have_path_ = model_->set_path(std::span<const planner::GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead));
+    have_path_ = model_->set_path(
+        std::span<const planner::GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead));
     if (!have_path_) return;
     build_grid_scenarios(grid);
   }
@@ -168,9 +190,12 @@ void SocialPlanner::build_grid_scenarios(const planner::PlanningGrid& grid) {
       if (!h.present) continue;
       const planner::GridCell c = grid.cell_at(h.x_m, h.y_m);
       const bool walking = h.vx_mps * h.vx_mps + h.vy_mps * h.vy_mps >= standing2;
-      s.people[static_cast<std::size_t>(m++)] = {static_cast<std::int16_t>(c.i), static_cast<std::int16_t>(c.j),
-                                                  walking ? course(h.vx_mps) : std::int8_t{0},
-                                                  walking ? course(h.vy_mps) : std::int8_t{0}, h.aware, 1};
+      s.people[static_cast<std::size_t>(m++)] = {static_cast<std::int16_t>(c.i),
+                                                 static_cast<std::int16_t>(c.j),
+                                                 walking ? course(h.vx_mps) : std::int8_t{0},
+                                                 walking ? course(h.vy_mps) : std::int8_t{0},
+                                                 h.aware,
+                                                 1};
     }
   }
 }
@@ -188,12 +213,14 @@ void SocialPlanner::prepare_path(const planner::SmoothPath& smooth, const planne
   // (checked against the map's obstacles at the base's radius: a coarse map's inflation may be
   // less than that).
   const double total = pts.back().s_m;
-  sample_count_ = std::min<std::size_t>(kMaxSamples, static_cast<std::size_t>(total / ContinuousSocialModel::kSampleSpacingM) + 1);
+  sample_count_ = std::min<std::size_t>(
+      kMaxSamples, static_cast<std::size_t>(total / ContinuousSocialModel::kSampleSpacingM) + 1);
   std::size_t k = 0;
   const double max_offset = config_.continuous_model.max_offset_m;
   const double clearance = config_.robot_radius_m + kSideClearanceM;
   for (std::size_t n = 0; n < sample_count_; ++n) {
-    const double s_m = std::min(total, static_cast<double>(n) * ContinuousSocialModel::kSampleSpacingM);
+    const double s_m =
+        std::min(total, static_cast<double>(n) * ContinuousSocialModel::kSampleSpacingM);
     while (k + 1 < pts.size() && pts[k + 1].s_m <= s_m) ++k;
     const planner::PathPoint& p = pts[k];
     ContinuousSocialModel::PathSample& out = samples_[n];
@@ -203,8 +230,8 @@ void SocialPlanner::prepare_path(const planner::SmoothPath& smooth, const planne
     const auto room = [&](double side) {
       double free = 0.0;
       for (double r = 0.05; r <= max_offset + 1e-9; r += 0.05) {
-        if (map.obstacle_near(p.x_m - side * r * std::sin(p.heading_rad), p.y_m + side * r * std::cos(p.heading_rad),
-                              clearance)) {
+        if (map.obstacle_near(p.x_m - side * r * std::sin(p.heading_rad),
+                              p.y_m + side * r * std::cos(p.heading_rad), clearance)) {
           break;
         }
         free = r;
@@ -227,18 +254,22 @@ void SocialPlanner::build_continuous_scenarios(std::uint32_t plan_id, const hal:
   if (samples_version_ != plan_id || sample_count_ == 0) return;
   // The robot's place on the path: the nearest sample a little ahead of the last (forward only),
   // and its signed offset to the left.
-  const auto gap = [&](std::size_t n) { return std::hypot(samples_[n].x_m - pose.x_m, samples_[n].y_m - pose.y_m); };
+  const auto gap = [&](std::size_t n) {
+    return std::hypot(samples_[n].x_m - pose.x_m, samples_[n].y_m - pose.y_m);
+  };
   const std::size_t window = fresh_samples_ ? sample_count_ : 40;
   fresh_samples_ = false;
   for (std::size_t n = sample_index_ + 1; n < sample_count_ && n < sample_index_ + window; ++n) {
     if (gap(n) < gap(sample_index_)) sample_index_ = n;
   }
   const ContinuousSocialModel::PathSample& here = samples_[sample_index_];
-  offset_m_ = -std::sin(here.heading_rad) * (pose.x_m - here.x_m) + std::cos(here.heading_rad) * (pose.y_m - here.y_m);
-  have_path_ = cmodel_->set_path(
-      std::span<const ContinuousSocialModel::PathSample>(&samples_[sample_index_], sample_count_ - sample_index_));
+  offset_m_ = -std::sin(here.heading_rad) * (pose.x_m - here.x_m) +
+              std::cos(here.heading_rad) * (pose.y_m - here.y_m);
+  have_path_ = cmodel_->set_path(std::span<const ContinuousSocialModel::PathSample>(
+      &samples_[sample_index_], sample_count_ - sample_index_));
   if (!have_path_) return;
-  const double d = std::clamp(offset_m_, -static_cast<double>(here.room_right_m), static_cast<double>(here.room_left_m));
+  const double d = std::clamp(offset_m_, -static_cast<double>(here.room_right_m),
+                              static_cast<double>(here.room_left_m));
   for (std::uint32_t k = 0; k < config_.scenarios; ++k) {
     ContinuousSocialModel::State& s = cscenarios_[k];
     s = ContinuousSocialModel::State{};
@@ -252,8 +283,9 @@ void SocialPlanner::build_continuous_scenarios(std::uint32_t plan_id, const hal:
 }
 
 template <typename Model>
-int SocialPlanner::search(planner::despot::Solver<Model>& solver, std::span<const typename Model::State> scenarios,
-                          const hal::Clock& clock, hal::TimeNs deadline_ns, SocialDecision& d) {
+int SocialPlanner::search(planner::despot::Solver<Model>& solver,
+                          std::span<const typename Model::State> scenarios, const hal::Clock& clock,
+                          hal::TimeNs deadline_ns, SocialDecision& d) {
   planner::despot::SearchLimits limits;
   if (config_.max_trials > 0) {
     // A fixed number of trials and no clock: the same decisions on any machine (tests and
@@ -267,12 +299,13 @@ int SocialPlanner::search(planner::despot::Solver<Model>& solver, std::span<cons
   const auto chosen = solver.search(scenarios, rng_.next_u64(), limits, stats);
   d.trials = stats.trials;
   d.deadline_reached = stats.deadline_reached;
-  if (stats.trials == 0 && limits.clock != nullptr && clock.now_ns() >= deadline_ns) return -1;  // no time
+  if (stats.trials == 0 && limits.clock != nullptr && clock.now_ns() >= deadline_ns)
+    return -1;  // no time
   return chosen.action;
 }
 
-SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
-                                     bool held) {
+SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadline_ns,
+                                     hal::TimeNs world_now_ns, bool held) {
   SocialDecision d;
   d.people = people_;
   if (!have_path_ || scenario_count_ == 0) {
@@ -281,16 +314,23 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
   }
   if (config_.continuous) {
     using planner::ContinuousSocialModel;
-    const int a = search(*csolver_, std::span<const ContinuousSocialModel::State>(cscenarios_.get(), scenario_count_),
-                         clock, deadline_ns, d);
+    const int a =
+        search(*csolver_,
+               std::span<const ContinuousSocialModel::State>(cscenarios_.get(), scenario_count_),
+               clock, deadline_ns, d);
     if (a < 0) return d;  // no time: Wait
     const ContinuousSocialModel::PathSample& here = samples_[sample_index_];
     const double side = config_.continuous_model.side_step_m;
     const double left = std::min<double>(here.room_left_m, config_.continuous_model.max_offset_m);
     const double right = std::min<double>(here.room_right_m, config_.continuous_model.max_offset_m);
     switch (a) {
-      case ContinuousSocialModel::kGo: d.action = SocialAction::kGo; break;
-      case ContinuousSocialModel::kSlow: d.action = SocialAction::kSlow; d.speed_scale = 0.5; break;
+      case ContinuousSocialModel::kGo:
+        d.action = SocialAction::kGo;
+        break;
+      case ContinuousSocialModel::kSlow:
+        d.action = SocialAction::kSlow;
+        d.speed_scale = 0.5;
+        break;
       case ContinuousSocialModel::kSideLeft:
         d.action = SocialAction::kSideLeft;
         d.speed_scale = 0.5;
@@ -301,12 +341,15 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
         d.speed_scale = 0.5;
         offset_target_m_ = std::clamp(offset_m_ - side, -right, left);
         break;
-      default: d.action = SocialAction::kWait; break;
+      default:
+        d.action = SocialAction::kWait;
+        break;
     }
     d.lateral_offset_m = offset_target_m_;
   } else {
-    const int a = search(*solver_, std::span<const planner::SocialModel::State>(scenarios_.get(), scenario_count_),
-                         clock, deadline_ns, d);
+    const int a = search(
+        *solver_, std::span<const planner::SocialModel::State>(scenarios_.get(), scenario_count_),
+        clock, deadline_ns, d);
     if (a < 0) return d;  // no time: Wait
     d.action = a == planner::SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
   }
@@ -314,8 +357,9 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
   if (d.action != SocialAction::kWait) {
     planner::BaseMotion base = base_;
     base.speed_mps *= d.speed_scale;
-    if (planner::walker_guard_holds(base, std::span<const planner::PersonReport>(reports_.data(), people_),
-                                    config_.walker_guard)) {
+    if (planner::walker_guard_holds(
+            base, std::span<const planner::PersonReport>(reports_.data(), people_),
+            config_.walker_guard)) {
       d.action = SocialAction::kWait;
       d.walker_guard_held = true;
     }

@@ -29,7 +29,8 @@ void SenseStage::run(const CycleContext& ctx) {
   s.odometry_is_new = io_.base->read_odometry(s.odometry_raw) == hal::ReadResult::kNew;
   if (s.odometry_is_new) {
     s.status.last_odometry_ns = s.odometry_raw.stamp_ns;
-    if (!frame_.anchored()) frame_.anchor(initial_pose_, s.odometry_raw, PoseSource::kConfiguration);
+    if (!frame_.anchored())
+      frame_.anchor(initial_pose_, s.odometry_raw, PoseSource::kConfiguration);
   }
   s.status.base = io_.base->health();
   s.odometry = frame_.anchored() ? frame_.to_map(s.odometry_raw) : s.odometry_raw;
@@ -67,9 +68,11 @@ constexpr std::uint16_t kEventAvoidFailed = 303;
 void BeliefStage::run(const CycleContext& ctx) {
   // The belief follows the people whether or not the robot has somewhere to go.
   const bool following = navigation_.state() == NavigationState::kFollowing;
-  social_.build_belief(navigation_.grid(), following ? navigation_.grid_path().span() : std::span<const planner::GridCell>{},
-                       navigation_.path_version(),
-                       snapshot_.odometry, people_.tracker().tracks().span(), awareness_.integrator(), ctx.world_now_ns);
+  social_.build_belief(
+      navigation_.grid(),
+      following ? navigation_.grid_path().span() : std::span<const planner::GridCell>{},
+      navigation_.path_version(), snapshot_.odometry, people_.tracker().tracks().span(),
+      awareness_.integrator(), ctx.world_now_ns);
 }
 
 void PlanStage::run(const CycleContext& ctx) {
@@ -91,7 +94,8 @@ void PlanStage::run(const CycleContext& ctx) {
   if (go && social_enabled_) {
     const hal::TimeNs deadline =
         std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
-    decision_ = social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns, target_.held_by_field);
+    decision_ =
+        social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns, target_.held_by_field);
     ++counts_[static_cast<int>(decision_.action)];
     trials_total_ += decision_.trials;
     trials_min_ = std::min(trials_min_, decision_.trials);
@@ -130,14 +134,16 @@ bool PlanStage::avoid(const CycleContext& ctx) {
     people[n++] = {t.state(0), t.state(1), m.collision_radius_m(aware)};
   }
   const hal::Odometry& pose = snapshot_.odometry;
-  const hal::Status replanned = navigation_.avoid(std::span<const PersonPosition>(people.data(), n), pose.x_m, pose.y_m);
+  const hal::Status replanned =
+      navigation_.avoid(std::span<const PersonPosition>(people.data(), n), pose.x_m, pose.y_m);
   if (replanned) {
-    events_.record(ctx.world_now_ns, hal::Severity::kInfo, kEventAvoid, "blocked: replanned round %zu people (%s)",
-                   n, navigation_.last_avoid_was_local() ? "local window" : "whole map");
+    events_.record(ctx.world_now_ns, hal::Severity::kInfo, kEventAvoid,
+                   "blocked: replanned round %zu people (%s)", n,
+                   navigation_.last_avoid_was_local() ? "local window" : "whole map");
     return true;
   }
-  events_.record(ctx.world_now_ns, hal::Severity::kWarning, kEventAvoidFailed, "blocked, no way round: %s",
-                 replanned.error().message.c_str());
+  events_.record(ctx.world_now_ns, hal::Severity::kWarning, kEventAvoidFailed,
+                 "blocked, no way round: %s", replanned.error().message.c_str());
   return false;
 }
 
@@ -145,17 +151,18 @@ void ControlStage::run(const CycleContext& ctx) {
   const bool allowed = supervisor_.evaluate(snapshot_.status, ctx.world_now_ns);
   hal::VelocityCommand cmd = hal::VelocityCommand::stop(ctx.world_now_ns);
   // Only this cycle's target counts: a planner that did not run this cycle gets no motion.
-  const bool go = target_.written && target_.cycle == ctx.cycle &&
-                  target_.mode == MotionMode::kFollowPath;
+  const bool go =
+      target_.written && target_.cycle == ctx.cycle && target_.mode == MotionMode::kFollowPath;
   target_.held_by_field = false;
   if (allowed && go) {
     const hal::Odometry& pose = snapshot_.odometry;
-    const planner::FollowerCommand follow =
-        navigation_.follow(pose.x_m, pose.y_m, pose.yaw_rad, {target_.speed_scale, target_.lateral_offset_m});
-    cmd.vx_mps = std::clamp(static_cast<float>(follow.v_mps), -limits_.max_speed_mps,
-                            limits_.max_speed_mps);
-    if (cmd.vx_mps > 0.0f && protective_field_blocked(snapshot_.scan, lidar_mount_, {pose.x_m, pose.y_m, pose.yaw_rad},
-                                                      cmd.vx_mps, navigation_.map(), field_)) {
+    const planner::FollowerCommand follow = navigation_.follow(
+        pose.x_m, pose.y_m, pose.yaw_rad, {target_.speed_scale, target_.lateral_offset_m});
+    cmd.vx_mps =
+        std::clamp(static_cast<float>(follow.v_mps), -limits_.max_speed_mps, limits_.max_speed_mps);
+    if (cmd.vx_mps > 0.0f &&
+        protective_field_blocked(snapshot_.scan, lidar_mount_, {pose.x_m, pose.y_m, pose.yaw_rad},
+                                 cmd.vx_mps, navigation_.map(), field_)) {
       cmd.vx_mps = 0.0f;
       target_.held_by_field = true;
       ++protective_stops_;

@@ -23,16 +23,26 @@ hal::TimeNs age_ns(hal::TimeNs last_ns, hal::TimeNs since_ns, hal::TimeNs now_ns
 
 const char* to_string(StopReason reason) {
   switch (reason) {
-    case StopReason::kDeadlineMiss: return "deadline-miss";
-    case StopReason::kLidarStale: return "lidar-stale";
-    case StopReason::kLidarFault: return "lidar-fault";
-    case StopReason::kCameraStale: return "camera-stale";
-    case StopReason::kCameraFault: return "camera-fault";
-    case StopReason::kOdometryStale: return "odometry-stale";
-    case StopReason::kBaseFault: return "base-fault";
-    case StopReason::kCommandRejected: return "command-rejected";
-    case StopReason::kOperatorStop: return "operator-stop";
-    case StopReason::kCount: break;
+    case StopReason::kDeadlineMiss:
+      return "deadline-miss";
+    case StopReason::kLidarStale:
+      return "lidar-stale";
+    case StopReason::kLidarFault:
+      return "lidar-fault";
+    case StopReason::kCameraStale:
+      return "camera-stale";
+    case StopReason::kCameraFault:
+      return "camera-fault";
+    case StopReason::kOdometryStale:
+      return "odometry-stale";
+    case StopReason::kBaseFault:
+      return "base-fault";
+    case StopReason::kCommandRejected:
+      return "command-rejected";
+    case StopReason::kOperatorStop:
+      return "operator-stop";
+    case StopReason::kCount:
+      break;
   }
   return "?";
 }
@@ -90,16 +100,16 @@ bool Supervisor::evaluate(const SensorStatus& status, hal::TimeNs now_ns) {
   const bool watch_camera = status.has_camera && config_.camera_required;
   clear_if_recovered(StopReason::kCameraFault, watch_camera && is_down(status.camera), now_ns,
                      hal::to_string(status.camera.state));
-  clear_if_recovered(StopReason::kCameraStale,
-                     watch_camera && age_ns(status.last_frame_ns, started_ns_, now_ns) >
-                                         config_.camera_timeout_ns,
-                     now_ns, "no new frame within the timeout");
+  clear_if_recovered(
+      StopReason::kCameraStale,
+      watch_camera && age_ns(status.last_frame_ns, started_ns_, now_ns) > config_.camera_timeout_ns,
+      now_ns, "no new frame within the timeout");
   clear_if_recovered(StopReason::kBaseFault, is_down(status.base), now_ns,
                      hal::to_string(status.base.state));
-  clear_if_recovered(StopReason::kOdometryStale,
-                     age_ns(status.last_odometry_ns, started_ns_, now_ns) >
-                         config_.odometry_timeout_ns,
-                     now_ns, "no odometry within the timeout");
+  clear_if_recovered(
+      StopReason::kOdometryStale,
+      age_ns(status.last_odometry_ns, started_ns_, now_ns) > config_.odometry_timeout_ns, now_ns,
+      "no odometry within the timeout");
   if (active_mask_ != 0) ++stopped_cycles_;
   return active_mask_ == 0;
 }

@@ -18,9 +18,12 @@ double share_of_cycle(const Executive& e, const StageStats& s) {
 
 const char* kind_name(StageKind kind) {
   switch (kind) {
-    case StageKind::kEssential: return "essential";
-    case StageKind::kSkippable: return "skippable";
-    case StageKind::kAnytime: return "anytime";
+    case StageKind::kEssential:
+      return "essential";
+    case StageKind::kSkippable:
+      return "skippable";
+    case StageKind::kAnytime:
+      return "anytime";
   }
   return "?";
 }
@@ -70,15 +73,19 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
     const PlannerReport& p = *planner;
     std::fprintf(out,
                  "planner decisions=%" PRIu64 " go=%" PRIu64 " wait=%" PRIu64 " avoid=%" PRIu64
-                 " slow=%" PRIu64 " side_step=%" PRIu64 " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
-                 " belief_particles=%u belief_redraws=%" PRIu64 " walker_guard_holds=%" PRIu64 " protective_stops=%" PRIu64 "\n",
-                 p.decisions(), p.go, p.wait, p.avoid, p.slow, p.side_step, p.trials_mean(), p.trials_min, p.trials_max, p.deadline_cut,
-                 p.belief_particles, p.belief_redraws, p.walker_guard_holds, p.protective_stops);
+                 " slow=%" PRIu64 " side_step=%" PRIu64
+                 " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
+                 " belief_particles=%u belief_redraws=%" PRIu64 " walker_guard_holds=%" PRIu64
+                 " protective_stops=%" PRIu64 "\n",
+                 p.decisions(), p.go, p.wait, p.avoid, p.slow, p.side_step, p.trials_mean(),
+                 p.trials_min, p.trials_max, p.deadline_cut, p.belief_particles, p.belief_redraws,
+                 p.walker_guard_holds, p.protective_stops);
   }
   std::fputs("cycle/period", out);
   for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
     if (b < kCycleShareBinEdges.size()) {
-      std::fprintf(out, " <%g%%:%" PRIu64, 100.0 * kCycleShareBinEdges[b], loop.cycle_share_bins[b]);
+      std::fprintf(out, " <%g%%:%" PRIu64, 100.0 * kCycleShareBinEdges[b],
+                   loop.cycle_share_bins[b]);
     } else {
       std::fprintf(out, " >=100%%:%" PRIu64, loop.cycle_share_bins[b]);
     }

@@ -32,8 +32,12 @@ inline void note_allocation(std::size_t bytes) {
 
 }  // namespace
 
-Counts thread_counts() { return {t_allocations, t_bytes}; }
-bool counts_malloc() { return SOCNAV_COUNT_MALLOC != 0; }
+Counts thread_counts() {
+  return {t_allocations, t_bytes};
+}
+bool counts_malloc() {
+  return SOCNAV_COUNT_MALLOC != 0;
+}
 
 }  // namespace socnav::hal::alloc
 
@@ -110,8 +114,12 @@ constexpr std::size_t kDefaultAlignment = alignof(std::max_align_t);
 
 }  // namespace
 
-void* operator new(std::size_t size) { return allocate_or_throw(size, kDefaultAlignment); }
-void* operator new[](std::size_t size) { return allocate_or_throw(size, kDefaultAlignment); }
+void* operator new(std::size_t size) {
+  return allocate_or_throw(size, kDefaultAlignment);
+}
+void* operator new[](std::size_t size) {
+  return allocate_or_throw(size, kDefaultAlignment);
+}
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
   return allocate_or_null(size, kDefaultAlignment);
 }
@@ -131,15 +139,39 @@ void* operator new[](std::size_t size, std::align_val_t al, const std::nothrow_t
   return allocate_or_null(size, static_cast<std::size_t>(al));
 }
 
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}

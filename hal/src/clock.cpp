@@ -14,9 +14,13 @@ TimeNs read_clock_ns(clockid_t id) {
 
 }  // namespace
 
-TimeNs MonotonicClock::now_ns() const { return read_clock_ns(CLOCK_MONOTONIC); }
+TimeNs MonotonicClock::now_ns() const {
+  return read_clock_ns(CLOCK_MONOTONIC);
+}
 
-TimeNs thread_cpu_time_ns() { return read_clock_ns(CLOCK_THREAD_CPUTIME_ID); }
+TimeNs thread_cpu_time_ns() {
+  return read_clock_ns(CLOCK_THREAD_CPUTIME_ID);
+}
 
 void sleep_until_monotonic_ns(TimeNs deadline_ns) {
   timespec ts{};

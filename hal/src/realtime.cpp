@@ -30,12 +30,14 @@ double realtime_runtime_share() {
 
 Status enter_realtime(int priority) {
   if (priority < kMinRealtimePriority || priority > kMaxRealtimePriority) {
-    return Error::make(ErrorCode::kInvalidArgument, "real-time priority %d: expected %d to %d", priority,
-                       kMinRealtimePriority, kMaxRealtimePriority);
+    return Error::make(ErrorCode::kInvalidArgument, "real-time priority %d: expected %d to %d",
+                       priority, kMinRealtimePriority, kMaxRealtimePriority);
   }
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
-    return Error::make(ErrorCode::kUnavailable, "locking memory (mlockall): %s (raise RLIMIT_MEMLOCK, "
-                       "e.g. 'ulimit -l unlimited', or run with CAP_IPC_LOCK)", std::strerror(errno));
+    return Error::make(ErrorCode::kUnavailable,
+                       "locking memory (mlockall): %s (raise RLIMIT_MEMLOCK, "
+                       "e.g. 'ulimit -l unlimited', or run with CAP_IPC_LOCK)",
+                       std::strerror(errno));
   }
   sched_param param{};
   param.sched_priority = priority;
@@ -43,8 +45,10 @@ Status enter_realtime(int priority) {
   if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
     const int error = errno;
     munlockall();
-    return Error::make(ErrorCode::kUnavailable, "SCHED_FIFO at priority %d: %s (raise RLIMIT_RTPRIO, "
-                       "e.g. 'ulimit -r 99', or run with CAP_SYS_NICE)", priority, std::strerror(error));
+    return Error::make(ErrorCode::kUnavailable,
+                       "SCHED_FIFO at priority %d: %s (raise RLIMIT_RTPRIO, "
+                       "e.g. 'ulimit -r 99', or run with CAP_SYS_NICE)",
+                       priority, std::strerror(error));
   }
   return Status::success();
 }

@@ -14,8 +14,9 @@ int AwarenessIntegrator::index_of(std::uint32_t track_id) const {
 void AwarenessIntegrator::update(std::span<const GazeSample> samples, double dt_s) {
   // Forget the people whose tracks ended.
   for (std::size_t i = 0; i < people_.size();) {
-    const bool present = std::any_of(samples.begin(), samples.end(),
-                                     [&](const GazeSample& s) { return s.track_id == people_[i].track_id; });
+    const bool present = std::any_of(samples.begin(), samples.end(), [&](const GazeSample& s) {
+      return s.track_id == people_[i].track_id;
+    });
     if (present) {
       ++i;
     } else {

@@ -28,7 +28,8 @@ void ClearMot::frame(std::span<const MotObject> truth, std::span<const MotObject
     const int p = previous_of(truth[t].id);
     if (p < 0) continue;
     for (std::size_t h = 0; h < hypotheses.size(); ++h) {
-      if (hyp_taken[h] || hypotheses[h].id != last_[static_cast<std::size_t>(p)].hypothesis) continue;
+      if (hyp_taken[h] || hypotheses[h].id != last_[static_cast<std::size_t>(p)].hypothesis)
+        continue;
       if (distance(t, h) <= threshold_m_) {
         truth_to_hyp[t] = static_cast<int>(h);
         hyp_taken[h] = true;
@@ -50,7 +51,8 @@ void ClearMot::frame(std::span<const MotObject> truth, std::span<const MotObject
   assignment_.solve(
       static_cast<int>(nt), static_cast<int>(nh),
       [&](int r, int c) {
-        const double d = distance(free_truth[static_cast<std::size_t>(r)], free_hyp[static_cast<std::size_t>(c)]);
+        const double d = distance(free_truth[static_cast<std::size_t>(r)],
+                                  free_hyp[static_cast<std::size_t>(c)]);
         return d <= threshold_m_ ? d : kForbidden;
       },
       kForbidden, pairs);
@@ -61,7 +63,8 @@ void ClearMot::frame(std::span<const MotObject> truth, std::span<const MotObject
     truth_to_hyp[t] = static_cast<int>(h);
     hyp_taken[h] = true;
     const int p = previous_of(truth[t].id);
-    if (p >= 0 && last_[static_cast<std::size_t>(p)].hypothesis != hypotheses[h].id) ++counts_.id_switches;
+    if (p >= 0 && last_[static_cast<std::size_t>(p)].hypothesis != hypotheses[h].id)
+      ++counts_.id_switches;
   }
   for (std::size_t t = 0; t < truth.size(); ++t) {
     if (truth_to_hyp[t] < 0) {
@@ -78,7 +81,8 @@ void ClearMot::frame(std::span<const MotObject> truth, std::span<const MotObject
       last_[last_count_++] = Correspondence{truth[t].id, hypotheses[h].id};
     }
   }
-  for (std::size_t h = 0; h < hypotheses.size(); ++h) counts_.false_positives += hyp_taken[h] ? 0 : 1;
+  for (std::size_t h = 0; h < hypotheses.size(); ++h)
+    counts_.false_positives += hyp_taken[h] ? 0 : 1;
 }
 
 }  // namespace socnav::perception

@@ -6,9 +6,12 @@ namespace socnav::perception {
 
 const char* to_string(LegPattern pattern) {
   switch (pattern) {
-    case LegPattern::kLegsApart: return "LA";
-    case LegPattern::kForwardStraddle: return "FS";
-    case LegPattern::kSingleLeg: return "SL";
+    case LegPattern::kLegsApart:
+      return "LA";
+    case LegPattern::kForwardStraddle:
+      return "FS";
+    case LegPattern::kSingleLeg:
+      return "SL";
   }
   return "?";
 }
@@ -52,7 +55,8 @@ void LegDetector::split(const hal::LidarScan& scan) {
       continue;
     }
     std::uint32_t j = i;
-    while (j + 1 < n && has_return(j + 1) && std::fabs(range(j + 1) - range(j)) <= config_.jump_m) ++j;
+    while (j + 1 < n && has_return(j + 1) && std::fabs(range(j + 1) - range(j)) <= config_.jump_m)
+      ++j;
     Segment s;
     s.first = static_cast<std::uint16_t>(i);
     s.last = static_cast<std::uint16_t>(j);
@@ -71,7 +75,9 @@ void LegDetector::split(const hal::LidarScan& scan) {
     s.width_m = std::hypot(px[j] - px[i], py[j] - py[i]);
     s.nearer_than_left = i == 0 || range(i - 1) > range(i) + config_.jump_m;
     s.nearer_than_right = j + 1 >= n || range(j + 1) > range(j) + config_.jump_m;
-    s.leg_probability = config_.classifier != nullptr && count >= 2 ? config_.classifier->probability(s.features) : 1.0f;
+    s.leg_probability = config_.classifier != nullptr && count >= 2
+                            ? config_.classifier->probability(s.features)
+                            : 1.0f;
     if (!segments_.try_push_back(s)) break;  // a scan of more segments than beams/2 is noise
     i = j + 1;
   }
@@ -106,7 +112,8 @@ void LegDetector::detect(const hal::LidarScan& scan, LegDetection& out) {
         const Segment& between = segments_[k + 1];
         if (between.range_m <= a.range_m || between.range_m <= b.range_m) break;
       }
-      if (b.used || !close(b) || !is_leg(b) || !b.nearer_than_left || !b.nearer_than_right) continue;
+      if (b.used || !close(b) || !is_leg(b) || !b.nearer_than_left || !b.nearer_than_right)
+        continue;
       if (gap(a, b) > config_.legs_gap_max_m || !likely_pair(a, b)) break;
       a.used = b.used = true;
       add(out, 0.5f * (a.x_m + b.x_m), 0.5f * (a.y_m + b.y_m), LegPattern::kLegsApart, 1.0f);

@@ -5,8 +5,9 @@
 
 namespace socnav::perception {
 
-void MeasurementFusion::fuse(std::span<const PersonCandidate> laser, std::span<const CameraPerson> camera,
-                             bool has_camera, FusionResult& out) {
+void MeasurementFusion::fuse(std::span<const PersonCandidate> laser,
+                             std::span<const CameraPerson> camera, bool has_camera,
+                             FusionResult& out) {
   out = FusionResult{};
   laser = laser.first(std::min(laser.size(), FusionResult::kMax));
   camera = camera.first(std::min(camera.size(), FusionResult::kMax));
@@ -30,7 +31,8 @@ void MeasurementFusion::fuse(std::span<const PersonCandidate> laser, std::span<c
         const PersonCandidate& legs = laser[static_cast<std::size_t>(l)];
         const float bearing = std::atan2(legs.y_m, legs.x_m);
         const float range = std::hypot(legs.x_m, legs.y_m);
-        const float db = std::remainder(bearing - person.bearing_rad, 6.283185307f) / config_.bearing_sigma_rad;
+        const float db =
+            std::remainder(bearing - person.bearing_rad, 6.283185307f) / config_.bearing_sigma_rad;
         const float sigma_r = config_.range_sigma_m + config_.range_sigma_per_m * person.range_m;
         const float dr = (range - person.range_m) / sigma_r;
         const double d2 = static_cast<double>(db * db + dr * dr);

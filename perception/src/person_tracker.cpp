@@ -1,9 +1,8 @@
 #include "socnav/perception/person_tracker.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/LU>
 
 namespace socnav::perception {
 namespace {
@@ -27,7 +26,8 @@ void PersonTracker::predict(Track& track, double dt) const {
 }
 
 double PersonTracker::gated_distance(const Track& track, const Detection& d) const {
-  const double r = config_.measurement_sigma_m * config_.measurement_sigma_m / std::max(0.05, d.confidence);
+  const double r =
+      config_.measurement_sigma_m * config_.measurement_sigma_m / std::max(0.05, d.confidence);
   Eigen::Matrix2d s = track.covariance.topLeftCorner<2, 2>();
   s(0, 0) += r;
   s(1, 1) += r;
@@ -37,7 +37,8 @@ double PersonTracker::gated_distance(const Track& track, const Detection& d) con
 }
 
 void PersonTracker::correct(Track& track, const Detection& d, hal::TimeNs stamp_ns) const {
-  const double r = config_.measurement_sigma_m * config_.measurement_sigma_m / std::max(0.05, d.confidence);
+  const double r =
+      config_.measurement_sigma_m * config_.measurement_sigma_m / std::max(0.05, d.confidence);
   Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
   h(0, 0) = h(1, 1) = 1.0;
   const Eigen::Matrix2d s = h * track.covariance * h.transpose() + Eigen::Matrix2d::Identity() * r;
@@ -46,12 +47,14 @@ void PersonTracker::correct(Track& track, const Detection& d, hal::TimeNs stamp_
   track.state += gain * innovation;
   // Joseph form: stays symmetric and positive definite in float rounding.
   const Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity() - gain * h;
-  track.covariance = i_kh * track.covariance * i_kh.transpose() + gain * (Eigen::Matrix2d::Identity() * r) * gain.transpose();
+  track.covariance = i_kh * track.covariance * i_kh.transpose() +
+                     gain * (Eigen::Matrix2d::Identity() * r) * gain.transpose();
   track.last_update_ns = stamp_ns;
   ++track.hits;
   track.updated = true;
   track.travelled_m = std::max(track.travelled_m, (track.state.head<2>() - track.birth).norm());
-  if (track.hits >= config_.confirm_hits && track.travelled_m >= config_.confirm_travel_m) track.confirmed = true;
+  if (track.hits >= config_.confirm_hits && track.travelled_m >= config_.confirm_travel_m)
+    track.confirmed = true;
 }
 
 void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std::size_t count) {
@@ -73,7 +76,9 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
   std::array<int, kMaxDetections> row_to_col{};
   assignment_.solve(
       std::min(rows, static_cast<int>(kMaxDetections)), cols,
-      [&](int r, int c) { return gated_distance(tracks_[static_cast<std::size_t>(r)], detections[c]); },
+      [&](int r, int c) {
+        return gated_distance(tracks_[static_cast<std::size_t>(r)], detections[c]);
+      },
       kForbidden, row_to_col);
   detection_used_.fill(false);
   for (int r = 0; r < std::min(rows, static_cast<int>(kMaxDetections)); ++r) {
@@ -90,7 +95,8 @@ void PersonTracker::step(hal::TimeNs stamp_ns, const Detection* detections, std:
     const Track& t = tracks_[i];
     const double unseen_s = hal::ns_to_s(stamp_ns - t.last_update_ns);
     const bool stale = unseen_s > config_.delete_after_s;
-    const bool lost_tentative = !t.confirmed && !t.updated && unseen_s >= config_.tentative_delete_after_s;
+    const bool lost_tentative =
+        !t.confirmed && !t.updated && unseen_s >= config_.tentative_delete_after_s;
     const bool unsure = t.covariance(0, 0) > max_var || t.covariance(1, 1) > max_var;
     if (stale || lost_tentative || unsure) {
       tracks_.swap_remove(i);  // order is not meaningful; ids are

@@ -5,8 +5,8 @@
 
 namespace socnav::perception {
 
-SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n, float jump_before_m,
-                                 float jump_after_m) {
+SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n,
+                                 float jump_before_m, float jump_after_m) {
   SegmentFeatures f;
   auto& v = f.values;
   if (n < 2) return f;
@@ -73,8 +73,8 @@ SegmentFeatures segment_features(const float* x, const float* y, std::uint32_t n
   }
   const double chords = n - 1;
   v[SegmentFeatures::kBoundaryLength] = static_cast<float>(length);
-  v[SegmentFeatures::kBoundaryRegularity] =
-      static_cast<float>(std::sqrt(std::max(0.0, length_sq / chords - (length / chords) * (length / chords))));
+  v[SegmentFeatures::kBoundaryRegularity] = static_cast<float>(
+      std::sqrt(std::max(0.0, length_sq / chords - (length / chords) * (length / chords))));
   v[SegmentFeatures::kMeanCurvature] = n > 2 ? static_cast<float>(turn / (n - 2)) : 0.0f;
   constexpr float kJumpCap = 3.0f;
   v[SegmentFeatures::kJumpBefore] = std::clamp(jump_before_m, -kJumpCap, kJumpCap);

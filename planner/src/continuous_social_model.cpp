@@ -1,15 +1,17 @@
 #include "socnav/planner/continuous_social_model.hpp"
 
-#include "socnav/planner/closest_approach.hpp"
-#include "socnav/planner/person_report.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "socnav/planner/closest_approach.hpp"
+#include "socnav/planner/person_report.hpp"
 
 namespace socnav::planner {
 namespace {
 
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+double normal_cdf(double z) {
+  return 0.5 * std::erfc(-z / std::sqrt(2.0));
+}
 
 }  // namespace
 
@@ -36,8 +38,8 @@ bool ContinuousSocialModel::set_path(std::span<const PathSample> samples) {
 }
 
 const ContinuousSocialModel::PathSample& ContinuousSocialModel::sample_at(double s_m) const {
-  const auto k = static_cast<std::size_t>(std::clamp(std::lround(s_m / kSampleSpacingM), 0L,
-                                                     static_cast<long>(length_) - 1));
+  const auto k = static_cast<std::size_t>(
+      std::clamp(std::lround(s_m / kSampleSpacingM), 0L, static_cast<long>(length_) - 1));
   return path_[k];
 }
 
@@ -52,21 +54,35 @@ bool ContinuousSocialModel::collides(const State& s, double s_m, double d_m) con
   position(s_m, d_m, rx, ry);
   for (const Person& p : s.people) {
     if (!p.present) continue;
-    if (std::hypot(p.x_m - rx, p.y_m - ry) < config_.social.collision_radius_m(p.aware != 0)) return true;
+    if (std::hypot(p.x_m - rx, p.y_m - ry) < config_.social.collision_radius_m(p.aware != 0))
+      return true;
   }
   return false;
 }
 
-void ContinuousSocialModel::advance(int action, double s_m, double d_m, double& next_s, double& next_d) const {
+void ContinuousSocialModel::advance(int action, double s_m, double d_m, double& next_s,
+                                    double& next_d) const {
   const double full = config_.speed_mps * config_.step_s;
   double along = 0.0, side = 0.0;
   switch (action) {
-    case kGo: along = full; break;
-    case kSlow: along = 0.5 * full; break;
-    case kWait: break;
-    case kSideLeft: along = 0.5 * full; side = config_.side_step_m; break;
-    case kSideRight: along = 0.5 * full; side = -config_.side_step_m; break;
-    default: break;
+    case kGo:
+      along = full;
+      break;
+    case kSlow:
+      along = 0.5 * full;
+      break;
+    case kWait:
+      break;
+    case kSideLeft:
+      along = 0.5 * full;
+      side = config_.side_step_m;
+      break;
+    case kSideRight:
+      along = 0.5 * full;
+      side = -config_.side_step_m;
+      break;
+    default:
+      break;
   }
   next_s = std::min(s_m + along, path_length_m());
   const PathSample& there = sample_at(next_s);
@@ -75,7 +91,9 @@ void ContinuousSocialModel::advance(int action, double s_m, double d_m, double& 
 }
 
 std::uint8_t ContinuousSocialModel::encode(double dx, double dy, bool aware) const {
-  const auto bin = [&](double v) { return static_cast<int>(std::floor((v + config_.window_half_m) / bin_m_)); };
+  const auto bin = [&](double v) {
+    return static_cast<int>(std::floor((v + config_.window_half_m) / bin_m_));
+  };
   const int bi = bin(dx), bj = bin(dy);
   if (bi < 0 || bj < 0 || bi >= kBins || bj >= kBins) return kNotReported;
   return static_cast<std::uint8_t>((bi * kBins + bj) | (aware ? 0x80 : 0));
@@ -105,17 +123,21 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
       p.y_m = static_cast<float>(ty);
     }
     // Within reach at any moment of the step, not only at its end.
-    if (closest_approach({rx0, ry0, rx, ry}, {x0, y0, p.x_m, p.y_m}) < w.collision_radius_m(p.aware != 0)) {
+    if (closest_approach({rx0, ry0, rx, ry}, {x0, y0, p.x_m, p.y_m}) <
+        w.collision_radius_m(p.aware != 0)) {
       collided = true;
     }
-    if (std::abs(p.x_m - rx) > config_.window_half_m || std::abs(p.y_m - ry) > config_.window_half_m) p.present = 0;
+    if (std::abs(p.x_m - rx) > config_.window_half_m ||
+        std::abs(p.y_m - ry) > config_.window_half_m)
+      p.present = 0;
   }
   s.s_m = static_cast<float>(next_s);
   s.d_m = static_cast<float>(next_d);
   double time_cost = w.step_reward;
   if (action == kWait) time_cost += w.wait_reward;
   if (action == kSlow) time_cost += 0.5 * w.wait_reward;
-  if (action == kSideLeft || action == kSideRight) time_cost += 0.5 * w.wait_reward + 0.5 * w.step_reward;
+  if (action == kSideLeft || action == kSideRight)
+    time_cost += 0.5 * w.wait_reward + 0.5 * w.step_reward;
   reward = time_scale_ * time_cost;
   if (collided) reward += w.collision_reward;
   const bool done = next_s >= path_length_m() - 1e-6;
@@ -135,7 +157,8 @@ bool ContinuousSocialModel::step(State& s, despot::StepRandom& rng, int action, 
   return done;
 }
 
-double ContinuousSocialModel::observation_probability(const State& s, int, despot::Observation obs) const {
+double ContinuousSocialModel::observation_probability(const State& s, int,
+                                                      despot::Observation obs) const {
   double rx = 0.0, ry = 0.0;
   position(s.s_m, s.d_m, rx, ry);
   // The chance that the noisy report of the true offset falls in bin b.
@@ -147,24 +170,28 @@ double ContinuousSocialModel::observation_probability(const State& s, int, despo
   double probability = 1.0;
   for (int k = 0; k < kMaxPeople; ++k) {
     const Person& p = s.people[static_cast<std::size_t>(k)];
-    probability *= person_report_probability(person_code(obs, k), p.present != 0, p.aware != 0, config_.social,
-                                              [&](int cell) {
-                                                return in_bin(cell / kBins, p.x_m - rx) * in_bin(cell % kBins, p.y_m - ry);
-                                              });
+    probability *= person_report_probability(
+        person_code(obs, k), p.present != 0, p.aware != 0, config_.social, [&](int cell) {
+          return in_bin(cell / kBins, p.x_m - rx) * in_bin(cell % kBins, p.y_m - ry);
+        });
   }
   return probability;
 }
 
-ContinuousSocialModel::State ContinuousSocialModel::sample_initial(despot::StepRandom&) const { return State{}; }
+ContinuousSocialModel::State ContinuousSocialModel::sample_initial(despot::StepRandom&) const {
+  return State{};
+}
 
 double ContinuousSocialModel::upper_bound(const State& s) const {
   const double remaining = path_length_m() - s.s_m;
   if (remaining <= 1e-6) return 0.0;
-  const auto steps = static_cast<std::size_t>(std::ceil(remaining / (config_.speed_mps * config_.step_s) - 1e-9));
+  const auto steps =
+      static_cast<std::size_t>(std::ceil(remaining / (config_.speed_mps * config_.step_s) - 1e-9));
   return upper_by_steps_[std::min(std::max<std::size_t>(steps, 1), kMaxPath)];
 }
 
-int ContinuousSocialModel::default_action(std::span<const despot::Particle<State>> particles) const {
+int ContinuousSocialModel::default_action(
+    std::span<const despot::Particle<State>> particles) const {
   // Go; else Slow; else Wait: the fastest move that most of the belief finds clear.
   if (particles.empty()) return kWait;
   const std::size_t stride = (particles.size() + 63) / 64;

@@ -7,9 +7,12 @@ namespace socnav::planner {
 
 const char* to_string(Smoothing smoothing) {
   switch (smoothing) {
-    case Smoothing::kSpline: return "spline";
-    case Smoothing::kDensifiedSpline: return "densified-spline";
-    case Smoothing::kPolyline: return "polyline";
+    case Smoothing::kSpline:
+      return "spline";
+    case Smoothing::kDensifiedSpline:
+      return "densified-spline";
+    case Smoothing::kPolyline:
+      return "polyline";
   }
   return "?";
 }
@@ -30,8 +33,8 @@ hal::Status extract_path(const MdpPlanner& mdp, const PlanningGrid& grid, GridCe
   }
   if (!mdp.reachable(start)) {
     return hal::Error::make(hal::ErrorCode::kNotFound,
-                            "no way from cell (%d, %d) to the goal cell (%d, %d)", start.i,
-                            start.j, mdp.goal().i, mdp.goal().j);
+                            "no way from cell (%d, %d) to the goal cell (%d, %d)", start.i, start.j,
+                            mdp.goal().i, mdp.goal().j);
   }
   GridCell c = start;
   // Each step moves to a cell of lower value, so the walk ends at the goal; the capacity bounds it.
@@ -44,8 +47,8 @@ hal::Status extract_path(const MdpPlanner& mdp, const PlanningGrid& grid, GridCe
     if (c == mdp.goal()) return hal::Status::success();
     const std::uint8_t m = mdp.action(c);
     if (m == kNoMove) {
-      return hal::Error::make(hal::ErrorCode::kNotFound, "the policy has no move at (%d, %d)",
-                              c.i, c.j);
+      return hal::Error::make(hal::ErrorCode::kNotFound, "the policy has no move at (%d, %d)", c.i,
+                              c.j);
     }
     c = GridCell{c.i + kMoves[m].di, c.j + kMoves[m].dj};
   }

@@ -68,15 +68,17 @@ hal::Status LocalReplanner::replan(const PlanningGrid& grid, const GridPath& pat
                             "local replan: no way round inside the %dx%d window", w_, h_);
   }
   // Robot to the rejoin cell by the window's policy, then the old path.
-  for (GridCell c = robot;; c = {c.i + kMoves[next_move_[local(c)]].di,
-                                 c.j + kMoves[next_move_[local(c)]].dj}) {
+  for (GridCell c = robot;;
+       c = {c.i + kMoves[next_move_[local(c)]].di, c.j + kMoves[next_move_[local(c)]].dj}) {
     if (!out.try_push_back(c)) break;
     if (c == target) break;
   }
   for (std::size_t k = rejoin + 1; k < path.size(); ++k) {
     if (!out.try_push_back(path[k])) {
-      return hal::Error::make(hal::ErrorCode::kCapacity, "local replan: the new path is longer "
-                              "than %zu cells", kMaxPathCells);
+      return hal::Error::make(hal::ErrorCode::kCapacity,
+                              "local replan: the new path is longer "
+                              "than %zu cells",
+                              kMaxPathCells);
     }
   }
   return hal::Status::success();

@@ -42,9 +42,8 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
-void classify_pixels(const MapMetadata& m, std::uint32_t max_value,
-                     const std::uint16_t* pixels, std::uint32_t width, std::uint32_t height,
-                     std::uint8_t* states) {
+void classify_pixels(const MapMetadata& m, std::uint32_t max_value, const std::uint16_t* pixels,
+                     std::uint32_t width, std::uint32_t height, std::uint8_t* states) {
   const double scale = static_cast<double>(max_value);
   for (std::uint32_t r = 0; r < height; ++r) {
     const std::uint32_t j = height - 1 - r;  // the image's first row is the map's top
@@ -93,8 +92,8 @@ hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& opt
   }
   if (!(options.planning_resolution_m >= m.resolution_m)) {
     return Error::make(ErrorCode::kInvalidArgument,
-                       "%s: planning cells of %g m are finer than the map's %g m pixels",
-                       yaml_path, options.planning_resolution_m, m.resolution_m);
+                       "%s: planning cells of %g m are finer than the map's %g m pixels", yaml_path,
+                       options.planning_resolution_m, m.resolution_m);
   }
 
   // The image path is relative to the YAML file. Map files written on another machine often
@@ -133,8 +132,8 @@ hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& opt
     loaded.occupied_pixels += s == static_cast<std::uint8_t>(PixelState::kOccupied) ? 1 : 0;
     loaded.unknown_pixels += s == static_cast<std::uint8_t>(PixelState::kUnknown) ? 1 : 0;
   }
-  if (hal::Status s = map.assign(pgm.width, pgm.height, m.resolution_m, m.origin_x_m,
-                                 m.origin_y_m, states);
+  if (hal::Status s =
+          map.assign(pgm.width, pgm.height, m.resolution_m, m.origin_x_m, m.origin_y_m, states);
       !s) {
     return s.error();
   }

@@ -12,8 +12,10 @@ using hal::Error;
 using hal::ErrorCode;
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -54,10 +56,10 @@ struct Field {
 
 hal::Result<MapMetadata> parse_map_metadata(std::string_view text, const char* name) {
   MapMetadata m;
-  Field fields[] = {{"image", true, false},           {"resolution", true, false},
-                    {"origin", true, false},          {"negate", true, false},
-                    {"occupied_thresh", true, false}, {"free_thresh", true, false},
-                    {"mode", false, false}};
+  Field fields[] = {
+      {"image", true, false},  {"resolution", true, false},      {"origin", true, false},
+      {"negate", true, false}, {"occupied_thresh", true, false}, {"free_thresh", true, false},
+      {"mode", false, false}};
   int line_no = 0;
   while (!text.empty()) {
     ++line_no;
@@ -114,7 +116,8 @@ hal::Result<MapMetadata> parse_map_metadata(std::string_view text, const char* n
       while (!items.empty() || count == 0) {
         const std::size_t comma = items.find(',');
         const std::string_view item = trim(items.substr(0, comma));
-        if (count == 3 || !parse_number(item, xyz[count])) return bad("a list of three numbers [x, y, yaw]");
+        if (count == 3 || !parse_number(item, xyz[count]))
+          return bad("a list of three numbers [x, y, yaw]");
         ++count;
         if (comma == std::string_view::npos) break;
         items = items.substr(comma + 1);

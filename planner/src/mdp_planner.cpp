@@ -18,8 +18,8 @@ hal::Status MdpPlanner::solve(const PlanningGrid& grid, GridCell goal, const Mdp
                             goal.j, grid.width(), grid.height());
   }
   if (grid.occupancy(goal) != CellOccupancy::kFree) {
-    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
-                            "the goal cell (%d, %d) is %s", goal.i, goal.j,
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument, "the goal cell (%d, %d) is %s",
+                            goal.i, goal.j,
                             grid.occupancy(goal) == CellOccupancy::kObstacle
                                 ? "an obstacle (or too close to one for the robot)"
                                 : "taken by a person");
@@ -82,7 +82,8 @@ double MdpPlanner::action_cost(const PlanningGrid& grid, GridCell c, std::size_t
   return (kMoves[m].cost + expected) / (1.0 - p_stay);
 }
 
-double MdpPlanner::backup(const PlanningGrid& grid, std::uint32_t k, std::uint8_t& best_move) const {
+double MdpPlanner::backup(const PlanningGrid& grid, std::uint32_t k,
+                          std::uint8_t& best_move) const {
   const GridCell c = grid.cell_of(k);
   double best = kUnreachable;
   best_move = kNoMove;

@@ -116,25 +116,31 @@ bool ObstacleMap::blocked_at(double x_m, double y_m) const {
 }
 
 bool ObstacleMap::obstacle_near(double x_m, double y_m, double tolerance_m) const {
-  const auto pixel = [&](double v, double origin) { return static_cast<long>(std::floor((v - origin) / resolution_m_)); };
+  const auto pixel = [&](double v, double origin) {
+    return static_cast<long>(std::floor((v - origin) / resolution_m_));
+  };
   const long i0 = pixel(x_m - tolerance_m, origin_x_m_), i1 = pixel(x_m + tolerance_m, origin_x_m_);
   const long j0 = pixel(y_m - tolerance_m, origin_y_m_), j1 = pixel(y_m + tolerance_m, origin_y_m_);
-  if (i0 < 0 || j0 < 0 || i1 >= static_cast<long>(width_) || j1 >= static_cast<long>(height_)) return true;
+  if (i0 < 0 || j0 < 0 || i1 >= static_cast<long>(width_) || j1 >= static_cast<long>(height_))
+    return true;
   for (long j = j0; j <= j1; ++j) {
     for (long i = i0; i <= i1; ++i) {
-      if (state(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)) != PixelState::kFree) return true;
+      if (state(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)) != PixelState::kFree)
+        return true;
     }
   }
   return false;
 }
 
-bool ObstacleMap::segment_keeps_clear(double x0_m, double y0_m, double x1_m, double y1_m, double clearance_m) const {
+bool ObstacleMap::segment_keeps_clear(double x0_m, double y0_m, double x1_m, double y1_m,
+                                      double clearance_m) const {
   constexpr double kStepM = 0.05;
   const double length = std::hypot(x1_m - x0_m, y1_m - y0_m);
   const auto steps = static_cast<std::uint64_t>(std::ceil(length / kStepM));
   for (std::uint64_t s = 0; s <= steps; ++s) {
     const double t = steps == 0 ? 0.0 : static_cast<double>(s) / static_cast<double>(steps);
-    if (obstacle_near(x0_m + t * (x1_m - x0_m), y0_m + t * (y1_m - y0_m), clearance_m)) return false;
+    if (obstacle_near(x0_m + t * (x1_m - x0_m), y0_m + t * (y1_m - y0_m), clearance_m))
+      return false;
   }
   return true;
 }

@@ -13,7 +13,8 @@ constexpr double kOffPathM = 0.10;
 }  // namespace
 
 FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& map, double x,
-                                     double y, double yaw, const FollowerOptions& o, const FollowerTarget& goal) {
+                                     double y, double yaw, const FollowerOptions& o,
+                                     const FollowerTarget& goal) {
   FollowerCommand cmd;
   const auto& pts = path.points;
   if (pts.empty()) {
@@ -46,7 +47,8 @@ FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& 
   const bool off_path = goal.lateral_offset_m != 0.0 || best > kOffPathM;
   const auto clear_to = [&](std::size_t k) {
     return map.segment_clear(x, y, pts[k].x_m, pts[k].y_m) &&
-           (!off_path || map.segment_keeps_clear(x, y, pts[k].x_m, pts[k].y_m, o.offset_clearance_m));
+           (!off_path ||
+            map.segment_keeps_clear(x, y, pts[k].x_m, pts[k].y_m, o.offset_clearance_m));
   };
   while (target > progress_ && !clear_to(target)) --target;
   double tx = pts[target].x_m, ty = pts[target].y_m;

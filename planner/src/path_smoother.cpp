@@ -24,8 +24,8 @@ hal::Status PathSmoother::smooth(const PlanningGrid& grid, const ObstacleMap& ma
   out.points.clear();
   out.length_m = 0.0;
   if (path.empty() || !(options.step_m > 0.0)) {
-    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
-                            "smoothing: empty path or step %g m", options.step_m);
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument, "smoothing: empty path or step %g m",
+                            options.step_m);
   }
   knot_count_ = path.size();
   for (std::size_t k = 0; k < path.size(); ++k) {
@@ -62,8 +62,7 @@ hal::Status PathSmoother::smooth(const PlanningGrid& grid, const ObstacleMap& ma
   for (std::uint32_t round = 0;; ++round) {
     const std::size_t blocked = sample_spline(map, options.step_m, out);
     if (blocked == kClear && !out.points.full()) break;
-    if (blocked == kClear || round >= options.max_densify_rounds ||
-        knot_count_ + 2 > kMaxKnots) {
+    if (blocked == kClear || round >= options.max_densify_rounds || knot_count_ + 2 > kMaxKnots) {
       sample_polyline(options.step_m, out);
       out.smoothing = Smoothing::kPolyline;
       break;
@@ -103,7 +102,8 @@ std::size_t PathSmoother::sample_spline(const ObstacleMap& map, double step_m, S
   const std::size_t n = knot_count_;
   knot_t_[0] = 0.0;
   for (std::size_t k = 1; k < n; ++k) {
-    knot_t_[k] = knot_t_[k - 1] + std::hypot(knot_x_[k] - knot_x_[k - 1], knot_y_[k] - knot_y_[k - 1]);
+    knot_t_[k] =
+        knot_t_[k - 1] + std::hypot(knot_x_[k] - knot_x_[k - 1], knot_y_[k] - knot_y_[k - 1]);
   }
   // Chord-length parameter: the derivative at the ends is the unit direction of the end segments.
   const double h0 = knot_t_[1] - knot_t_[0];

@@ -19,8 +19,8 @@ double mahalanobis_sq(double dx, double dy, double a, double b, double c, double
 }
 
 // A draw from N(mean, (a b; b c) + floor^2 I) by its Cholesky factor.
-void draw_gaussian(double mx, double my, double a, double b, double c, double floor, hal::Random& rng,
-                   float& x, float& y) {
+void draw_gaussian(double mx, double my, double a, double b, double c, double floor,
+                   hal::Random& rng, float& x, float& y) {
   a += floor * floor;
   c += floor * floor;
   const double l11 = std::sqrt(std::max(a, 0.0));
@@ -34,10 +34,13 @@ void draw_gaussian(double mx, double my, double a, double b, double c, double fl
 }  // namespace
 
 hal::Status PeopleBelief::init(const PeopleBeliefConfig& config) {
-  if (config.particles == 0) return hal::Error::make(hal::ErrorCode::kInvalidArgument, "people belief: no particles");
-  if (!(config.awareness_error > 0.0 && config.awareness_error < 0.5) || !(config.evidence_time_s > 0.0)) {
+  if (config.particles == 0)
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument, "people belief: no particles");
+  if (!(config.awareness_error > 0.0 && config.awareness_error < 0.5) ||
+      !(config.evidence_time_s > 0.0)) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
-                            "people belief: the awareness error must lie in (0, 0.5) and the evidence time be positive");
+                            "people belief: the awareness error must lie in (0, 0.5) and the "
+                            "evidence time be positive");
   }
   config_ = config;
   particles_ = std::make_unique<Hypothesis[]>(config.particles);
@@ -61,7 +64,8 @@ std::size_t PeopleBelief::pool_bytes() const {
 }
 
 double PeopleBelief::distance_sq(const PersonHypothesis& h, const PersonReport& r) const {
-  return mahalanobis_sq(h.x_m - r.x_m, h.y_m - r.y_m, r.pos_xx, r.pos_xy, r.pos_yy, config_.min_sigma_m) +
+  return mahalanobis_sq(h.x_m - r.x_m, h.y_m - r.y_m, r.pos_xx, r.pos_xy, r.pos_yy,
+                        config_.min_sigma_m) +
          mahalanobis_sq(h.vx_mps - r.vx_mps, h.vy_mps - r.vy_mps, r.vel_xx, r.vel_xy, r.vel_yy,
                         config_.min_speed_sigma_mps);
 }
@@ -70,15 +74,17 @@ void PeopleBelief::draw_slot(int slot, const PersonReport& r, hal::Random& rng) 
   const double reliable = 1.0 - config_.awareness_error;
   for (std::uint32_t n = 0; n < config_.particles; ++n) {
     PersonHypothesis& h = particles_[n][static_cast<std::size_t>(slot)];
-    draw_gaussian(r.x_m, r.y_m, r.pos_xx, r.pos_xy, r.pos_yy, config_.min_sigma_m, rng, h.x_m, h.y_m);
-    draw_gaussian(r.vx_mps, r.vy_mps, r.vel_xx, r.vel_xy, r.vel_yy, config_.min_speed_sigma_mps, rng, h.vx_mps,
-                  h.vy_mps);
+    draw_gaussian(r.x_m, r.y_m, r.pos_xx, r.pos_xy, r.pos_yy, config_.min_sigma_m, rng, h.x_m,
+                  h.y_m);
+    draw_gaussian(r.vx_mps, r.vy_mps, r.vel_xx, r.vel_xy, r.vel_yy, config_.min_speed_sigma_mps,
+                  rng, h.vx_mps, h.vy_mps);
     h.aware = static_cast<std::uint8_t>((rng.uniform() < reliable) == r.aware);
     h.present = 1;
   }
 }
 
-PeopleBelief::UpdateStats PeopleBelief::update(std::span<const PersonReport> reports, double dt_s, hal::Random& rng) {
+PeopleBelief::UpdateStats PeopleBelief::update(std::span<const PersonReport> reports, double dt_s,
+                                               hal::Random& rng) {
   UpdateStats stats;
   const std::uint32_t K = config_.particles;
   if (reports.size() > kMaxPeople) reports = reports.first(kMaxPeople);
@@ -91,7 +97,8 @@ PeopleBelief::UpdateStats PeopleBelief::update(std::span<const PersonReport> rep
 
   // Lost tracks free their slots; the other people's hypotheses stay as they are.
   for (int s = 0; s < kMaxPeople; ++s) {
-    if (slot_ids_[static_cast<std::size_t>(s)] == kFree || report_of(slot_ids_[static_cast<std::size_t>(s)]) != nullptr) {
+    if (slot_ids_[static_cast<std::size_t>(s)] == kFree ||
+        report_of(slot_ids_[static_cast<std::size_t>(s)]) != nullptr) {
       continue;
     }
     slot_ids_[static_cast<std::size_t>(s)] = kFree;
@@ -116,7 +123,8 @@ PeopleBelief::UpdateStats PeopleBelief::update(std::span<const PersonReport> rep
   }
 
   // New tracks take free slots, drawn from the report; a slot no particle explains is drawn anew.
-  std::array<const PersonReport*, kMaxPeople> weigh{};  // the reports that weigh this cycle, by slot
+  std::array<const PersonReport*, kMaxPeople>
+      weigh{};  // the reports that weigh this cycle, by slot
   for (const PersonReport& r : reports) {
     int slot = -1;
     for (int s = 0; s < kMaxPeople; ++s) {

@@ -82,9 +82,11 @@ hal::Status decode_pgm(std::string_view bytes, const char* name, std::uint64_t m
                        static_cast<unsigned long long>(max_value));
   }
   if (width * height > max_pixels) {
-    return Error::make(ErrorCode::kCapacity, "%s: %llux%llu pixels, more than the %llu this map "
-                       "loader holds: downsample the image", name,
-                       static_cast<unsigned long long>(width), static_cast<unsigned long long>(height),
+    return Error::make(ErrorCode::kCapacity,
+                       "%s: %llux%llu pixels, more than the %llu this map "
+                       "loader holds: downsample the image",
+                       name, static_cast<unsigned long long>(width),
+                       static_cast<unsigned long long>(height),
                        static_cast<unsigned long long>(max_pixels));
   }
   out.width = static_cast<std::uint32_t>(width);

@@ -5,8 +5,8 @@
 
 namespace socnav::planner {
 
-hal::Status PlanningGrid::set_shape(std::uint32_t width, std::uint32_t height,
-                                    double resolution_m, double origin_x_m, double origin_y_m) {
+hal::Status PlanningGrid::set_shape(std::uint32_t width, std::uint32_t height, double resolution_m,
+                                    double origin_x_m, double origin_y_m) {
   if (width == 0 || height == 0 || width > kMaxSide || height > kMaxSide) {
     return hal::Error::make(hal::ErrorCode::kCapacity,
                             "planning grid of %ux%u cells: must be non-empty and at most %ux%u "
@@ -93,8 +93,10 @@ bool PlanningGrid::move_allowed(GridCell c, std::size_t m) const {
 bool PlanningGrid::mark_person(double x_m, double y_m, double radius_m) {
   const GridCell lo = cell_at(x_m - radius_m, y_m - radius_m);
   const GridCell hi = cell_at(x_m + radius_m, y_m + radius_m);
-  for (std::int32_t j = std::max(lo.j, 0); j <= std::min(hi.j, static_cast<std::int32_t>(height_) - 1); ++j) {
-    for (std::int32_t i = std::max(lo.i, 0); i <= std::min(hi.i, static_cast<std::int32_t>(width_) - 1); ++i) {
+  for (std::int32_t j = std::max(lo.j, 0);
+       j <= std::min(hi.j, static_cast<std::int32_t>(height_) - 1); ++j) {
+    for (std::int32_t i = std::max(lo.i, 0);
+         i <= std::min(hi.i, static_cast<std::int32_t>(width_) - 1); ++i) {
       const GridCell c{i, j};
       const std::uint32_t k = index(c);
       if (obstacle_[k] != 0 || person_[k] != 0) continue;

@@ -1,11 +1,11 @@
 #include "socnav/planner/social_model.hpp"
 
-#include "socnav/planner/closest_approach.hpp"
-#include "socnav/planner/person_report.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+
+#include "socnav/planner/closest_approach.hpp"
+#include "socnav/planner/person_report.hpp"
 
 namespace socnav::planner {
 namespace {
@@ -35,7 +35,8 @@ bool SocialModel::set_path(std::span<const GridCell> cells) {
 
 GridCell SocialModel::cell_at(int index) const {
   if (path_length_ == 0) return {};
-  return path_[static_cast<std::size_t>(std::clamp<int>(index, 0, static_cast<int>(path_length_) - 1))];
+  return path_[static_cast<std::size_t>(
+      std::clamp<int>(index, 0, static_cast<int>(path_length_) - 1))];
 }
 
 bool SocialModel::collides(const State& s, int index) const {
@@ -98,8 +99,10 @@ bool SocialModel::step(State& s, despot::StepRandom& rng, int action, double& re
     // the end alone counts.
     double least = std::hypot(ti - robot.i, tj - robot.j);
     if (!yielded && std::max(std::abs(p.vi), std::abs(p.vj)) >= 2) {
-      least = std::min(least, closest_approach({1.0 * robot_was.i, 1.0 * robot_was.j, 1.0 * robot.i, 1.0 * robot.j},
-                                               {1.0 * p.i, 1.0 * p.j, 1.0 * (p.i + p.vi), 1.0 * (p.j + p.vj)}));
+      least = std::min(
+          least,
+          closest_approach({1.0 * robot_was.i, 1.0 * robot_was.j, 1.0 * robot.i, 1.0 * robot.j},
+                           {1.0 * p.i, 1.0 * p.j, 1.0 * (p.i + p.vi), 1.0 * (p.j + p.vj)}));
     }
     if (config_.cell_m * least < config_.collision_radius_m(p.aware != 0)) collided = true;
     p.i = static_cast<std::int16_t>(ti);
@@ -140,16 +143,22 @@ double SocialModel::observation_probability(const State& s, int, despot::Observa
   double probability = 1.0;
   for (int k = 0; k < kMaxPeople; ++k) {
     const Person& p = s.people[static_cast<std::size_t>(k)];
-    probability *= person_report_probability(person_code(obs, k), p.present != 0, p.aware != 0, config_, [&](int cell) {
-      const int di = cell / (2 * kWindowHalf + 1) - kWindowHalf, dj = cell % (2 * kWindowHalf + 1) - kWindowHalf;
-      const int off = std::abs(robot.i + di - p.i) + std::abs(robot.j + dj - p.j);
-      return off == 0 ? config_.observe_exact : off == 1 ? (1.0 - config_.observe_exact) / 4.0 : 0.0;
-    });
+    probability *= person_report_probability(
+        person_code(obs, k), p.present != 0, p.aware != 0, config_, [&](int cell) {
+          const int di = cell / (2 * kWindowHalf + 1) - kWindowHalf,
+                    dj = cell % (2 * kWindowHalf + 1) - kWindowHalf;
+          const int off = std::abs(robot.i + di - p.i) + std::abs(robot.j + dj - p.j);
+          return off == 0   ? config_.observe_exact
+                 : off == 1 ? (1.0 - config_.observe_exact) / 4.0
+                            : 0.0;
+        });
   }
   return probability;
 }
 
-SocialModel::State SocialModel::sample_initial(despot::StepRandom&) const { return State{}; }
+SocialModel::State SocialModel::sample_initial(despot::StepRandom&) const {
+  return State{};
+}
 
 double SocialModel::upper_bound(const State& s) const {
   const int remaining = static_cast<int>(path_length_) - 1 - s.index;

@@ -6,10 +6,12 @@
 
 namespace socnav::planner {
 
-bool walker_guard_holds(const BaseMotion& base, std::span<const PersonReport> people, const WalkerGuardConfig& config) {
+bool walker_guard_holds(const BaseMotion& base, std::span<const PersonReport> people,
+                        const WalkerGuardConfig& config) {
   if (!config.enabled || base.speed_mps <= 0.0) return false;
   const double t = config.horizon_s;
-  const Segment2 going{base.x_m, base.y_m, base.x_m + t * base.speed_mps * std::cos(base.heading_rad),
+  const Segment2 going{base.x_m, base.y_m,
+                       base.x_m + t * base.speed_mps * std::cos(base.heading_rad),
                        base.y_m + t * base.speed_mps * std::sin(base.heading_rad)};
   const Segment2 standing{base.x_m, base.y_m, base.x_m, base.y_m};
   const double walking2 = config.walking_mps * config.walking_mps;

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "socnav/firmware/executive.hpp"
-#include "socnav/sim/sim_session.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/hal/sim/sim_world.hpp"
+#include "socnav/sim/sim_session.hpp"
 
 namespace {
 

@@ -97,7 +97,8 @@ BENCHMARK(BM_TrackerUpdate)->Arg(1)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosec
 void BM_LaserPath(benchmark::State& state) {
   const int people = static_cast<int>(state.range(0));
   auto scans = std::make_unique<std::array<hal::LidarScan, 16>>();
-  for (std::size_t k = 0; k < scans->size(); ++k) render((*scans)[k], people, 0.1 * static_cast<double>(k));
+  for (std::size_t k = 0; k < scans->size(); ++k)
+    render((*scans)[k], people, 0.1 * static_cast<double>(k));
   auto path = std::make_unique<pc::LaserPeople>();
   std::size_t k = 0;
   for (auto _ : state) {

@@ -119,9 +119,15 @@ void run_mdp(benchmark::State& state, Fixture& f, double slip) {
   state.counters["sweeps"] = planner().stats().sweeps;
 }
 
-void BM_Dijkstra_Synthetic(benchmark::State& s) { run_dijkstra(s, synthetic(s.range(0))); }
-void BM_Mdp_Synthetic(benchmark::State& s) { run_mdp(s, synthetic(s.range(0)), 0.0); }
-void BM_MdpSlip10_Synthetic(benchmark::State& s) { run_mdp(s, synthetic(s.range(0)), 0.1); }
+void BM_Dijkstra_Synthetic(benchmark::State& s) {
+  run_dijkstra(s, synthetic(s.range(0)));
+}
+void BM_Mdp_Synthetic(benchmark::State& s) {
+  run_mdp(s, synthetic(s.range(0)), 0.0);
+}
+void BM_MdpSlip10_Synthetic(benchmark::State& s) {
+  run_mdp(s, synthetic(s.range(0)), 0.1);
+}
 BENCHMARK(BM_Dijkstra_Synthetic)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Mdp_Synthetic)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MdpSlip10_Synthetic)->Arg(256)->Unit(benchmark::kMillisecond);
@@ -137,7 +143,9 @@ void BM_Mdp_SharedMap(benchmark::State& s) {
   run_mdp(s, shared_map(kMapNames[s.range(0)], s.range(1) / 100.0), 0.0);
   s.SetLabel(kMapNames[s.range(0)]);
 }
-BENCHMARK(BM_Dijkstra_SharedMap)->ArgsProduct({{0, 1, 2, 3}, {75, 10}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Dijkstra_SharedMap)
+    ->ArgsProduct({{0, 1, 2, 3}, {75, 10}})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Mdp_SharedMap)->ArgsProduct({{0, 1, 2, 3}, {75, 10}})->Unit(benchmark::kMicrosecond);
 
 // The Avoid replan on the paper's 10 x 10 local window: a person two cells ahead on a straight

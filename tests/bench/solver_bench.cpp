@@ -43,7 +43,8 @@ void search_with_reuse(benchmark::State& state, const M& model) {
     benchmark::DoNotOptimize(solver->search(starts, 11, limits, stats));
     trials += stats.trials;
   }
-  state.counters["trials/s"] = benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
+  state.counters["trials/s"] =
+      benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
   state.counters["reused"] = stats.reused_rollouts;
 }
 

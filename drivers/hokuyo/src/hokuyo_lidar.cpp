@@ -30,11 +30,16 @@ std::int32_t status_number(std::string_view status) {
 
 const char* to_string(HokuyoLidar::Phase phase) {
   switch (phase) {
-    case HokuyoLidar::Phase::kIdle: return "idle";
-    case HokuyoLidar::Phase::kConnecting: return "connecting";
-    case HokuyoLidar::Phase::kHandshake: return "handshake";
-    case HokuyoLidar::Phase::kStreaming: return "streaming";
-    case HokuyoLidar::Phase::kPaused: return "paused";
+    case HokuyoLidar::Phase::kIdle:
+      return "idle";
+    case HokuyoLidar::Phase::kConnecting:
+      return "connecting";
+    case HokuyoLidar::Phase::kHandshake:
+      return "handshake";
+    case HokuyoLidar::Phase::kStreaming:
+      return "streaming";
+    case HokuyoLidar::Phase::kPaused:
+      return "paused";
   }
   return "?";
 }
@@ -148,15 +153,33 @@ void HokuyoLidar::start_connecting(hal::TimeNs now) {
 void HokuyoLidar::send_step(hal::TimeNs now) {
   const char* text = "";
   switch (step_) {
-    case Step::kQuit: text = "QT"; break;
-    case Step::kScip2: text = "SCIP2.0"; break;
-    case Step::kVersion: text = "VV"; break;
-    case Step::kParameters: text = "PP"; break;
-    case Step::kState: text = "II"; break;
-    case Step::kTimeEnter: text = "TM0"; break;
-    case Step::kTimeRead: text = "TM1"; break;
-    case Step::kTimeLeave: text = "TM2"; break;
-    case Step::kStream: text = stream_command_.c_str(); break;
+    case Step::kQuit:
+      text = "QT";
+      break;
+    case Step::kScip2:
+      text = "SCIP2.0";
+      break;
+    case Step::kVersion:
+      text = "VV";
+      break;
+    case Step::kParameters:
+      text = "PP";
+      break;
+    case Step::kState:
+      text = "II";
+      break;
+    case Step::kTimeEnter:
+      text = "TM0";
+      break;
+    case Step::kTimeRead:
+      text = "TM1";
+      break;
+    case Step::kTimeLeave:
+      text = "TM2";
+      break;
+    case Step::kStream:
+      text = stream_command_.c_str();
+      break;
   }
   hal::FixedString<40> line;
   line.format("%s\n", text);
@@ -200,8 +223,8 @@ void HokuyoLidar::handle_reply(std::string_view block, hal::TimeNs now) {
 }
 
 void HokuyoLidar::handle_handshake(const ScipReply& reply, hal::TimeNs now) {
-  const std::string_view expected[] = {"QT",  "SCIP2.0", "VV",  "PP", "II",
-                                       "TM0", "TM1",     "TM2", stream_command_.view()};
+  const std::string_view expected[] = {
+      "QT", "SCIP2.0", "VV", "PP", "II", "TM0", "TM1", "TM2", stream_command_.view()};
   if (reply.echo_command() != expected[static_cast<int>(step_)]) return;  // leftovers: drained
   const auto status_fault = [&](const char* what) {
     ++counters_.status_errors;
@@ -246,7 +269,8 @@ void HokuyoLidar::handle_handshake(const ScipReply& reply, hal::TimeNs now) {
     case Step::kTimeRead: {
       std::uint32_t sensor_ms = 0;
       if (!reply.status_is("00") || reply.line_count < 1 || reply.lines[0].size() != 5 ||
-          !line_checksum_ok(reply.lines[0]) || !decode_value(reply.lines[0].substr(0, 4), sensor_ms)) {
+          !line_checksum_ok(reply.lines[0]) ||
+          !decode_value(reply.lines[0].substr(0, 4), sensor_ms)) {
         status_fault("TM1");
         return;
       }
@@ -279,7 +303,7 @@ void HokuyoLidar::handle_handshake(const ScipReply& reply, hal::TimeNs now) {
 void HokuyoLidar::handle_stream(const ScipReply& reply, hal::TimeNs now) {
   ScanEcho echo;
   if (!parse_scan_echo(reply.echo, echo)) return;  // not ours (a late reply to something else)
-  if (reply.status_is("00")) return;                // the acknowledgement
+  if (reply.status_is("00")) return;               // the acknowledgement
   const auto bad_frame = [&](std::int32_t code) {
     ++health_.error_count;
     health_.last_error_code = code;
@@ -325,12 +349,14 @@ void HokuyoLidar::publish(const DecodedScan& scan, hal::TimeNs now) {
   const double back_step = static_cast<double>(p.front_step) - p.resolution / 2.0;
   const double first_beam_s = (r.start_step - back_step) / p.resolution * period_s;
   const double last_beam_s = (r.end_step - back_step) / p.resolution * period_s;
-  latest_.stamp_ns = clock_sync_.to_host(scan.timestamp_ms, now - static_cast<hal::TimeNs>(last_beam_s * 1e9)) +
-                     static_cast<hal::TimeNs>(first_beam_s * 1e9);
+  latest_.stamp_ns =
+      clock_sync_.to_host(scan.timestamp_ms, now - static_cast<hal::TimeNs>(last_beam_s * 1e9)) +
+      static_cast<hal::TimeNs>(first_beam_s * 1e9);
   std::uint32_t advance = 1;
   if (have_last_stamp_) {
     const std::uint32_t gap_ms = (scan.timestamp_ms - last_stamp_ms_) & (SensorClock::kWrap - 1);
-    advance = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(gap_ms / (period_s * 1e3))));
+    advance = std::max<std::uint32_t>(
+        1, static_cast<std::uint32_t>(std::lround(gap_ms / (period_s * 1e3))));
     counters_.missed_scans += advance - 1;
   }
   have_last_stamp_ = true;

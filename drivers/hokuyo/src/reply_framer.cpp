@@ -19,7 +19,9 @@ std::span<char> ReplyFramer::receive_space() {
   return {buffer_.data() + end_, buffer_.size() - end_};
 }
 
-void ReplyFramer::commit(std::size_t n) { end_ = std::min(buffer_.size(), end_ + n); }
+void ReplyFramer::commit(std::size_t n) {
+  end_ = std::min(buffer_.size(), end_ + n);
+}
 
 void ReplyFramer::append(std::string_view bytes) {
   while (!bytes.empty()) {

@@ -1,7 +1,6 @@
 #include "socnav/drivers/hokuyo/scip_emulator.hpp"
 
 #include <arpa/inet.h>
-#include <cerrno>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
@@ -9,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 
@@ -39,7 +39,8 @@ hal::Status ScipEmulator::start(const EmulatedSensor& sensor, hal::TimeNs now, s
   start_ns_ = now_ns_ = now;
   clock_base_ms_ = sensor.clock_start_ms;
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (listen_fd_ < 0) return hal::Error::make(hal::ErrorCode::kIo, "emulator socket: %s", std::strerror(errno));
+  if (listen_fd_ < 0)
+    return hal::Error::make(hal::ErrorCode::kIo, "emulator socket: %s", std::strerror(errno));
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   sockaddr_in at{};
@@ -52,7 +53,8 @@ hal::Status ScipEmulator::start(const EmulatedSensor& sensor, hal::TimeNs now, s
       ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&at), &length) != 0) {
     const int error = errno;
     stop();
-    return hal::Error::make(hal::ErrorCode::kIo, "emulator on port %u: %s", port, std::strerror(error));
+    return hal::Error::make(hal::ErrorCode::kIo, "emulator on port %u: %s", port,
+                            std::strerror(error));
   }
   port_ = ntohs(at.sin_port);
   return hal::Status::success();
@@ -73,7 +75,8 @@ void ScipEmulator::drop_connection() {
 }
 
 std::uint32_t ScipEmulator::sensor_ms(hal::TimeNs at) const {
-  const auto elapsed_ms = static_cast<std::uint64_t>(std::max<hal::TimeNs>(0, at - start_ns_) / hal::kNsPerMs);
+  const auto elapsed_ms =
+      static_cast<std::uint64_t>(std::max<hal::TimeNs>(0, at - start_ns_) / hal::kNsPerMs);
   return static_cast<std::uint32_t>((clock_base_ms_ + elapsed_ms) & (SensorClock::kWrap - 1));
 }
 
@@ -90,7 +93,8 @@ void ScipEmulator::service(hal::TimeNs now) {
   }
   // Commands: whole lines (LF, or CR LF).
   for (;;) {
-    const ssize_t n = ::recv(client_fd_, in_.data() + in_size_, in_.size() - in_size_, MSG_DONTWAIT);
+    const ssize_t n =
+        ::recv(client_fd_, in_.data() + in_size_, in_.size() - in_size_, MSG_DONTWAIT);
     if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
       drop_connection();  // the client went away
       return;
@@ -186,8 +190,9 @@ void ScipEmulator::handle_command(std::string_view line) {
     encode_value(sensor_ms(now_ns_), 4, time);
     queue_line_with_checksum(std::string_view(time, 4));
     queue("\n");
-  } else if (command.size() >= 2 && (command.substr(0, 2) == "MD" || command.substr(0, 2) == "ME" ||
-                                     command.substr(0, 2) == "GD" || command.substr(0, 2) == "GE")) {
+  } else if (command.size() >= 2 &&
+             (command.substr(0, 2) == "MD" || command.substr(0, 2) == "ME" ||
+              command.substr(0, 2) == "GD" || command.substr(0, 2) == "GE")) {
     const bool stream = command[0] == 'M';
     std::uint32_t start = 0, end = 0, cluster = 0, skip = 0, count = 0;
     if (command.size() != (stream ? 15u : 12u) || !digits(command.substr(2, 4), start)) {
@@ -225,7 +230,8 @@ void ScipEmulator::handle_command(std::string_view line) {
 }
 
 double ScipEmulator::seconds_after_first_beam(std::uint32_t step) const {
-  return (static_cast<double>(step) - sensor_.first_step) / sensor_.resolution * 60.0 / sensor_.scan_rpm;
+  return (static_cast<double>(step) - sensor_.first_step) / sensor_.resolution * 60.0 /
+         sensor_.scan_rpm;
 }
 
 void ScipEmulator::publish(const hal::LidarScan& scan) {
@@ -274,7 +280,8 @@ void ScipEmulator::queue_scan(const hal::LidarScan& scan, std::string_view echo,
   queue_header(echo, "99");
   // The timestamp is the time the beam pointing straight back passed, before the first step.
   const double back_step = sensor_.front_step - sensor_.resolution / 2.0;
-  const double back_s = -(sensor_.first_step - back_step) / sensor_.resolution * 60.0 / sensor_.scan_rpm;
+  const double back_s =
+      -(sensor_.first_step - back_step) / sensor_.resolution * 60.0 / sensor_.scan_rpm;
   char stamp[4];
   encode_value(sensor_ms(scan.stamp_ns + static_cast<hal::TimeNs>(back_s * 1e9)), 4, stamp);
   queue_line_with_checksum(std::string_view(stamp, 4));
@@ -363,7 +370,8 @@ void ScipEmulator::queue(std::string_view bytes) {
 
 void ScipEmulator::flush() {
   if (client_fd_ < 0 || out_size_ == 0) return;
-  const std::size_t n = write_chunk_ > 0 ? std::min<std::size_t>(write_chunk_, out_size_) : out_size_;
+  const std::size_t n =
+      write_chunk_ > 0 ? std::min<std::size_t>(write_chunk_, out_size_) : out_size_;
   const ssize_t sent = ::send(client_fd_, out_.data(), n, MSG_DONTWAIT | MSG_NOSIGNAL);
   if (sent < 0) {
     if (errno != EAGAIN && errno != EWOULDBLOCK) drop_connection();

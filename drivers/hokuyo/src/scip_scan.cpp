@@ -20,11 +20,16 @@ bool decimal(std::string_view digits, std::uint32_t& value) {
 
 const char* to_string(ScanDecode result) {
   switch (result) {
-    case ScanDecode::kOk: return "ok";
-    case ScanDecode::kNoTimestamp: return "malformed timestamp line";
-    case ScanDecode::kChecksum: return "checksum mismatch";
-    case ScanDecode::kBadCharacter: return "character outside the encoding";
-    case ScanDecode::kWrongLength: return "wrong number of values";
+    case ScanDecode::kOk:
+      return "ok";
+    case ScanDecode::kNoTimestamp:
+      return "malformed timestamp line";
+    case ScanDecode::kChecksum:
+      return "checksum mismatch";
+    case ScanDecode::kBadCharacter:
+      return "character outside the encoding";
+    case ScanDecode::kWrongLength:
+      return "wrong number of values";
   }
   return "?";
 }
@@ -35,7 +40,8 @@ ScanDecode decode_scan(const ScipReply& reply, const ScanRequest& request, Decod
   out.count = 0;
   if (reply.line_count == 0 || reply.lines[0].size() != 5) return ScanDecode::kNoTimestamp;
   if (!line_checksum_ok(reply.lines[0])) return ScanDecode::kChecksum;
-  if (!decode_value(reply.lines[0].substr(0, 4), out.timestamp_ms)) return ScanDecode::kBadCharacter;
+  if (!decode_value(reply.lines[0].substr(0, 4), out.timestamp_ms))
+    return ScanDecode::kBadCharacter;
 
   const std::uint32_t width = request.with_intensity ? 6 : 3;
   const std::uint32_t expected = request.value_count();

@@ -22,9 +22,8 @@ hal::Status each_info_line(const ScipReply& reply, const char* command, Visit&& 
   for (std::uint32_t i = 0; i < reply.line_count; ++i) {
     std::string_view key, value;
     if (!parse_info_line(reply.lines[i], key, value)) {
-      return Error::make(ErrorCode::kParseError, "%s: line %u '%.*s' is not KEY:VALUE;sum",
-                         command, i + 1, static_cast<int>(reply.lines[i].size()),
-                         reply.lines[i].data());
+      return Error::make(ErrorCode::kParseError, "%s: line %u '%.*s' is not KEY:VALUE;sum", command,
+                         i + 1, static_cast<int>(reply.lines[i].size()), reply.lines[i].data());
     }
     visit(key, value);
   }

@@ -1,7 +1,6 @@
 #include "socnav/drivers/hokuyo/tcp_client.hpp"
 
 #include <arpa/inet.h>
-#include <cerrno>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
@@ -9,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
 
 #include "socnav/hal/fixed_string.hpp"
@@ -29,8 +29,8 @@ hal::Status TcpClient::start_connect(std::string_view address, std::uint16_t por
   to.sin_family = AF_INET;
   to.sin_port = htons(port);
   if (inet_pton(AF_INET, text.c_str(), &to.sin_addr) != 1) {
-    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
-                            "'%s' is not a numeric IPv4 address", text.c_str());
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument, "'%s' is not a numeric IPv4 address",
+                            text.c_str());
   }
   fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) {

@@ -21,7 +21,9 @@ bool parse_ipv4(std::string_view text, std::uint32_t& address) {
   return true;
 }
 
-bool is_loopback(std::uint32_t address) { return (address >> 24) == 127; }
+bool is_loopback(std::uint32_t address) {
+  return (address >> 24) == 127;
+}
 
 hal::Status UdpCommandLink::open(std::string_view address, std::uint16_t port) {
   close();
@@ -33,7 +35,8 @@ hal::Status UdpCommandLink::open(std::string_view address, std::uint16_t port) {
   }
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) {
-    return hal::Error::make(hal::ErrorCode::kIo, "command channel: socket: %s", std::strerror(errno));
+    return hal::Error::make(hal::ErrorCode::kIo, "command channel: socket: %s",
+                            std::strerror(errno));
   }
   sockaddr_in local{};
   local.sin_family = AF_INET;

@@ -33,16 +33,18 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
     const double n = static_cast<double>(s.runs_with_steps);
     s.steps_mean = sum / n;
     s.time_to_goal_mean_s = time_sum / n;
-    s.steps_std = s.runs_with_steps > 1
-                      ? std::sqrt(std::max(0.0, (sum_sq - n * s.steps_mean * s.steps_mean) / (n - 1)))
-                      : 0.0;
+    s.steps_std =
+        s.runs_with_steps > 1
+            ? std::sqrt(std::max(0.0, (sum_sq - n * s.steps_mean * s.steps_mean) / (n - 1)))
+            : 0.0;
   } else {
     s.steps_mean = s.steps_std = s.time_to_goal_mean_s = std::nan("");
   }
   s.wait_distance_aware_mean_m = aware.mean_m();
   s.wait_distance_non_aware_mean_m = non_aware.mean_m();
   s.wait_distance_aware_known_mean_m = known.mean_m();
-  s.wait_distance_aware_unknown_mean_m = WaitDistance{aware.sum_m - known.sum_m, aware.cycles - known.cycles}.mean_m();
+  s.wait_distance_aware_unknown_mean_m =
+      WaitDistance{aware.sum_m - known.sum_m, aware.cycles - known.cycles}.mean_m();
   s.wait_distance_looking_mean_m = looking.mean_m();
   s.wait_distance_not_looking_mean_m = not_looking.mean_m();
   return s;

@@ -15,13 +15,14 @@ constexpr const char* kPersonColours[] = {"#c82828", "#28a03c", "#2850c8", "#c8a
 struct Frame {
   double origin_x_m, origin_y_m, height_m;
   double x(double x_m) const { return kMarginPx + (x_m - origin_x_m) * kPixelsPerMetre; }
-  double y(double y_m) const { return kMarginPx + (height_m - (y_m - origin_y_m)) * kPixelsPerMetre; }
+  double y(double y_m) const {
+    return kMarginPx + (height_m - (y_m - origin_y_m)) * kPixelsPerMetre;
+  }
 };
 
 }  // namespace
 
-hal::Status write_run_svg(const char* path, const SimSession& session,
-                          const SimRunResult& result) {
+hal::Status write_run_svg(const char* path, const SimSession& session, const SimRunResult& result) {
   std::FILE* out = std::fopen(path, "w");
   if (out == nullptr) {
     return hal::Error::make(hal::ErrorCode::kIo, "%s: cannot write: %s", path,
@@ -61,14 +62,16 @@ hal::Status write_run_svg(const char* path, const SimSession& session,
   if (draw_grid) {
     for (std::uint32_t i = 0; i <= map.width(); ++i) {
       const double x = f.x(map.origin_x_m() + i * res);
-      std::fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
-                        "stroke=\"#dddddd\" stroke-width=\"0.5\"/>\n",
+      std::fprintf(out,
+                   "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                   "stroke=\"#dddddd\" stroke-width=\"0.5\"/>\n",
                    x, f.y(map.origin_y_m()), x, f.y(map.origin_y_m() + map.height() * res));
     }
     for (std::uint32_t j = 0; j <= map.height(); ++j) {
       const double y = f.y(map.origin_y_m() + j * res);
-      std::fprintf(out, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
-                        "stroke=\"#dddddd\" stroke-width=\"0.5\"/>\n",
+      std::fprintf(out,
+                   "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                   "stroke=\"#dddddd\" stroke-width=\"0.5\"/>\n",
                    f.x(map.origin_x_m()), y, f.x(map.origin_x_m() + map.width() * res), y);
     }
   }
@@ -84,8 +87,10 @@ hal::Status write_run_svg(const char* path, const SimSession& session,
   for (std::size_t k = 0; k < people.size(); ++k) {
     const auto& points = session.trail(k).points;
     const char* colour = kPersonColours[k % std::size(kPersonColours)];
-    std::fprintf(out, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" "
-                      "stroke-dasharray=\"4 2\" points=\"", colour);
+    std::fprintf(out,
+                 "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\" "
+                 "stroke-dasharray=\"4 2\" points=\"",
+                 colour);
     for (std::size_t n = 0; n < points.size(); ++n) {
       std::fprintf(out, "%.1f,%.1f ", f.x(points[n].x_m), f.y(points[n].y_m));
     }

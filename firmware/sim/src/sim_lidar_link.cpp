@@ -31,7 +31,8 @@ hal::Status SimLidarLink::begin_run() {
   }
   if (!driver_.streaming()) {
     return hal::Error::make(hal::ErrorCode::kUnavailable, "lidar through SCIP: %.*s",
-                            static_cast<int>(driver_.last_error().size()), driver_.last_error().data());
+                            static_cast<int>(driver_.last_error().size()),
+                            driver_.last_error().data());
   }
   served_sequence_ = world_.lidar().latest().sequence;
   emulator_.publish(world_.lidar().latest());
@@ -56,7 +57,8 @@ void SimLidarLink::step_world(hal::TimeNs dt_ns) {
     world_.step(chunk);
     done += chunk;
     // An unplugged simulated sensor is a link that goes down, as the driver sees a real one.
-    if (world_.lidar().health().state == hal::DeviceState::kDisconnected) emulator_.drop_connection();
+    if (world_.lidar().health().state == hal::DeviceState::kDisconnected)
+      emulator_.drop_connection();
     emulator_.service(world_.clock().now_ns());  // sends the scans finished by now
     publish_new_scan();
   }

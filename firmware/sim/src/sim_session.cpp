@@ -21,8 +21,8 @@ hal::sim::WorldSettings world_settings(const Config& config) {
 }
 
 SimSession::SimSession()
-    : io_{&lidar_link_, &world_.camera(), &world_.camera(), &world_.base(), &world_.clock(),
-          &timing_clock_, &command_link_},
+    : io_{&lidar_link_,    &world_.camera(), &world_.camera(), &world_.base(),
+          &world_.clock(), &timing_clock_,   &command_link_},
       firmware_(io_) {}
 
 hal::Status SimSession::init(const Config& config, hal::CommandLink* operator_link) {
@@ -82,9 +82,9 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
         map_cells_[std::size_t{j} * m.width() + i] = m.cell_occupied(i, j) ? 1 : 0;
       }
     }
-    hal::Status set = nav.set_map(m.width(), m.height(), m.resolution_m(), m.origin_x_m(),
-                                  m.origin_y_m(),
-                                  {map_cells_.data(), std::size_t{m.width()} * m.height()});
+    hal::Status set =
+        nav.set_map(m.width(), m.height(), m.resolution_m(), m.origin_x_m(), m.origin_y_m(),
+                    {map_cells_.data(), std::size_t{m.width()} * m.height()});
     if (!set) return set;
     map_loaded_ = false;  // the cells now hold the built-in map, not a loaded one
   }
@@ -138,7 +138,8 @@ void SimSession::run_cycle(SimRunResult& result, hal::TimeNs scheduled_start_ns)
   firmware_.run_cycle(scheduled_start_ns);
   record_wait(result);
   const auto people = world_.people();
-  for (std::size_t k = 0; k < people.size(); ++k) (void)trails_[k].points.push(people[k].position());
+  for (std::size_t k = 0; k < people.size(); ++k)
+    (void)trails_[k].points.push(people[k].position());
   const hal::alloc::Scope step_allocations;
   lidar_link_.step_world(period_ns);
   world_allocations_ += step_allocations.allocations();
@@ -150,7 +151,8 @@ void SimSession::finish_result(SimRunResult& result) const {
   result.reached_goal = stats.reached_goal;
   result.goal_time_s = hal::ns_to_s(stats.goal_time_ns);
   result.cycles_to_goal = stats.reached_goal ? result.cycles : 0;
-  const double step_s = firmware_.config().planner.resolution_m / firmware_.config().robot.max_speed_mps;
+  const double step_s =
+      firmware_.config().planner.resolution_m / firmware_.config().robot.max_speed_mps;
   result.steps_to_goal = stats.reached_goal ? result.goal_time_s / step_s : 0.0;
   result.person_collisions = stats.person_collisions;
   result.person_collisions_driven = stats.person_collisions_driven;
@@ -211,7 +213,8 @@ void SimSession::integrate_true_gaze() {
     }
     (void)true_gaze_.try_push_back(sample);  // the same capacity as the scenario's people
   }
-  eye_contact_.update(true_gaze_.span(), hal::ns_to_s(hal::us_to_ns(firmware_.config().loop.period_us)));
+  eye_contact_.update(true_gaze_.span(),
+                      hal::ns_to_s(hal::us_to_ns(firmware_.config().loop.period_us)));
 }
 
 hal::Status SimSession::run(const hal::sim::Scenario& scenario, std::uint64_t seed,

@@ -25,20 +25,23 @@ hal::Result<std::vector<TrajectoryPoint>> load_trajectories(const char* path, do
     ++row;
     double frame = 0.0, person = 0.0, x = 0.0, y = 0.0, z = 0.0;
     if (line[0] == '#' || line[0] == '\n') continue;
-    const bool parsed = layout == TrajectoryLayout::kObsmat
-                            ? std::sscanf(line, "%lf %lf %lf %lf %lf", &frame, &person, &x, &z, &y) == 5
-                            : std::sscanf(line, "%lf %lf %lf %lf", &frame, &person, &x, &y) == 4;
+    const bool parsed =
+        layout == TrajectoryLayout::kObsmat
+            ? std::sscanf(line, "%lf %lf %lf %lf %lf", &frame, &person, &x, &z, &y) == 5
+            : std::sscanf(line, "%lf %lf %lf %lf", &frame, &person, &x, &y) == 4;
     if (!parsed || person < 0) {
       std::fclose(in);
-      return hal::Error::make(hal::ErrorCode::kParseError, "%s:%d: not '%s'", path, row,
-                              layout == TrajectoryLayout::kObsmat ? "frame person x z y ..." : "frame person x y");
+      return hal::Error::make(
+          hal::ErrorCode::kParseError, "%s:%d: not '%s'", path, row,
+          layout == TrajectoryLayout::kObsmat ? "frame person x z y ..." : "frame person x y");
     }
     points.push_back({frame * frame_period_s, static_cast<std::uint32_t>(person), x, y});
   }
   std::fclose(in);
   if (points.empty()) return hal::Error::make(hal::ErrorCode::kParseError, "%s: no rows", path);
-  std::stable_sort(points.begin(), points.end(),
-                   [](const TrajectoryPoint& a, const TrajectoryPoint& b) { return a.time_s < b.time_s; });
+  std::stable_sort(
+      points.begin(), points.end(),
+      [](const TrajectoryPoint& a, const TrajectoryPoint& b) { return a.time_s < b.time_s; });
   return points;
 }
 
@@ -156,7 +159,8 @@ TrajectoryEvalResult evaluate_laser_path(const std::vector<TrajectoryPoint>& poi
         const float r = scan->ranges_m[i];
         if (!std::isfinite(r)) continue;
         const double a = scan->angle_rad(i);
-        hits += std::hypot(sensor.x_m + r * std::cos(a) - person.x_m, sensor.y_m + r * std::sin(a) - person.y_m) < 0.3;
+        hits += std::hypot(sensor.x_m + r * std::cos(a) - person.x_m,
+                           sensor.y_m + r * std::sin(a) - person.y_m) < 0.3;
       }
       if (hits < 3) continue;
       ++result.visible;

@@ -6,8 +6,8 @@ namespace socnav::hal::sim {
 
 // Distance along the unit ray (sx, sy) + t (dx, dy) to the circle of radius r at (cx, cy), or a
 // negative value when the ray misses it or starts inside it.
-inline double ray_circle_distance(double sx, double sy, double dx, double dy, double cx,
-                                  double cy, double r) {
+inline double ray_circle_distance(double sx, double sy, double dx, double dy, double cx, double cy,
+                                  double r) {
   const double ox = cx - sx;
   const double oy = cy - sy;
   const double along = ox * dx + oy * dy;
@@ -19,6 +19,8 @@ inline double ray_circle_distance(double sx, double sy, double dx, double dy, do
 }
 
 // Wraps an angle to [-pi, pi).
-inline double wrap_angle(double a) { return std::remainder(a, 2.0 * 3.14159265358979323846); }
+inline double wrap_angle(double a) {
+  return std::remainder(a, 2.0 * 3.14159265358979323846);
+}
 
 }  // namespace socnav::hal::sim

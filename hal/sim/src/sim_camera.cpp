@@ -18,7 +18,7 @@ constexpr Rgb kWallColour{200, 200, 190};
 constexpr Rgb kFloorColour{110, 100, 90};
 constexpr Rgb kSkyColour{0, 0, 0};
 // One clothing colour per person, so a later colour-based test can tell people apart.
-constexpr Rgb kPersonColours[] = {{200, 40, 40}, {40, 160, 60}, {40, 80, 200}, {200, 160, 30},
+constexpr Rgb kPersonColours[] = {{200, 40, 40},  {40, 160, 60},  {40, 80, 200},  {200, 160, 30},
                                   {150, 50, 160}, {30, 160, 170}, {220, 110, 40}, {90, 90, 90}};
 
 Rgb shade(Rgb c, double depth_m) {
@@ -34,10 +34,12 @@ void SimCamera::reset(const CameraModel& model, std::uint64_t noise_seed) {
   model_.width_px = std::min(model_.width_px, RgbdFrame::kMaxWidthPx);
   model_.height_px = std::min(model_.height_px, RgbdFrame::kMaxHeightPx);
   const double f = 0.5 * model_.width_px / std::tan(0.5 * model_.horizontal_fov_rad);
-  intrinsics_ = CameraIntrinsics{static_cast<float>(f), static_cast<float>(f),
+  intrinsics_ = CameraIntrinsics{static_cast<float>(f),
+                                 static_cast<float>(f),
                                  0.5f * static_cast<float>(model_.width_px) - 0.5f,
                                  0.5f * static_cast<float>(model_.height_px) - 0.5f,
-                                 model_.width_px, model_.height_px};
+                                 model_.width_px,
+                                 model_.height_px};
   latest_.intrinsics = intrinsics_;
   visible_.clear();
   link_.reset();
@@ -45,8 +47,8 @@ void SimCamera::reset(const CameraModel& model, std::uint64_t noise_seed) {
   detector_noise_ = Random(noise_seed);
 }
 
-void SimCamera::render(const SimMap& map, std::span<const SimPerson> people,
-                       const RobotPose& robot, TimeNs stamp_ns, bool with_image) {
+void SimCamera::render(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot,
+                       TimeNs stamp_ns, bool with_image) {
   if (!link_.delivering()) return;
   latest_.stamp_ns = stamp_ns;
   latest_.sequence = static_cast<std::uint32_t>(stamp_ns / model_.period_ns);
@@ -76,8 +78,8 @@ void SimCamera::render_image(const SimMap& map, std::span<const SimPerson> peopl
     std::size_t person_index = 0;
     for (std::size_t k = 0; k < people.size(); ++k) {
       const Point2 p = people[k].position();
-      const double t = ray_circle_distance(robot.x_m, robot.y_m, dx, dy, p.x_m, p.y_m,
-                                           SimPerson::kBodyRadiusM);
+      const double t =
+          ray_circle_distance(robot.x_m, robot.y_m, dx, dy, p.x_m, p.y_m, SimPerson::kBodyRadiusM);
       if (t > 0.0 && (person_h < 0.0 || t < person_h)) {
         person_h = t;
         person_index = k;
@@ -86,16 +88,15 @@ void SimCamera::render_image(const SimMap& map, std::span<const SimPerson> peopl
     const double wall_z = wall_h >= 0.0 ? wall_h / norm : -1.0;  // forward depth of the wall
     const double person_z = person_h >= 0.0 ? person_h / norm : -1.0;
     const Rgb person_colour =
-        kPersonColours[people.empty() ? 0
-                                      : people[person_index].id() % std::size(kPersonColours)];
+        kPersonColours[people.empty() ? 0 : people[person_index].id() % std::size(kPersonColours)];
 
     for (std::uint16_t v = 0; v < model_.height_px; ++v) {
       const double b = (cy - v) / fy;
       double depth = -1.0;
       Rgb colour = kSkyColour;
       const auto height_at = [&](double z) { return model_.height_m + z * b; };
-      if (person_z > 0.0 && (wall_z < 0.0 || person_z < wall_z) &&
-          height_at(person_z) >= 0.0 && height_at(person_z) <= SimPerson::kHeightM) {
+      if (person_z > 0.0 && (wall_z < 0.0 || person_z < wall_z) && height_at(person_z) >= 0.0 &&
+          height_at(person_z) <= SimPerson::kHeightM) {
         depth = person_z;
         colour = person_colour;
       } else if (b < 0.0 && (wall_z < 0.0 || model_.height_m / -b < wall_z)) {

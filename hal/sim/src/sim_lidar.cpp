@@ -22,8 +22,8 @@ void SimLidar::reset(const LidarModel& model, std::uint64_t seed) {
   link_.reset();
 }
 
-void SimLidar::render(const SimMap& map, std::span<const SimPerson> people,
-                      const RobotPose& robot, TimeNs stamp_ns) {
+void SimLidar::render(const SimMap& map, std::span<const SimPerson> people, const RobotPose& robot,
+                      TimeNs stamp_ns) {
   if (!link_.delivering()) return;
   const double c = std::cos(robot.yaw_rad);
   const double s = std::sin(robot.yaw_rad);

@@ -24,8 +24,9 @@ Status SimMap::assign(std::uint32_t width, std::uint32_t height, double resoluti
                       double origin_x_m, double origin_y_m,
                       std::span<const std::uint8_t> occupied) {
   if (width == 0 || height == 0 || std::uint64_t{width} * height > kMaxCells) {
-    return Error::make(ErrorCode::kCapacity, "sim map %ux%u cells: must be non-empty and at most %u",
-                       width, height, kMaxCells);
+    return Error::make(ErrorCode::kCapacity,
+                       "sim map %ux%u cells: must be non-empty and at most %u", width, height,
+                       kMaxCells);
   }
   if (occupied.size() != std::size_t{width} * height) {
     return Error::make(ErrorCode::kInvalidArgument, "sim map: %zu cells given for %ux%u",

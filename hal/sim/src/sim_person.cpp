@@ -64,7 +64,8 @@ void SimPerson::steer_random(const SimMap& map, const Disc* robot, double dt_s) 
     // Into the robot only when moving away from it (a wanderer already too close backs off).
     const bool towards_robot =
         robot != nullptr &&
-        std::hypot(ax - robot->centre.x_m, ay - robot->centre.y_m) < robot->radius_m + kBodyRadiusM &&
+        std::hypot(ax - robot->centre.x_m, ay - robot->centre.y_m) <
+            robot->radius_m + kBodyRadiusM &&
         std::hypot(ax - robot->centre.x_m, ay - robot->centre.y_m) <
             std::hypot(position_.x_m - robot->centre.x_m, position_.y_m - robot->centre.y_m);
     if (!map.disc_collides(ax, ay, kBodyRadiusM) && !towards_robot) {
@@ -80,10 +81,17 @@ void SimPerson::steer_random(const SimMap& map, const Disc* robot, double dt_s) 
 void SimPerson::step(TimeNs dt_ns, const SimMap& map, const Disc* robot) {
   const double dt_s = ns_to_s(dt_ns);
   switch (spec_.mode) {
-    case WalkMode::kStand: velocity_ = {}; break;
-    case WalkMode::kWaypoints: steer_waypoints(); break;
-    case WalkMode::kRandom: steer_random(map, robot, dt_s); break;
-    case WalkMode::kReplay: return;  // moved by move_to()
+    case WalkMode::kStand:
+      velocity_ = {};
+      break;
+    case WalkMode::kWaypoints:
+      steer_waypoints();
+      break;
+    case WalkMode::kRandom:
+      steer_random(map, robot, dt_s);
+      break;
+    case WalkMode::kReplay:
+      return;  // moved by move_to()
   }
   position_.x_m += velocity_.x_m * dt_s;
   position_.y_m += velocity_.y_m * dt_s;

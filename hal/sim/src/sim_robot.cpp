@@ -43,6 +43,8 @@ void SimRobot::accept(const RobotPose& pose) {
   pose_ = pose;
 }
 
-void SimRobot::halt() { v_mps_ = w_radps_ = 0.0; }
+void SimRobot::halt() {
+  v_mps_ = w_radps_ = 0.0;
+}
 
 }  // namespace socnav::hal::sim

@@ -27,8 +27,7 @@ TimeNs last_tick_in(TimeNs from_ns, TimeNs to_ns, TimeNs period_ns) {
 
 }  // namespace
 
-Status SimWorld::load(const Scenario& scenario, const WorldSettings& settings,
-                      std::uint64_t seed) {
+Status SimWorld::load(const Scenario& scenario, const WorldSettings& settings, std::uint64_t seed) {
   if (settings.physics_step_ns <= 0 || settings.lidar.period_ns <= 0 ||
       settings.camera.period_ns <= 0) {
     return Error::make(ErrorCode::kInvalidArgument,
@@ -94,7 +93,8 @@ void SimWorld::step_physics(TimeNs dt_ns) {
     person.hold_at(before);
     // A robot that stands still is not going to pass: they walk round it instead, sideways to
     // it on the side their way leads, as people do round anything standing in a corridor.
-    if (std::abs(robot_.v_mps()) < kStandingRobotMps) step_round(person, before, wanted, robot, dt_ns);
+    if (std::abs(robot_.v_mps()) < kStandingRobotMps)
+      step_round(person, before, wanted, robot, dt_ns);
   }
   move_robot(dt_ns);
   clock_.advance(dt_ns);
@@ -107,7 +107,8 @@ void SimWorld::step_physics(TimeNs dt_ns) {
   }
 }
 
-void SimWorld::step_round(SimPerson& person, Point2 from, Point2 wanted, const RobotPose& robot, TimeNs dt_ns) {
+void SimWorld::step_round(SimPerson& person, Point2 from, Point2 wanted, const RobotPose& robot,
+                          TimeNs dt_ns) {
   const double ux = from.x_m - robot.x_m, uy = from.y_m - robot.y_m;
   const double gap = std::hypot(ux, uy);
   const double stride = std::hypot(wanted.x_m - from.x_m, wanted.y_m - from.y_m);

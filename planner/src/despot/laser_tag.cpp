@@ -9,7 +9,9 @@ namespace {
 constexpr int kBeamDx[LaserTag::kBeams] = {0, 0, 1, -1, 1, 1, -1, -1};  // N S E W NE SE SW NW
 constexpr int kBeamDy[LaserTag::kBeams] = {1, -1, 0, 0, 1, -1, -1, 1};
 
-double normal_cdf(double x, double sigma) { return 0.5 * std::erfc(-x / (sigma * std::sqrt(2.0))); }
+double normal_cdf(double x, double sigma) {
+  return 0.5 * std::erfc(-x / (sigma * std::sqrt(2.0)));
+}
 
 }  // namespace
 
@@ -27,12 +29,14 @@ LaserTag::LaserTag(std::uint64_t layout_seed) {
     }
     floor_.build(kWidth, kHeight, std::string_view(rows.data(), rows.size()));
     connected = true;
-    for (int c = 1; c < floor_.cell_count() && connected; ++c) connected = floor_.distance(0, c) != 0xFF;
+    for (int c = 1; c < floor_.cell_count() && connected; ++c)
+      connected = floor_.distance(0, c) != 0xFF;
   }
   for (int c = 0; c < floor_.cell_count(); ++c) {
     for (int beam = 0; beam < kBeams; ++beam) {
       int steps = 1;
-      while (!blocked(floor_.x_of(c) + steps * kBeamDx[beam], floor_.y_of(c) + steps * kBeamDy[beam])) {
+      while (!blocked(floor_.x_of(c) + steps * kBeamDx[beam],
+                      floor_.y_of(c) + steps * kBeamDy[beam])) {
         ++steps;
       }
       wall_steps_[c][beam] = static_cast<std::uint8_t>(steps);
@@ -98,7 +102,8 @@ double LaserTag::observation_probability(const State& s, int, Observation obs) c
 
 LaserTag::State LaserTag::sample_initial(StepRandom& rng) const {
   const auto cells = static_cast<std::uint32_t>(floor_.cell_count());
-  return State{static_cast<std::uint8_t>(rng.below(cells)), static_cast<std::uint8_t>(rng.below(cells))};
+  return State{static_cast<std::uint8_t>(rng.below(cells)),
+               static_cast<std::uint8_t>(rng.below(cells))};
 }
 
 }  // namespace socnav::planner::despot

@@ -21,7 +21,9 @@ constexpr std::int8_t kLayout1515[15][2] = {{14, 14}, {14, 2}, {3, 3},  {8, 14},
                                             {12, 7},  {1, 11}, {12, 6}, {11, 7}, {12, 9},
                                             {11, 4},  {2, 6},  {13, 8}, {5, 4},  {7, 13}};
 
-int manhattan(int x0, int y0, int x1, int y1) { return std::abs(x0 - x1) + std::abs(y0 - y1); }
+int manhattan(int x0, int y0, int x1, int y1) {
+  return std::abs(x0 - x1) + std::abs(y0 - y1);
+}
 
 // The sensor's accuracy at an offset (dx, dy) from the rock: (1 + 2^(-d / d0)) / 2.
 double accuracy_at(int dx, int dy) {
@@ -43,15 +45,16 @@ hal::Result<RockSample> RockSample::make(int size, int rocks) {
     layout = kLayout1515;
   } else {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
-                            "RockSample(%d, %d): only (7,8), (11,11) and (15,15) are defined",
-                            size, rocks);
+                            "RockSample(%d, %d): only (7,8), (11,11) and (15,15) are defined", size,
+                            rocks);
   }
   m.start_x_ = 0;
   m.start_y_ = size / 2;
   m.rock_at_.fill(-1);
   for (int i = 0; i < rocks; ++i) {
     m.rock_[i] = {layout[i][0], layout[i][1]};
-    m.rock_at_[static_cast<std::size_t>(layout[i][1] * kMaxSide + layout[i][0])] = static_cast<std::int8_t>(i);
+    m.rock_at_[static_cast<std::size_t>(layout[i][1] * kMaxSide + layout[i][0])] =
+        static_cast<std::int8_t>(i);
   }
   // The sensor's accuracy by the rover's offset from a rock: a check is mostly this, and pow is
   // dear.
@@ -104,7 +107,9 @@ void RockSample::solve_known_rocks() {
   known_rocks_next_ = std::move(next);
 }
 
-double RockSample::accuracy_off_grid(int dx, int dy) { return accuracy_at(dx, dy); }
+double RockSample::accuracy_off_grid(int dx, int dy) {
+  return accuracy_at(dx, dy);
+}
 
 double RockSample::observation_probability(const State& s, int action, Observation obs) const {
   if (action < kFirstCheck) return obs == kNone ? 1.0 : 0.0;
@@ -164,7 +169,8 @@ void RockSample::expected_sample_rewards(std::span<const Particle<State>> partic
     expected = {};
     for (const auto& p : particles) {
       weight += p.weight;
-      for (int i = 0; i < rocks_; ++i) expected[i] += p.weight * (((p.state.good >> i) & 1u) ? 10.0 : -10.0);
+      for (int i = 0; i < rocks_; ++i)
+        expected[i] += p.weight * (((p.state.good >> i) & 1u) ? 10.0 : -10.0);
     }
     return;
   }
@@ -194,7 +200,8 @@ void RockSample::expected_sample_rewards(std::span<const Particle<State>> partic
   for (int i = 0; i < rocks_; ++i) expected[i] = 10.0 * w * (2.0 * good[i] - n);
 }
 
-// The first move from (x, y) toward the rock: east or west, then north or south; `there` once on it.
+// The first move from (x, y) toward the rock: east or west, then north or south; `there` once on
+// it.
 int RockSample::move_toward(int x, int y, int rock, int there) const {
   const int rx = rock_[rock][0], ry = rock_[rock][1];
   return rx > x ? kEast : rx < x ? kWest : ry > y ? kNorth : ry < y ? kSouth : there;
@@ -211,10 +218,13 @@ int RockSample::move_toward(int x, int y, int rock, int there) const {
 // A rock all scenarios hold good is sampled at once. A learning tour leaves after whichever of its
 // rocks gives the most (or at once).
 template <typename NextRock>
-ValuedAction RockSample::tour(int x, int y, std::size_t left, const std::array<double, kMaxRocks>& expected,
-                              double weight, bool learn, NextRock&& next_rock) const {
+ValuedAction RockSample::tour(int x, int y, std::size_t left,
+                              const std::array<double, kMaxRocks>& expected, double weight,
+                              bool learn, NextRock&& next_rock) const {
   // Leave: size - x moves east, the last of which exits with +10.
-  auto exit_value = [&](int from_x, double d) { return d * discount_pow_[size_ - 1 - from_x] * 10.0 * weight; };
+  auto exit_value = [&](int from_x, double d) {
+    return d * discount_pow_[size_ - 1 - from_x] * 10.0 * weight;
+  };
   ValuedAction best{kEast, learn ? exit_value(x, 1.0) : -std::numeric_limits<double>::infinity()};
   int first_action = -1;
   double value = 0.0;
@@ -226,15 +236,17 @@ ValuedAction RockSample::tour(int x, int y, std::size_t left, const std::array<d
     const int rx = rock_[rock][0], ry = rock_[rock][1];
     const double good_weight = 0.5 * (expected[rock] / 10.0 + weight);  // +10 good, -10 bad
     const bool sure = !learn || good_weight >= weight * (1.0 - 1e-9);
-    if (first_action < 0) first_action = move_toward(x, y, rock, sure ? kSample : kFirstCheck + rock);
-    discount *= discount_pow_[manhattan(x, y, rx, ry)];  // the moves
-    if (!sure) discount *= discount_pow_[1];             // the check
+    if (first_action < 0)
+      first_action = move_toward(x, y, rock, sure ? kSample : kFirstCheck + rock);
+    discount *= discount_pow_[manhattan(x, y, rx, ry)];                 // the moves
+    if (!sure) discount *= discount_pow_[1];                            // the check
     value += discount * (learn ? 10.0 * good_weight : expected[rock]);  // the sample
     discount *= discount_pow_[1];
     left &= ~(std::size_t{1} << rock);
     x = rx;
     y = ry;
-    if (learn && value + exit_value(x, discount) > best.value) best = {first_action, value + exit_value(x, discount)};
+    if (learn && value + exit_value(x, discount) > best.value)
+      best = {first_action, value + exit_value(x, discount)};
   }
   if (value + exit_value(x, discount) > best.value) {
     best = {first_action < 0 ? kEast : first_action, value + exit_value(x, discount)};

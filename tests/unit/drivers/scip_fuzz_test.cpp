@@ -72,7 +72,9 @@ TEST(ScipFuzz, RandomBytesNeverBreakTheParsers) {
     for (char& c : bytes) {
       // Mostly the protocol's own alphabet and line feeds, so inputs reach deep into the parsers.
       const std::uint32_t kind = rng.below(10);
-      c = kind == 0 ? '\n' : kind < 8 ? static_cast<char>(0x30 + rng.below(0x40)) : static_cast<char>(rng.below(256));
+      c = kind == 0  ? '\n'
+          : kind < 8 ? static_cast<char>(0x30 + rng.below(0x40))
+                     : static_cast<char>(rng.below(256));
     }
     int misread = 0;
     (void)parse_everything(framer, bytes, misread);
@@ -94,9 +96,14 @@ TEST(ScipFuzz, MutatedScansAreAlmostAlwaysRejected) {
     for (std::uint32_t e = 0; e < edits; ++e) {
       const std::size_t at = rng.below(static_cast<std::uint32_t>(mutated.size() - 2));
       switch (rng.below(3)) {
-        case 0: mutated[at] = static_cast<char>(rng.below(256)); break;  // flip
-        case 1: mutated.erase(at, 1 + rng.below(8)); break;              // drop bytes
-        default: mutated.insert(at, 1, static_cast<char>(0x30 + rng.below(0x40)));
+        case 0:
+          mutated[at] = static_cast<char>(rng.below(256));
+          break;  // flip
+        case 1:
+          mutated.erase(at, 1 + rng.below(8));
+          break;  // drop bytes
+        default:
+          mutated.insert(at, 1, static_cast<char>(0x30 + rng.below(0x40)));
       }
     }
     mutated += "\n\n";  // resynchronise the framer whatever the mutation did

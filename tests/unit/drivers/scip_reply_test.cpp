@@ -115,9 +115,9 @@ TEST(SensorInfo, ParsesParametersAndRejectsBadOnes) {
   // Lines joined by LF, without the last one (the framer strips the reply's end). The reply's
   // views point into these strings, so they live as long as the test.
   const auto line = [](std::string kv) { return "\n" + kv + ";" + checksum_of(kv); };
-  const std::string pp = "PP\n00P" + line("MODL:UST-20LX") + line("DMIN:20") +
-                         line("DMAX:60000") + line("ARES:1440") + line("AMIN:0") +
-                         line("AMAX:1080") + line("AFRT:540") + line("SCAN:2400");
+  const std::string pp = "PP\n00P" + line("MODL:UST-20LX") + line("DMIN:20") + line("DMAX:60000") +
+                         line("ARES:1440") + line("AMIN:0") + line("AMAX:1080") + line("AFRT:540") +
+                         line("SCAN:2400");
   ScipReply reply;
   ASSERT_EQ(parse_reply(pp, reply), ReplyParse::kOk);
   SensorParameters params;

@@ -63,7 +63,8 @@ TEST_F(CommandChannelTest, RefusesEachBadLineWithAnErrorAndCountsIt) {
   EXPECT_NE(reply().find("\"ok\":false,\"error\":\"malformed\""), std::string::npos);
   EXPECT_NE(reply().find("\"ok\":false,\"id\":3,\"error\":\"unknown_command\""), std::string::npos);
   EXPECT_NE(reply().find("\"error\":\"oversized\""), std::string::npos);
-  EXPECT_NE(reply().find("\"error\":\"refused\",\"message\":\"west is a wall\""), std::string::npos);
+  EXPECT_NE(reply().find("\"error\":\"refused\",\"message\":\"west is a wall\""),
+            std::string::npos);
   const CommandCounters& c = channel_.counters();
   EXPECT_EQ(c.malformed, 1u);
   EXPECT_EQ(c.unknown, 1u);
@@ -79,7 +80,8 @@ TEST_F(CommandChannelTest, CarriesOutABoundedNumberACycleAndRefusesTheRestAsAFlo
   EXPECT_EQ(target_.executed, static_cast<int>(CommandChannel::kMaxCommandsPerCycle));
   EXPECT_EQ(channel_.counters().flood, 10u - CommandChannel::kMaxCommandsPerCycle);
   int flood_replies = 0;
-  for (int i = 0; i < 10; ++i) flood_replies += reply().find("\"error\":\"flood\"") != std::string::npos;
+  for (int i = 0; i < 10; ++i)
+    flood_replies += reply().find("\"error\":\"flood\"") != std::string::npos;
   EXPECT_EQ(flood_replies, 10 - static_cast<int>(CommandChannel::kMaxCommandsPerCycle));
 }
 

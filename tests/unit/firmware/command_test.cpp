@@ -7,7 +7,9 @@ namespace {
 
 TEST(Command, ParsesAGoalWithItsOptionalFields) {
   Command c;
-  const CommandParse p = parse_command(R"({"cmd":"goal","x":3.5,"y":-1e-1,"yaw":1.57,"id":7})" "\n", c);
+  const CommandParse p = parse_command(R"({"cmd":"goal","x":3.5,"y":-1e-1,"yaw":1.57,"id":7})"
+                                       "\n",
+                                       c);
   ASSERT_TRUE(p.ok()) << p.message.c_str();
   EXPECT_EQ(c.kind, CommandKind::kGoal);
   EXPECT_DOUBLE_EQ(c.x_m, 3.5);
@@ -21,8 +23,10 @@ TEST(Command, ParsesAGoalWithItsOptionalFields) {
 
 TEST(Command, ReadsEveryCommandByName) {
   const std::pair<const char*, CommandKind> cases[] = {
-      {R"({"cmd":"cancel"})", CommandKind::kCancel},   {R"({"cmd":"stop"})", CommandKind::kStop},
-      {R"({"cmd":"resume"})", CommandKind::kResume},   {R"({"cmd":"status"})", CommandKind::kStatus},
+      {R"({"cmd":"cancel"})", CommandKind::kCancel},
+      {R"({"cmd":"stop"})", CommandKind::kStop},
+      {R"({"cmd":"resume"})", CommandKind::kResume},
+      {R"({"cmd":"status"})", CommandKind::kStatus},
       {R"({"cmd":"watch"})", CommandKind::kWatch},
       {R"({ "cmd" : "set_pose", "x":0, "y":1, "secret":"a\"b" })", CommandKind::kSetPose}};
   for (const auto& [line, kind] : cases) {
@@ -56,7 +60,8 @@ TEST(Command, RefusesMalformedLinesWithTheReason) {
     Command c;
     const CommandParse p = parse_command(line, c);
     EXPECT_EQ(p.error, CommandError::kMalformed) << line;
-    EXPECT_NE(p.message.view().find(reason), std::string_view::npos) << line << ": " << p.message.c_str();
+    EXPECT_NE(p.message.view().find(reason), std::string_view::npos)
+        << line << ": " << p.message.c_str();
   }
 }
 

@@ -65,7 +65,8 @@ TEST(ConfigFile, AValueOutOfRangeNamesTheRange) {
 TEST(ConfigFile, AWrongTypeIsAnError) {
   EXPECT_NE(message_of("loop:\n  period_us: fast\n").find("not a whole number"), std::string::npos);
   EXPECT_NE(message_of("loop:\n  period_us: -100\n").find("not a whole number"), std::string::npos);
-  EXPECT_NE(message_of("loop:\n  period_us: 1.5e5\n").find("not a whole number"), std::string::npos);
+  EXPECT_NE(message_of("loop:\n  period_us: 1.5e5\n").find("not a whole number"),
+            std::string::npos);
   EXPECT_NE(message_of("robot:\n  radius_m: wide\n").find("not a number"), std::string::npos);
   EXPECT_NE(message_of("supervisor:\n  camera_required: maybe\n").find("true or false"),
             std::string::npos);

@@ -31,7 +31,7 @@ TEST(DryRunBase, TakesEveryCommandLogsEachChangeAndStaysPut) {
   clock.advance_us(250);
   ASSERT_EQ(base.read_odometry(odometry), hal::ReadResult::kNew);
   EXPECT_EQ(odometry.stamp_ns, clock.now_ns());  // fresh: the supervisor lets the loop run
-  EXPECT_EQ(odometry.x_m, 0.0);                   // and nothing moved
+  EXPECT_EQ(odometry.x_m, 0.0);                  // and nothing moved
   EXPECT_TRUE(base.health().ok());
 }
 

@@ -21,7 +21,8 @@ TEST(MapFrame, CarriesOdometryFromTheAnchor) {
   MapFrame frame;
   EXPECT_FALSE(frame.anchored());
   // The robot stands at (5, 2) facing north while its odometry says (1, 1) facing east.
-  frame.anchor({5.0, 2.0, std::numbers::pi / 2}, odometry(1.0, 1.0, 0.0), PoseSource::kConfiguration);
+  frame.anchor({5.0, 2.0, std::numbers::pi / 2}, odometry(1.0, 1.0, 0.0),
+               PoseSource::kConfiguration);
   EXPECT_TRUE(frame.anchored());
   EXPECT_EQ(frame.source(), PoseSource::kConfiguration);
   const hal::Odometry at_anchor = frame.to_map(odometry(1.0, 1.0, 0.0));

@@ -20,10 +20,11 @@ TEST(NavigationSummary, AveragesStepsOverArrivalsAndWaitDistancesPerCycle) {
   runs[1].steps_to_goal = 16.0;
   runs[1].goal_time_s = 55.0;
   runs[1].person_collisions = 1;
-  runs[1].wait_non_aware = {9.0, 4};  // four cycles at 2.25 m: one of someone looking, not yet aware
+  runs[1].wait_non_aware = {9.0,
+                            4};  // four cycles at 2.25 m: one of someone looking, not yet aware
   runs[1].wait_looking = {2.25, 1};
   runs[1].wait_not_looking = {6.75, 3};
-  runs[2].reached_goal = false;  // not in the steps
+  runs[2].reached_goal = false;   // not in the steps
   runs[2].wait_aware = {1.8, 1};  // one cycle at 1.8 m
   runs[2].wait_looking = {1.8, 1};
   const NavigationSummary s = summarise(runs);

@@ -29,7 +29,8 @@ class ProtectiveFieldTest : public ::testing::Test {
   }
   // Puts a return on the beam nearest `bearing` at `range` from the sensor.
   void echo(double bearing, double range) {
-    const auto beam = static_cast<std::uint32_t>(std::lround((bearing - scan_->angle_min_rad) / scan_->angle_increment_rad));
+    const auto beam = static_cast<std::uint32_t>(
+        std::lround((bearing - scan_->angle_min_rad) / scan_->angle_increment_rad));
     scan_->ranges_m[beam] = static_cast<float>(range);
   }
   bool blocked(double v_mps, double* nearest = nullptr) {
@@ -42,7 +43,9 @@ class ProtectiveFieldTest : public ::testing::Test {
   ProtectiveFieldConfig config_;
 };
 
-TEST_F(ProtectiveFieldTest, NothingAheadLetsTheBaseGo) { EXPECT_FALSE(blocked(0.22)); }
+TEST_F(ProtectiveFieldTest, NothingAheadLetsTheBaseGo) {
+  EXPECT_FALSE(blocked(0.22));
+}
 
 TEST_F(ProtectiveFieldTest, ALegJustAheadStopsTheBase) {
   echo(0.1, 0.35);

@@ -26,7 +26,7 @@ Config repeatable_config() {
 TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
-  config.sim.render_camera = false;  // the people list is still made; keeps qemu runs short
+  config.sim.render_camera = false;        // the people list is still made; keeps qemu runs short
   config.sim.lidar_link.assign("direct");  // the SCIP path has its own test below, shorter
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("paper", 7);
@@ -130,7 +130,8 @@ TEST(SimSession, CommandsDuringARunActAndNeverTouchTheHeap) {
   ASSERT_TRUE(link.post(R"({"cmd":"goal","x":4.875,"y":3.375,"id":1})"));  // cell (6, 4): the wall
   session->run_cycles(1, result, false);
   ASSERT_TRUE(link.take_reply(reply));
-  EXPECT_NE(reply.view().find("\"id\":1,\"error\":\"refused\""), std::string_view::npos) << reply.c_str();
+  EXPECT_NE(reply.view().find("\"id\":1,\"error\":\"refused\""), std::string_view::npos)
+      << reply.c_str();
   EXPECT_EQ(session->firmware().navigation().state(), NavigationState::kFollowing);
   EXPECT_EQ(session->firmware().navigation().goal_x_m(), goal_x);
 
@@ -281,7 +282,8 @@ std::size_t tracks_among_posts(double static_map_tolerance_m, std::uint64_t& exp
   SimRunResult result;
   session->run_cycles(50, result, /*stop_at_goal=*/false);
   std::size_t confirmed = 0;
-  for (const perception::Track& t : session->firmware().people().tracker().tracks()) confirmed += t.confirmed ? 1 : 0;
+  for (const perception::Track& t : session->firmware().people().tracker().tracks())
+    confirmed += t.confirmed ? 1 : 0;
   explained = session->firmware().track_stage().map_explained();
   return confirmed;
 }
@@ -322,7 +324,8 @@ hal::sim::Scenario empty_hall() {
   config.sim.lidar_link.assign("direct");
   if (!session.init(config)) return ::testing::AssertionFailure() << "init";
   auto scenario = hal::sim::make_scenario("paper", 3);
-  if (!scenario || !session.begin_run(scenario.value(), 3)) return ::testing::AssertionFailure() << "begin_run";
+  if (!scenario || !session.begin_run(scenario.value(), 3))
+    return ::testing::AssertionFailure() << "begin_run";
   return ::testing::AssertionSuccess();
 }
 
@@ -345,7 +348,8 @@ TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
   const PlanStage& plan = session->firmware().plan_stage();
   EXPECT_GT(plan.decisions(SocialAction::kWait), 10u);
   EXPECT_GE(plan.decisions(SocialAction::kAvoid), 1u);
-  EXPECT_GT(session->firmware().navigation().path_version(), paths_before);  // a new path round them
+  EXPECT_GT(session->firmware().navigation().path_version(),
+            paths_before);  // a new path round them
   EXPECT_TRUE(result.reached_goal);
   EXPECT_EQ(result.person_collisions, 0u);
   EXPECT_GT(result.min_person_distance_m, 0.5);
@@ -426,7 +430,8 @@ TEST(SimSession, TheWalkerGuardHoldsTheRobotOutOfASlantingWalkersWay) {
 
 // The continuous variant samples each new path (with the room beside it, a cost that grows with
 // the path's length) in the plan stage, not in the belief stage's small budget: on the first
-// cycle of a path the belief finds no samples yet and the decision is Wait; from the next, it plans.
+// cycle of a path the belief finds no samples yet and the decision is Wait; from the next, it
+// plans.
 TEST(SimSession, TheContinuousVariantPreparesEachNewPathInThePlanStage) {
   auto session = std::make_unique<SimSession>();
   ASSERT_TRUE(begin_continuous_paper_run(*session));

@@ -40,8 +40,8 @@ TEST_F(SupervisorTest, AllowsMotionWhenAllIsWell) {
 
 TEST_F(SupervisorTest, AStaleLidarStopsAndRecoversAfterGoodCycles) {
   EXPECT_TRUE(cycle(1 * kCycle));
-  EXPECT_TRUE(cycle(2 * kCycle, false));  // 100 ms old: within the 200 ms timeout
-  EXPECT_TRUE(cycle(3 * kCycle, false));  // 200 ms old: still within
+  EXPECT_TRUE(cycle(2 * kCycle, false));   // 100 ms old: within the 200 ms timeout
+  EXPECT_TRUE(cycle(3 * kCycle, false));   // 200 ms old: still within
   EXPECT_FALSE(cycle(4 * kCycle, false));  // 300 ms old: stop
   EXPECT_TRUE(supervisor_.active(StopReason::kLidarStale));
   EXPECT_FALSE(cycle(5 * kCycle));  // fresh again, but recovery takes 3 good cycles

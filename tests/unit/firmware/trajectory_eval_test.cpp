@@ -11,7 +11,8 @@ namespace {
 // Real pedestrians (UCY zara01, 40 s) walking past a standing lidar: the laser path tracks the
 // people the lidar can see, with and without clutter. Seeded: the figures repeat exactly.
 TEST(TrajectoryEval, TracksRealPedestriansTheLidarSees) {
-  auto points = load_trajectories(SOCNAV_SOURCE_DIR "/tests/data/trajectories/zara01_first40s.txt", 0.04);
+  auto points =
+      load_trajectories(SOCNAV_SOURCE_DIR "/tests/data/trajectories/zara01_first40s.txt", 0.04);
   ASSERT_TRUE(points) << points.error().message.c_str();
   TrajectoryEvalOptions options;
   options.duration_s = 40.0;
@@ -52,9 +53,12 @@ TEST(TrajectoryEval, ReadsTheObsmatLayout) {
   const char* path = "/tmp/socnav_obsmat.txt";
   std::FILE* f = std::fopen(path, "w");
   ASSERT_NE(f, nullptr);
-  std::fputs("   7.8e+02   1.0e+00   8.4568443e+00   0.0e+00   3.5880664e+00   1.67e+00   0.0e+00   1.76e-01\n"
-             "   7.86e+02  1.0e+00   9.1255301e+00   0.0e+00   3.6585832e+00   1.66e+00   0.0e+00   3.27e-01\n",
-             f);
+  std::fputs(
+      "   7.8e+02   1.0e+00   8.4568443e+00   0.0e+00   3.5880664e+00   1.67e+00   0.0e+00   "
+      "1.76e-01\n"
+      "   7.86e+02  1.0e+00   9.1255301e+00   0.0e+00   3.6585832e+00   1.66e+00   0.0e+00   "
+      "3.27e-01\n",
+      f);
   std::fclose(f);
   const auto loaded = load_trajectories(path, 1.0 / 15.0, TrajectoryLayout::kObsmat);
   ASSERT_TRUE(loaded) << loaded.error().message.c_str();

@@ -12,7 +12,8 @@ TEST(Realtime, RefusesAPriorityOutOfRangeWithoutChangingAnything) {
     const Status status = enter_realtime(priority);
     ASSERT_FALSE(status.ok()) << priority;
     EXPECT_EQ(status.error().code, ErrorCode::kInvalidArgument);
-    EXPECT_NE(std::strstr(status.error().message.c_str(), "1 to 99"), nullptr) << status.error().message.c_str();
+    EXPECT_NE(std::strstr(status.error().message.c_str(), "1 to 99"), nullptr)
+        << status.error().message.c_str();
   }
 }
 

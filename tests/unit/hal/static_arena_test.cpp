@@ -15,7 +15,7 @@ TEST(StaticArena, AlignsAndRunsOutCleanly) {
   auto doubles = arena.allocate_array<double>(4);
   ASSERT_EQ(doubles.size(), 4u);
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(doubles.data()) % alignof(double), 0u);
-  EXPECT_EQ(doubles[3], 0.0);  // value-initialised
+  EXPECT_EQ(doubles[3], 0.0);                              // value-initialised
   EXPECT_TRUE(arena.allocate_array<double>(100).empty());  // does not fit
   EXPECT_EQ(arena.failed_requests(), 1u);
   EXPECT_LE(arena.used_bytes(), arena.capacity_bytes());

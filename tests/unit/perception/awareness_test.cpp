@@ -57,7 +57,8 @@ TEST(Awareness, AnEndedTrackIsForgottenAndAnUnknownIdIsNotAware) {
   EXPECT_EQ(a.awareness(99), -1);
   // More people than it holds: counted, and the extra ones read as not aware.
   std::vector<GazeSample> crowd;
-  for (std::uint32_t id = 100; id < 100 + AwarenessIntegrator::kMaxPeople + 3; ++id) crowd.push_back({id, 1.0});
+  for (std::uint32_t id = 100; id < 100 + AwarenessIntegrator::kMaxPeople + 3; ++id)
+    crowd.push_back({id, 1.0});
   for (int cycle = 0; cycle < 60; ++cycle) a.update(crowd, 0.1);
   EXPECT_GT(a.overflows(), 0u);
   EXPECT_EQ(a.awareness(100), 1);

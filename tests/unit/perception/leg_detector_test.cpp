@@ -30,7 +30,8 @@ hal::LidarScan scan_of(std::initializer_list<Circle> legs, bool wall = true) {
       if (along <= 0 || off2 > c.r * c.r) continue;
       best = std::min(best, along - std::sqrt(c.r * c.r - off2));
     }
-    scan.ranges_m[i] = best > scan.range_max_m ? hal::LidarScan::kNoReturn : static_cast<float>(best);
+    scan.ranges_m[i] =
+        best > scan.range_max_m ? hal::LidarScan::kNoReturn : static_cast<float>(best);
   }
   return scan;
 }
@@ -71,8 +72,13 @@ TEST(LegDetector, FindsLegsTogetherAsASingleLegAndIgnoresWallsAndWideThings) {
 TEST(LegDetector, SeesTwoPeopleAndNothingBeyondItsRange) {
   LegDetector detector;
   LegDetection out;
-  detector.detect(scan_of({{1.5, 1.0, 0.06}, {1.5, 0.7, 0.06}, {2.5, -1.0, 0.06}, {2.5, -1.3, 0.06},
-                           {9.0, 0.0, 0.06}, {9.0, 0.3, 0.06}}, /*wall=*/false),
+  detector.detect(scan_of({{1.5, 1.0, 0.06},
+                           {1.5, 0.7, 0.06},
+                           {2.5, -1.0, 0.06},
+                           {2.5, -1.3, 0.06},
+                           {9.0, 0.0, 0.06},
+                           {9.0, 0.3, 0.06}},
+                          /*wall=*/false),
                   out);
   ASSERT_EQ(out.people.size(), 2u);
   EXPECT_EQ(out.people[0].pattern, LegPattern::kLegsApart);

@@ -11,22 +11,24 @@ namespace {
 PersonCandidate legs_at(float x, float y, float confidence = 1.0f) {
   return {x, y, LegPattern::kLegsApart, confidence};
 }
-CameraPerson seen_at(float x, float y) { return {std::atan2(y, x), std::hypot(x, y)}; }
+CameraPerson seen_at(float x, float y) {
+  return {std::atan2(y, x), std::hypot(x, y)};
+}
 
 // The camera sees two people; the laser has them and three leg-like things: a chair in view, a
 // post behind the robot, and a table leg in view next to the first person.
 TEST(MeasurementFusion, KeepsTheLaserCandidatesTheCameraConfirms) {
   MeasurementFusion fusion;
-  const std::vector<PersonCandidate> laser = {legs_at(2.0f, 0.3f),  legs_at(3.0f, -0.5f),
-                                              legs_at(2.5f, 1.0f),  legs_at(-2.0f, 0.5f),
+  const std::vector<PersonCandidate> laser = {legs_at(2.0f, 0.3f), legs_at(3.0f, -0.5f),
+                                              legs_at(2.5f, 1.0f), legs_at(-2.0f, 0.5f),
                                               legs_at(2.05f, 0.75f)};
   const std::vector<CameraPerson> camera = {seen_at(2.1f, 0.25f), seen_at(3.2f, -0.55f)};
   FusionResult out;
   fusion.fuse(laser, camera, true, out);
   EXPECT_EQ(out.matched, 2u);
   EXPECT_EQ(out.camera_only, 0u);
-  EXPECT_EQ(out.dropped_in_view, 2u);  // the chair and the table leg
-  ASSERT_EQ(out.people.size(), 3u);    // two people and the post out of view
+  EXPECT_EQ(out.dropped_in_view, 2u);        // the chair and the table leg
+  ASSERT_EQ(out.people.size(), 3u);          // two people and the post out of view
   EXPECT_FLOAT_EQ(out.people[0].x_m, 2.0f);  // the laser's position, not the camera's
   EXPECT_FLOAT_EQ(out.people[0].confidence, 1.0f);
   EXPECT_FLOAT_EQ(out.people[1].x_m, 3.0f);

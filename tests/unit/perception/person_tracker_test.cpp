@@ -22,7 +22,8 @@ TEST(Assignment, FindsTheMinimumCostPairing) {
     }
     Assignment<8> solver;
     std::array<int, 8> row_to_col{};
-    const double total = solver.solve(5, 6, [&](int r, int c) { return cost[r][c]; }, 1e9, row_to_col);
+    const double total = solver.solve(
+        5, 6, [&](int r, int c) { return cost[r][c]; }, 1e9, row_to_col);
     std::vector<int> cols = {0, 1, 2, 3, 4, 5};
     double best = 1e18;
     do {
@@ -33,7 +34,9 @@ TEST(Assignment, FindsTheMinimumCostPairing) {
     EXPECT_NEAR(total, best, 1e-9);
     // The transpose (6 rows, 5 columns) gives the same pairs.
     std::array<int, 8> col_to_row{};
-    EXPECT_NEAR(solver.solve(6, 5, [&](int r, int c) { return cost[c][r]; }, 1e9, col_to_row), best, 1e-9);
+    EXPECT_NEAR(solver.solve(
+                    6, 5, [&](int r, int c) { return cost[c][r]; }, 1e9, col_to_row),
+                best, 1e-9);
     for (int r = 0; r < 5; ++r) EXPECT_EQ(col_to_row[static_cast<std::size_t>(row_to_col[r])], r);
   }
 }
@@ -42,7 +45,9 @@ TEST(Assignment, LeavesGatedPairsUnassigned) {
   Assignment<4> solver;
   std::array<int, 4> row_to_col{};
   const double cost[2][2] = {{1.0, 1e9}, {1e9, 1e9}};
-  EXPECT_DOUBLE_EQ(solver.solve(2, 2, [&](int r, int c) { return cost[r][c]; }, 1e9, row_to_col), 1.0);
+  EXPECT_DOUBLE_EQ(solver.solve(
+                       2, 2, [&](int r, int c) { return cost[r][c]; }, 1e9, row_to_col),
+                   1.0);
   EXPECT_EQ(row_to_col[0], 0);
   EXPECT_EQ(row_to_col[1], Assignment<4>::kUnassigned);
 }
@@ -54,7 +59,8 @@ TEST(PersonTracker, ConfirmsAWalkerAndEstimatesItsVelocity) {
   hal::Random rng(1);
   for (int k = 0; k < 30; ++k) {
     const double t = k * 0.1;
-    const Detection d{1.0 + 1.2 * t + 0.05 * rng.normal(), 2.0 - 0.4 * t + 0.05 * rng.normal(), 1.0};
+    const Detection d{1.0 + 1.2 * t + 0.05 * rng.normal(), 2.0 - 0.4 * t + 0.05 * rng.normal(),
+                      1.0};
     tracker.step(k * kScanNs, &d, 1);
     if (k == 1) {
       EXPECT_FALSE(tracker.tracks()[0].confirmed);
@@ -75,12 +81,14 @@ TEST(PersonTracker, FollowsTwoCrossingPeopleWithoutSwappingIds) {
   std::uint32_t id_a = 0, id_b = 0;
   for (int k = 0; k < 60; ++k) {
     const double t = k * 0.1;
-    const Detection d[2] = {{0.0 + 1.0 * t + 0.03 * rng.normal(), 0.0 + 0.5 * t + 0.03 * rng.normal(), 1.0},
-                            {0.0 + 1.0 * t + 0.03 * rng.normal(), 3.0 - 0.5 * t + 0.03 * rng.normal(), 1.0}};
+    const Detection d[2] = {
+        {0.0 + 1.0 * t + 0.03 * rng.normal(), 0.0 + 0.5 * t + 0.03 * rng.normal(), 1.0},
+        {0.0 + 1.0 * t + 0.03 * rng.normal(), 3.0 - 0.5 * t + 0.03 * rng.normal(), 1.0}};
     tracker.step(k * kScanNs, d, 2);
     ASSERT_EQ(tracker.tracks().size(), 2u) << "scan " << k;
     for (const Track& tr : tracker.tracks()) {
-      const bool is_a = std::fabs(tr.state(1) - (0.0 + 0.5 * t)) < std::fabs(tr.state(1) - (3.0 - 0.5 * t));
+      const bool is_a =
+          std::fabs(tr.state(1) - (0.0 + 0.5 * t)) < std::fabs(tr.state(1) - (3.0 - 0.5 * t));
       if (k == 5) (is_a ? id_a : id_b) = tr.id;
       if (k > 5 && std::fabs(t - 3.0) > 0.35) {  // away from the crossing itself, ids must match
         EXPECT_EQ(tr.id, is_a ? id_a : id_b) << "scan " << k;

@@ -91,9 +91,9 @@ TEST_F(ContinuousSocialModelTest, SideStepsStopAtTheWall) {
 }
 
 TEST_F(ContinuousSocialModelTest, CollisionRadiiFollowAwareness) {
-  EXPECT_TRUE(model_.collides(with_person(1.0f, 0.5f, false), 0.0, 0.0));   // 1.12 m < R_non_aware
-  EXPECT_FALSE(model_.collides(with_person(1.0f, 0.5f, true), 0.0, 0.0));   // > R_aware
-  EXPECT_TRUE(model_.collides(with_person(0.5f, 0.3f, true), 0.0, 0.0));    // 0.58 m < R_aware
+  EXPECT_TRUE(model_.collides(with_person(1.0f, 0.5f, false), 0.0, 0.0));  // 1.12 m < R_non_aware
+  EXPECT_FALSE(model_.collides(with_person(1.0f, 0.5f, true), 0.0, 0.0));  // > R_aware
+  EXPECT_TRUE(model_.collides(with_person(0.5f, 0.3f, true), 0.0, 0.0));   // 0.58 m < R_aware
   // Someone unaware 1.17 m away to the front right: too close on the path, not after a step aside.
   EXPECT_TRUE(model_.collides(with_person(1.0f, -0.6f, false), 0.0, 0.0));
   EXPECT_FALSE(model_.collides(with_person(1.0f, -0.6f, false), 0.0, 0.75));
@@ -122,7 +122,8 @@ TEST_F(ContinuousSocialModelTest, ObservationProbabilitiesSumToOne) {
   total += model_.observation_probability(s, Model::kGo, rest | 127);  // missed
   for (int code = 0; code < Model::kBins * Model::kBins; ++code) {
     for (int aware = 0; aware < 2; ++aware) {
-      total += model_.observation_probability(s, Model::kGo, rest | static_cast<Observation>(code | (aware << 7)));
+      total += model_.observation_probability(s, Model::kGo,
+                                              rest | static_cast<Observation>(code | (aware << 7)));
     }
   }
   // The floor given to far bins (1e-4 each) adds a little.
@@ -130,7 +131,9 @@ TEST_F(ContinuousSocialModelTest, ObservationProbabilitiesSumToOne) {
 }
 
 // Scripted situations.
-TEST_F(ContinuousSocialModelTest, NobodyNearGivesGo) { EXPECT_EQ(plan_once(model_, Model::State{}), Model::kGo); }
+TEST_F(ContinuousSocialModelTest, NobodyNearGivesGo) {
+  EXPECT_EQ(plan_once(model_, Model::State{}), Model::kGo);
+}
 
 TEST_F(ContinuousSocialModelTest, AnUnawarePersonAheadStopsFullSpeed) {
   EXPECT_NE(plan_once(model_, with_person(1.7f, 0.0f, false)), Model::kGo);

@@ -1,5 +1,3 @@
-#include "socnav/planner/despot/despot_solver.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "socnav/hal/alloc_counter.hpp"
+#include "socnav/planner/despot/despot_solver.hpp"
 #include "socnav/planner/despot/laser_tag.hpp"
 #include "socnav/planner/despot/particle_belief.hpp"
 #include "socnav/planner/despot/rock_sample.hpp"
@@ -95,7 +94,8 @@ TEST(TagModel, TheOpponentMovesAwayFourTimesInFive) {
   int stayed = 0, away_x = 0, closer = 0;
   for (std::uint64_t k = 0; k < 10'000; ++k) {
     StepRandom rng(k);
-    Tag::State s{static_cast<std::uint8_t>(tag.cell_at(0, 0)), static_cast<std::uint8_t>(tag.cell_at(4, 1))};
+    Tag::State s{static_cast<std::uint8_t>(tag.cell_at(0, 0)),
+                 static_cast<std::uint8_t>(tag.cell_at(4, 1))};
     double reward = 0.0;
     Observation obs = 0;
     tag.step(s, rng, Tag::kTag, reward, obs);  // the robot stays
@@ -113,7 +113,8 @@ TEST(TagModel, TheOpponentMovesAwayFourTimesInFive) {
 // equation, and no policy that sees the opponent (here: chase along shortest paths) beats it.
 // The robot in the map's bottom-left corner, the opponent far off at (7, 4).
 Tag::State corner_start(const Tag& tag) {
-  return {static_cast<std::uint8_t>(tag.cell_at(0, 0)), static_cast<std::uint8_t>(tag.cell_at(7, 4))};
+  return {static_cast<std::uint8_t>(tag.cell_at(0, 0)),
+          static_cast<std::uint8_t>(tag.cell_at(7, 4))};
 }
 
 // The mean discounted return of 4000 games with the opponent in sight from `start`, the robot
@@ -163,7 +164,8 @@ TEST(TagModel, TheUpperBoundIsTheValueOfTheGameInSight) {
   }
   EXPECT_LT(residual, 1e-4);
   const Tag::State start = corner_start(tag);
-  const double mean = seen_game_return(tag, start, [&](int r, int o) { return floor.toward(r, o); });
+  const double mean =
+      seen_game_return(tag, start, [&](int r, int o) { return floor.toward(r, o); });
   EXPECT_LE(mean, tag.upper_bound(start) + 0.05);
   EXPECT_GT(mean, tag.upper_bound(start) - 2.0);  // and chasing comes close to it
 }
@@ -175,8 +177,10 @@ TEST(TagModel, TheSeenGamesMoveEarnsItsValue) {
   const TagFloor& floor = tag.floor();
   for (int c = 0; c < Tag::kCells; ++c) EXPECT_EQ(floor.seen_move(c, c), Tag::kTag);
   const Tag::State start = corner_start(tag);
-  const double cornering = seen_game_return(tag, start, [&](int r, int o) { return floor.seen_move(r, o); });
-  const double following = seen_game_return(tag, start, [&](int r, int o) { return floor.toward(r, o); });
+  const double cornering =
+      seen_game_return(tag, start, [&](int r, int o) { return floor.seen_move(r, o); });
+  const double following =
+      seen_game_return(tag, start, [&](int r, int o) { return floor.toward(r, o); });
   EXPECT_NEAR(cornering, tag.upper_bound(start), 0.15);  // 4000 runs: a standard error near 0.05
   EXPECT_GT(cornering, following);
 }
@@ -482,7 +486,8 @@ struct PeekModel {
 };
 
 // The root's lower bound (no trials: its default policy's rollout) with rollouts split or blind.
-double peek_root_lower(const PeekModel& model, std::span<const PeekModel::State> starts, bool split) {
+double peek_root_lower(const PeekModel& model, std::span<const PeekModel::State> starts,
+                       bool split) {
   SearchLimits no_trials;
   no_trials.max_trials = 0;
   SearchStats stats;
@@ -504,7 +509,8 @@ TEST(DespotSolver, SplitRolloutsFollowEachObservationBranch) {
   // Nine faces seen: more branches than the grouping's partitions, the rest sorted.
   const PeekModel die{9};
   starts.assign(18, PeekModel::State{});
-  for (std::size_t i = 0; i < starts.size(); ++i) starts[i].face = static_cast<std::uint8_t>((i * 5) % 9);
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    starts[i].face = static_cast<std::uint8_t>((i * 5) % 9);
   EXPECT_NEAR(peek_root_lower(die, starts, true), 0.95 * 1.0, 1e-12);
   EXPECT_NEAR(peek_root_lower(die, starts, false), 0.95 * (2.0 - 16.0) / 18.0, 1e-12);
 }

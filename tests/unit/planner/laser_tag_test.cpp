@@ -100,7 +100,8 @@ TEST(LaserTagModel, SharingTheOpponentsCellIsSeenAndTaggingEndsTheGame) {
   const LaserTag m;
   LaserTag::State s = at(m, 2, 2, 2, 2);
   EXPECT_EQ(m.observation_probability(s, LaserTag::kNorth, LaserTag::kSameCell), 1.0);
-  EXPECT_EQ(m.observation_probability(at(m, 2, 2, 5, 5), LaserTag::kNorth, LaserTag::kSameCell), 0.0);
+  EXPECT_EQ(m.observation_probability(at(m, 2, 2, 5, 5), LaserTag::kNorth, LaserTag::kSameCell),
+            0.0);
   StepRandom rng(1);
   double reward = 0.0;
   Observation obs = 0;

@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
+#include "socnav/hal/random.hpp"
 #include "socnav/planner/grid_path.hpp"
 #include "socnav/planner/mdp_planner.hpp"
 #include "socnav/planner/path_smoother.hpp"
-#include "socnav/hal/random.hpp"
 
 namespace socnav::planner {
 namespace {
@@ -57,16 +57,18 @@ TEST(MapLoader, SaysWhatIsWrongWithABrokenMap) {
     return r ? std::string() : std::string(r.error().message.view());
   };
   EXPECT_NE(error("/nonexistent/map.yaml").find("cannot read"), std::string::npos);
-  const std::string head = "resolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
-                           "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const std::string head =
+      "resolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+      "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
   EXPECT_NE(error(write_temp("noimage.yaml", head + "image: missing.pgm\n")).find("cannot read"),
             std::string::npos);
   write_temp("truncated.pgm", "P5 10 10 255\n\x01\x02");
   EXPECT_NE(error(write_temp("trunc.yaml", head + "image: truncated.pgm\n")).find("truncated"),
             std::string::npos);
   write_temp("tiny.pgm", std::string("P5 2 2 255\n") + std::string(4, '\xfe'));
-  EXPECT_NE(error(write_temp("rot.yaml", "image: tiny.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\n"
-                                         "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"))
+  EXPECT_NE(error(write_temp("rot.yaml",
+                             "image: tiny.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\n"
+                             "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"))
                 .find("yaw"),
             std::string::npos);
   EXPECT_NE(error(write_temp("bad.yaml", head + "image: tiny.pgm\nmode: fuzzy\n")).find("mode"),

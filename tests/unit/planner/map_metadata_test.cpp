@@ -43,7 +43,8 @@ TEST(MapMetadata, ReadsMapServerYaml) {
 
 TEST(MapMetadata, RejectsEachMalformedFieldByName) {
   const std::string text = kGood;
-  EXPECT_NE(error_of(replace(text, "0.050000", "-1")).find("m.yaml:2: resolution"), std::string::npos);
+  EXPECT_NE(error_of(replace(text, "0.050000", "-1")).find("m.yaml:2: resolution"),
+            std::string::npos);
   EXPECT_NE(error_of(replace(text, "0.050000", "fine")).find("resolution"), std::string::npos);
   EXPECT_NE(error_of(replace(text, "[-10.000000, -10.000000, 0.000000]", "[1, 2]")).find("origin"),
             std::string::npos);
@@ -51,7 +52,8 @@ TEST(MapMetadata, RejectsEachMalformedFieldByName) {
             std::string::npos);
   EXPECT_NE(error_of(replace(text, "negate: 0", "negate: 2")).find("negate"), std::string::npos);
   EXPECT_NE(error_of(replace(text, "0.65", "1.5")).find("occupied_thresh"), std::string::npos);
-  EXPECT_NE(error_of(replace(text, "0.196", "0.9")).find("below occupied_thresh"), std::string::npos);
+  EXPECT_NE(error_of(replace(text, "0.196", "0.9")).find("below occupied_thresh"),
+            std::string::npos);
   EXPECT_NE(error_of(replace(text, "trinary", "fancy")).find("mode"), std::string::npos);
   EXPECT_NE(error_of(replace(text, "image: testmap.pgm\n", "")).find("'image' is missing"),
             std::string::npos);

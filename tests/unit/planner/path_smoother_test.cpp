@@ -57,14 +57,15 @@ TEST(PathSmoother, SmoothsAroundACornerWithoutTouchingIt) {
   auto grid_storage = std::make_unique<PlanningGrid>();
   PlanningGrid& grid = *grid_storage;
   std::uint32_t w = 0, h = 0;
-  const auto cells = testing::cells_from_rows({
-                                                  "......",
-                                                  "......",
-                                                  "####..",
-                                                  "####..",
-                                                  "......",
-                                              },
-                                              w, h);
+  const auto cells = testing::cells_from_rows(
+      {
+          "......",
+          "......",
+          "####..",
+          "####..",
+          "......",
+      },
+      w, h);
   auto map = std::make_unique<ObstacleMap>();
   ASSERT_TRUE(map->assign(w, h, 0.75, 0.0, 0.0, cells));
   map->inflate(0.215);

@@ -6,9 +6,8 @@
 #include <memory>
 #include <vector>
 
-#include "socnav/hal/alloc_counter.hpp"
-
 #include "person_reports.hpp"
+#include "socnav/hal/alloc_counter.hpp"
 
 namespace socnav::planner {
 namespace {
@@ -44,7 +43,8 @@ TEST_F(PeopleBeliefTest, FollowsAWalkerAcrossTheWindowWithoutTheHeap) {
   std::array<PeopleBelief::Hypothesis, 100> drawn{};
   belief_->sample(drawn, rng_);
   double vx = 0.0;
-  for (const auto& h : drawn) vx += h[static_cast<std::size_t>(slot_of(*belief_, 4))].vx_mps / drawn.size();
+  for (const auto& h : drawn)
+    vx += h[static_cast<std::size_t>(slot_of(*belief_, 4))].vx_mps / drawn.size();
   EXPECT_NEAR(vx, 0.6, 0.1);
 }
 
@@ -90,7 +90,8 @@ TEST_F(PeopleBeliefTest, NewAndLostTracksChangeOnlyTheirSlot) {
 TEST_F(PeopleBeliefTest, AJumpNoParticleExplainsRedrawsThatPersonAndIsCounted) {
   const PersonReport here = report(3, 0.0, 0.0, 0.0, 0.0, false);
   for (int cycle = 0; cycle < 20; ++cycle) belief_->update({&here, 1}, 0.1, rng_);
-  const PersonReport there = report(3, 4.0, 0.0, 0.0, 0.0, false);  // 4 m in a cycle: a re-association
+  const PersonReport there =
+      report(3, 4.0, 0.0, 0.0, 0.0, false);  // 4 m in a cycle: a re-association
   const auto stats = belief_->update({&there, 1}, 0.1, rng_);
   EXPECT_EQ(stats.reinvigorated, 1u);
   EXPECT_EQ(belief_->depletions(), 1u);

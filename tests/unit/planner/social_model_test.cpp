@@ -23,12 +23,15 @@ std::vector<GridCell> straight_path() {
 
 SocialModel::State with_person(int i, int j, bool aware, int vi = 0, int vj = 0) {
   SocialModel::State s;
-  s.people[0] = {static_cast<std::int16_t>(i), static_cast<std::int16_t>(j), static_cast<std::int8_t>(vi),
-                 static_cast<std::int8_t>(vj), static_cast<std::uint8_t>(aware), 1};
+  s.people[0] = {static_cast<std::int16_t>(i),     static_cast<std::int16_t>(j),
+                 static_cast<std::int8_t>(vi),     static_cast<std::int8_t>(vj),
+                 static_cast<std::uint8_t>(aware), 1};
   return s;
 }
 
-int plan(const SocialModel& model, const SocialModel::State& start) { return plan_once(model, start); }
+int plan(const SocialModel& model, const SocialModel::State& start) {
+  return plan_once(model, start);
+}
 
 class SocialModelTest : public ::testing::Test {
  protected:
@@ -54,7 +57,7 @@ TEST_F(SocialModelTest, RewardsFollowThePaper) {
   EXPECT_TRUE(model_.step(s, rng, SocialModel::kGo, reward, obs));
   EXPECT_DOUBLE_EQ(reward, 1998.0);
   // Within R_non_aware (1.5 m) of an unaware person, but not of an aware one (R_aware 0.75 m).
-  EXPECT_TRUE(model_.collides(with_person(2, 1, false), 1));   // 1.06 m
+  EXPECT_TRUE(model_.collides(with_person(2, 1, false), 1));  // 1.06 m
   EXPECT_FALSE(model_.collides(with_person(2, 1, true), 1));
   EXPECT_TRUE(model_.collides(with_person(1, 0, true), 1));    // the same cell
   EXPECT_FALSE(model_.collides(with_person(3, 0, false), 1));  // 1.5 m: not closer than rho
@@ -115,7 +118,8 @@ TEST_F(SocialModelTest, ObservationsMatchTheirProbability) {
   Observation none = 0;
   for (int k = 0; k < SocialModel::kMaxPeople; ++k) none |= Observation{127} << (8 * k);
   EXPECT_NEAR(model_.observation_probability(s, SocialModel::kGo, none), 0.05, 1e-12);
-  EXPECT_DOUBLE_EQ(model_.observation_probability(SocialModel::State{}, SocialModel::kGo, none), 1.0);
+  EXPECT_DOUBLE_EQ(model_.observation_probability(SocialModel::State{}, SocialModel::kGo, none),
+                   1.0);
   // People who walk out of the 10 x 10 window are gone.
   StepRandom rng(3);
   SocialModel::State leaving = with_person(5, 0, false, 0, 3);
@@ -126,7 +130,9 @@ TEST_F(SocialModelTest, ObservationsMatchTheirProbability) {
 }
 
 // The scripted situations of the paper's planner.
-TEST_F(SocialModelTest, NobodyNearGivesGo) { EXPECT_EQ(plan(model_, SocialModel::State{}), SocialModel::kGo); }
+TEST_F(SocialModelTest, NobodyNearGivesGo) {
+  EXPECT_EQ(plan(model_, SocialModel::State{}), SocialModel::kGo);
+}
 
 TEST_F(SocialModelTest, AnUnawarePersonAheadGivesWait) {
   EXPECT_EQ(plan(model_, with_person(2, 0, false)), SocialModel::kWait);

@@ -17,7 +17,8 @@ PersonReport walker(double x, double y, double vx, double vy, bool aware = false
   return report(1, x, y, vx, vy, aware);
 }
 
-bool holds(const PersonReport& p, const BaseMotion& base = kBase, const WalkerGuardConfig& config = {}) {
+bool holds(const PersonReport& p, const BaseMotion& base = kBase,
+           const WalkerGuardConfig& config = {}) {
   const std::array<PersonReport, 1> people{p};
   return walker_guard_holds(base, people, config);
 }
@@ -70,7 +71,8 @@ TEST(WalkerGuard, OffHoldsNothing) {
 }
 
 TEST(WalkerGuard, TheNearestWalkerWhoseWayItCrossesIsEnough) {
-  const std::array<PersonReport, 2> people{walker(1.5, 3.0, -0.5, 0.0), walker(1.5, 0.5, -0.5, -0.25)};
+  const std::array<PersonReport, 2> people{walker(1.5, 3.0, -0.5, 0.0),
+                                           walker(1.5, 0.5, -0.5, -0.25)};
   EXPECT_TRUE(walker_guard_holds(kBase, people, {}));
 }
 

@@ -20,7 +20,9 @@ int shortest_moves(const SimMap& map, int si, int sj, int gi, int gj) {
   std::array<int, kMax * kMax> queue{};
   int head = 0, tail = 0;
   const int w = static_cast<int>(map.width()), h = static_cast<int>(map.height());
-  auto blocked = [&](int i, int j) { return i < 0 || j < 0 || i >= w || j >= h || map.cell_occupied(i, j); };
+  auto blocked = [&](int i, int j) {
+    return i < 0 || j < 0 || i >= w || j >= h || map.cell_occupied(i, j);
+  };
   dist[sj * kMax + si] = 0;
   queue[tail++] = sj * kMax + si;
   while (head < tail) {
@@ -66,9 +68,9 @@ TEST(Scenario, PaperPeopleFollowThePaper) {
       ++people;
       looking += person.looks_at_robot ? 1 : 0;
       // Near the goal: within three cells.
-      EXPECT_LT(std::hypot(person.start.x_m - s.value().goal.x_m,
-                           person.start.y_m - s.value().goal.y_m),
-                3 * 0.75 + 1e-9);
+      EXPECT_LT(
+          std::hypot(person.start.x_m - s.value().goal.x_m, person.start.y_m - s.value().goal.y_m),
+          3 * 0.75 + 1e-9);
     }
   }
   EXPECT_GT(saw_three, 5);

@@ -4,8 +4,8 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <memory>
+#include <numbers>
 #include <string_view>
 
 #include "socnav/hal/sim/sim_map.hpp"
@@ -15,11 +15,7 @@ namespace {
 
 // A room 10 m wide with a wall 5 m ahead of the camera and a pillar.
 constexpr std::string_view kRoom[] = {
-    "..........",
-    "..........",
-    ".....#....",
-    "..........",
-    "..........",
+    "..........", "..........", ".....#....", "..........", "..........",
 };
 
 SimPerson person_at(std::uint16_t id, double x, double y, bool looks) {
@@ -67,10 +63,10 @@ TEST_F(SimCameraTest, CentreDepthIsTheDistanceToThePillar) {
 
 TEST_F(SimCameraTest, ListsPeopleInViewButNotBehindWallsOrBehindTheRobot) {
   std::array<SimPerson, 4> people = {
-      person_at(0, 3.0, 2.5, true),    // ahead, looking
-      person_at(1, 6.5, 2.5, false),   // behind the pillar
-      person_at(2, 3.0, 3.8, false),   // ahead, off to the left, inside the field of view
-      person_at(3, -2.0, 2.5, true),   // behind the robot
+      person_at(0, 3.0, 2.5, true),   // ahead, looking
+      person_at(1, 6.5, 2.5, false),  // behind the pillar
+      person_at(2, 3.0, 3.8, false),  // ahead, off to the left, inside the field of view
+      person_at(3, -2.0, 2.5, true),  // behind the robot
   };
   camera_->render(map_, people, RobotPose{0.5, 2.5, 0.0}, 0, false);
   const auto& seen = camera_->visible_people();

@@ -13,11 +13,7 @@ namespace socnav::hal::sim {
 namespace {
 
 constexpr std::string_view kCorridor[] = {
-    "##########",
-    "..........",
-    "..........",
-    "..........",
-    "##########",
+    "##########", "..........", "..........", "..........", "##########",
 };
 
 class SimLidarTest : public ::testing::Test {

@@ -32,9 +32,10 @@ TEST_F(SimMapTest, StoresTheTopRowAtTheTop) {
 }
 
 TEST_F(SimMapTest, RaysStopAtTheFirstWall) {
-  EXPECT_NEAR(map_.cast_ray(2.5, 2.0, 0.0, 10.0), 1.5, 1e-12);                    // east wall at x = 4
-  EXPECT_NEAR(map_.cast_ray(2.5, 2.0, std::numbers::pi, 10.0), 1.5, 1e-12);       // west wall at x = 1
-  EXPECT_NEAR(map_.cast_ray(2.5, 2.0, std::numbers::pi / 2, 10.0), 1.0, 1e-12);   // top wall at y = 3
+  EXPECT_NEAR(map_.cast_ray(2.5, 2.0, 0.0, 10.0), 1.5, 1e-12);               // east wall at x = 4
+  EXPECT_NEAR(map_.cast_ray(2.5, 2.0, std::numbers::pi, 10.0), 1.5, 1e-12);  // west wall at x = 1
+  EXPECT_NEAR(map_.cast_ray(2.5, 2.0, std::numbers::pi / 2, 10.0), 1.0,
+              1e-12);  // top wall at y = 3
   // Diagonal to the corner region: hits x = 4 or y = 3, whichever first.
   EXPECT_NEAR(map_.cast_ray(2.0, 2.0, std::numbers::pi / 4, 10.0), std::sqrt(2.0), 1e-9);
   EXPECT_LT(map_.cast_ray(2.5, 2.0, 0.0, 1.0), 0.0);  // out of range

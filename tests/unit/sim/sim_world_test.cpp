@@ -32,7 +32,8 @@ TEST(SimWorld, IsDeterministicForASeed) {
   run_world(*a, 42, 50, *scan_a);
   run_world(*b, 42, 50, *scan_b);
   EXPECT_EQ(std::memcmp(scan_a->ranges_m.data(), scan_b->ranges_m.data(),
-                        sizeof(float) * scan_a->beam_count), 0);
+                        sizeof(float) * scan_a->beam_count),
+            0);
   ASSERT_EQ(a->people().size(), b->people().size());
   for (std::size_t k = 0; k < a->people().size(); ++k) {
     EXPECT_EQ(a->people()[k].position().x_m, b->people()[k].position().x_m);
@@ -43,7 +44,8 @@ TEST(SimWorld, IsDeterministicForASeed) {
   // Another seed: other noise and other people.
   run_world(*b, 43, 50, *scan_b);
   EXPECT_NE(std::memcmp(scan_a->ranges_m.data(), scan_b->ranges_m.data(),
-                        sizeof(float) * scan_a->beam_count), 0);
+                        sizeof(float) * scan_a->beam_count),
+            0);
 }
 
 TEST(SimWorld, SensorsTickAtTheirOwnRates) {

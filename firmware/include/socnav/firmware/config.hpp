@@ -16,9 +16,9 @@ namespace socnav::firmware {
 using ConfigText = hal::FixedString<256>;
 
 struct LoopConfig {
-  std::uint32_t period_us = 100'000;      // 10 Hz, the paper's planning rate
-  std::uint32_t plan_margin_us = 5'000;   // kept free after the planner for control and report
-  std::uint32_t realtime_priority = 0;    // SCHED_FIFO priority of the loop (memory locked); 0: off
+  std::uint32_t period_us = 100'000;     // 10 Hz, the paper's planning rate
+  std::uint32_t plan_margin_us = 5'000;  // kept free after the planner for control and report
+  std::uint32_t realtime_priority = 0;   // SCHED_FIFO priority of the loop (memory locked); 0: off
 };
 
 struct StageConfig {
@@ -27,10 +27,10 @@ struct StageConfig {
 };
 
 struct SupervisorSettings {
-  std::uint32_t lidar_timeout_ms = 200;     // 8 scans at 40 Hz
-  std::uint32_t camera_timeout_ms = 500;    // 15 frames at 30 Hz
+  std::uint32_t lidar_timeout_ms = 200;   // 8 scans at 40 Hz
+  std::uint32_t camera_timeout_ms = 500;  // 15 frames at 30 Hz
   std::uint32_t odometry_timeout_ms = 200;
-  bool camera_required = false;             // without it, people are tracked by laser alone
+  bool camera_required = false;  // without it, people are tracked by laser alone
   std::uint32_t recovery_cycles = 3;
 };
 
@@ -62,15 +62,15 @@ struct PlannerConfig {
   // grid: the paper's model on 0.75 m cells (Go, Wait); continuous: people and robot in metres,
   // with Slow and side-steps as well (beyond the paper).
   hal::FixedString<32> social_model{"grid"};
-  std::uint32_t social_max_trials = 0;    // 0: as many as the cycle's time allows; N: exactly N
+  std::uint32_t social_max_trials = 0;  // 0: as many as the cycle's time allows; N: exactly N
   // Rollouts split by observation (DESPOT's history-based default policy) or one action for all
   // of a node's scenarios. Off: on the paper scenario the two give the same figures (25 runs,
   // seed 1: no contact, 20.1 / 20.0 steps), and the blind rollout costs less per trial.
   bool social_split_rollouts = false;
-  double block_time_s = 5.0;              // waiting this long leads to Avoid
-  double aware_radius_m = 0.75;           // R_aware: an aware person lets the robot pass a cell away
-  double non_aware_radius_m = 1.5;        // R_non_aware: two cells from someone who has not seen it
-  double goal_reward = 2000.0;            // the authors' prototype's weights
+  double block_time_s = 5.0;        // waiting this long leads to Avoid
+  double aware_radius_m = 0.75;     // R_aware: an aware person lets the robot pass a cell away
+  double non_aware_radius_m = 1.5;  // R_non_aware: two cells from someone who has not seen it
+  double goal_reward = 2000.0;      // the authors' prototype's weights
   double step_reward = -2.0;
   double wait_reward = -100.0;
   double collision_reward = -4000.0;

@@ -4,8 +4,8 @@
 // loop touches no heap, and the executive counts it to prove so.
 #include <cstdint>
 
-#include "socnav/firmware/config.hpp"
 #include "socnav/firmware/command_channel.hpp"
+#include "socnav/firmware/config.hpp"
 #include "socnav/firmware/executive.hpp"
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"

@@ -8,9 +8,9 @@
 namespace socnav::firmware {
 
 struct MemoryFigures {
-  std::size_t static_bytes = 0;           // the loop's statically allocated state
+  std::size_t static_bytes = 0;                   // the loop's statically allocated state
   std::uint64_t heap_allocations_after_init = 0;  // inside the firmware's cycles
-  std::size_t host_stub_bytes = 0;        // the simulated world (0 on the robot)
+  std::size_t host_stub_bytes = 0;                // the simulated world (0 on the robot)
   std::uint64_t host_stub_heap_allocations = 0;
   bool malloc_counted = false;  // false under a sanitizer: then only operator new is counted
 };

@@ -21,7 +21,7 @@ namespace socnav::firmware {
 
 enum class NavigationState : std::uint8_t {
   kNoMap,
-  kIdle,       // a map, no goal
+  kIdle,         // a map, no goal
   kPlanPending,  // a new goal waits for the plan stage
   kFollowing,
   kArrived,
@@ -43,7 +43,7 @@ struct PersonPosition {
 };
 
 struct NavigationOptions {
-  double person_radius_m = 0.5;          // cells within this of a person are taken (value 2)
+  double person_radius_m = 0.5;           // cells within this of a person are taken (value 2)
   std::int32_t replan_window_cells = 10;  // the local window of the Avoid replan
   planner::MapLoadOptions map;
   planner::MdpOptions mdp;
@@ -81,7 +81,8 @@ class Navigation {
   std::uint32_t person_layer_overflows() const { return person_layer_overflows_; }
 
   // The follower's command for the robot at this pose (marks arrival).
-  planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad, const planner::FollowerTarget& target = {});
+  planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad,
+                                  const planner::FollowerTarget& target = {});
 
   NavigationState state() const { return state_; }
   const planner::PlanningGrid& grid() const { return grid_; }

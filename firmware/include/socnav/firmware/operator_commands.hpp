@@ -34,7 +34,7 @@ class OperatorCommands final : public CommandTarget {
       : navigation_(navigation), supervisor_(supervisor), frame_(frame), view_(view) {}
 
   bool execute(const Command& command, hal::TimeNs now_ns, JsonWriter& reply,
-                       hal::FixedString<256>& refusal) override;
+               hal::FixedString<256>& refusal) override;
   void write_status(JsonWriter& out, hal::TimeNs now_ns) const override;
 
   void set_social(bool social) { view_.social = social; }

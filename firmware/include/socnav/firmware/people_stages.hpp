@@ -1,11 +1,11 @@
 #pragma once
 // The laser path in the loop: `legs` finds leg patterns in the new scan; `track` fuses them with
-// the camera's people (when a person detector delivers them: the snapshot's CameraPeople), carries them into the
-// odometry frame (odometry times the lidar's mount) and updates the Kalman tracks. Both run only
-// on a new scan; the tracks are what the planner will read. Leg candidates the static map explains
-// (a table leg, a post, the edge of a shelf next to a mapped wall) are dropped before tracking: a
-// person standing still there could not be told from the furniture by the laser anyway, and a
-// phantom "person" tracked at a doorway would hold the robot there for good.
+// the camera's people (when a person detector delivers them: the snapshot's CameraPeople), carries
+// them into the odometry frame (odometry times the lidar's mount) and updates the Kalman tracks.
+// Both run only on a new scan; the tracks are what the planner will read. Leg candidates the static
+// map explains (a table leg, a post, the edge of a shelf next to a mapped wall) are dropped before
+// tracking: a person standing still there could not be told from the furniture by the laser anyway,
+// and a phantom "person" tracked at a doorway would hold the robot there for good.
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
@@ -60,7 +60,8 @@ class TrackStage final : public StageHook {
   perception::Pose2 mount_;
   const planner::ObstacleMap* map_ = nullptr;
   double map_tolerance_m_ = 0.0;
-  hal::StaticVector<perception::PersonCandidate, perception::LegDetection::kMaxCandidates> unexplained_;
+  hal::StaticVector<perception::PersonCandidate, perception::LegDetection::kMaxCandidates>
+      unexplained_;
   std::uint64_t map_explained_ = 0;
 };
 

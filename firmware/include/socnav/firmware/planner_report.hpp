@@ -14,11 +14,12 @@ struct PlannerReport {
   std::uint64_t trials_total = 0;
   std::uint32_t trials_max = 0;
   std::uint32_t trials_min = 0;
-  std::uint64_t deadline_cut = 0;        // searches ended by the deadline
+  std::uint64_t deadline_cut = 0;  // searches ended by the deadline
   std::uint32_t belief_particles = 0;
-  std::uint64_t belief_redraws = 0;      // people no particle explained, drawn anew
-  std::uint64_t walker_guard_holds = 0;  // the model's Go made Wait: a walker's way (in the wait count)
-  std::uint64_t protective_stops = 0;    // cycles the protective field held a Go
+  std::uint64_t belief_redraws = 0;  // people no particle explained, drawn anew
+  std::uint64_t walker_guard_holds =
+      0;  // the model's Go made Wait: a walker's way (in the wait count)
+  std::uint64_t protective_stops = 0;  // cycles the protective field held a Go
 
   std::uint64_t decisions() const { return go + wait + avoid + slow + side_step; }
   // Adds another run's figures (a simulation's runs, summed).
@@ -31,7 +32,8 @@ struct PlannerReport {
     slow += o.slow;
     side_step += o.side_step;
     trials_total += o.trials_total;
-    if (o.decisions() > 0) trials_min = had ? (o.trials_min < trials_min ? o.trials_min : trials_min) : o.trials_min;
+    if (o.decisions() > 0)
+      trials_min = had ? (o.trials_min < trials_min ? o.trials_min : trials_min) : o.trials_min;
     trials_max = o.trials_max > trials_max ? o.trials_max : trials_max;
     deadline_cut += o.deadline_cut;
     belief_particles = o.belief_particles;
@@ -40,7 +42,8 @@ struct PlannerReport {
     protective_stops += o.protective_stops;
   }
   double trials_mean() const {
-    return decisions() == 0 ? 0.0 : static_cast<double>(trials_total) / static_cast<double>(decisions());
+    return decisions() == 0 ? 0.0
+                            : static_cast<double>(trials_total) / static_cast<double>(decisions());
   }
 };
 

@@ -26,7 +26,8 @@ struct ProtectiveFieldConfig {
 // base at `pose` driving forward at `v_mps`. `nearest_m`, when given, gets the closest such
 // return's distance ahead of the base's centre.
 bool protective_field_blocked(const hal::LidarScan& scan, const perception::Pose2& mount,
-                              const perception::Pose2& pose, double v_mps, const planner::ObstacleMap& map,
-                              const ProtectiveFieldConfig& config, double* nearest_m = nullptr);
+                              const perception::Pose2& pose, double v_mps,
+                              const planner::ObstacleMap& map, const ProtectiveFieldConfig& config,
+                              double* nearest_m = nullptr);
 
 }  // namespace socnav::firmware

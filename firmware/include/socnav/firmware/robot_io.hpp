@@ -12,10 +12,10 @@ namespace socnav::firmware {
 
 struct RobotIo {
   hal::Lidar* lidar = nullptr;
-  hal::RgbdCamera* camera = nullptr;  // optional: people are then tracked by laser alone
+  hal::RgbdCamera* camera = nullptr;      // optional: people are then tracked by laser alone
   hal::PeopleDetector* people = nullptr;  // optional: the camera path's people and their gaze
   hal::Base* base = nullptr;
-  const hal::Clock* world_clock = nullptr;  // the robot's time: monotonic, or virtual in sim
+  const hal::Clock* world_clock = nullptr;   // the robot's time: monotonic, or virtual in sim
   const hal::Clock* timing_clock = nullptr;  // always the real monotonic clock
   hal::CommandLink* command = nullptr;       // optional: the operator's channel
 

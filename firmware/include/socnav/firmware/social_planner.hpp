@@ -19,8 +19,8 @@
 #include "socnav/hal/result.hpp"
 #include "socnav/perception/awareness.hpp"
 #include "socnav/perception/person_tracker.hpp"
-#include "socnav/planner/despot/despot_solver.hpp"
 #include "socnav/planner/continuous_social_model.hpp"
+#include "socnav/planner/despot/despot_solver.hpp"
 #include "socnav/planner/grid_path.hpp"
 #include "socnav/planner/obstacle_map.hpp"
 #include "socnav/planner/people_belief.hpp"
@@ -32,13 +32,14 @@ namespace socnav::firmware {
 
 struct SocialPlannerConfig {
   planner::SocialModelConfig model;
-  std::uint32_t scenarios = 100;   // K, the authors' prototype
+  std::uint32_t scenarios = 100;  // K, the authors' prototype
   std::uint32_t search_depth = 90;
-  double robot_speed_mps = 0.22;   // one step = one cell at this speed
+  double robot_speed_mps = 0.22;  // one step = one cell at this speed
   double robot_radius_m = 0.215;
-  double block_time_s = 5.0;       // waiting this long leads to Avoid
-  std::uint32_t max_trials = 0;    // N: exactly N trials per decision, no clock; 0: the deadline decides
-  bool split_rollouts = false;     // the default policy's rollouts split by observation
+  double block_time_s = 5.0;  // waiting this long leads to Avoid
+  std::uint32_t max_trials =
+      0;  // N: exactly N trials per decision, no clock; 0: the deadline decides
+  bool split_rollouts = false;  // the default policy's rollouts split by observation
   std::uint32_t max_vnodes = 60'000;
   std::uint32_t max_tree_particles = 400'000;
   planner::PeopleBeliefConfig belief;
@@ -72,13 +73,15 @@ class SocialPlanner {
   // belief: the scenarios from the tracks, for the robot at `pose` on `path` (`path_version`
   // changes when the path does).
   // `world_now_ns` is the cycle's time, for the belief's prediction.
-  void build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path, std::uint32_t path_version,
-                    const hal::Odometry& pose, std::span<const perception::Track> tracks,
+  void build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path,
+                    std::uint32_t path_version, const hal::Odometry& pose,
+                    std::span<const perception::Track> tracks,
                     const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns);
   // A new smoothed path (`path_version`), for the continuous variant: sampled every 0.1 m with the
   // room `map` leaves beside it. Called by the plan stage (its budget pays for the map checks,
   // which grow with the path's length); until then the variant has no path and waits.
-  void prepare_path(const planner::SmoothPath& smooth, const planner::ObstacleMap& map, std::uint32_t path_version);
+  void prepare_path(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
+                    std::uint32_t path_version);
   std::uint32_t prepared_path_version() const { return samples_version_; }
   // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
   // was not carried out (the protective field stopped the base): it counts as waiting.
@@ -98,8 +101,9 @@ class SocialPlanner {
   void build_grid_scenarios(const planner::PlanningGrid& grid);
   void build_continuous_scenarios(std::uint32_t plan_id, const hal::Odometry& pose);
   template <typename Model>
-  int search(planner::despot::Solver<Model>& solver, std::span<const typename Model::State> scenarios,
-             const hal::Clock& clock, hal::TimeNs deadline_ns, SocialDecision& d);
+  int search(planner::despot::Solver<Model>& solver,
+             std::span<const typename Model::State> scenarios, const hal::Clock& clock,
+             hal::TimeNs deadline_ns, SocialDecision& d);
 
   SocialPlannerConfig config_;
   std::unique_ptr<planner::SocialModel> model_;
@@ -117,8 +121,8 @@ class SocialPlanner {
   std::size_t sample_index_ = 0;
   std::uint32_t samples_version_ = 0xFFFFFFFF;  // the path the samples were taken from
   bool fresh_samples_ = false;                  // not yet searched for the robot's place
-  double offset_m_ = 0.0;         // the robot's offset from the path now
-  double offset_target_m_ = 0.0;  // the offset asked of the control stage
+  double offset_m_ = 0.0;                       // the robot's offset from the path now
+  double offset_target_m_ = 0.0;                // the offset asked of the control stage
   std::uint32_t scenario_count_ = 0;
   hal::Random rng_{0x50C1A1};
   std::uint32_t plan_id_ = 0xFFFFFFFF;
@@ -126,7 +130,8 @@ class SocialPlanner {
   bool have_path_ = false;
   hal::TimeNs waiting_since_ns_ = -1;
   std::uint32_t people_ = 0;
-  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople> reports_{};  // this cycle's, nearest first
+  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople>
+      reports_{};  // this cycle's, nearest first
   planner::BaseMotion base_;
 };
 

@@ -23,7 +23,9 @@ enum class StageId : std::uint8_t {
 };
 inline constexpr std::size_t kStageCount = static_cast<std::size_t>(StageId::kCount);
 
-constexpr std::size_t index_of(StageId id) { return static_cast<std::size_t>(id); }
+constexpr std::size_t index_of(StageId id) {
+  return static_cast<std::size_t>(id);
+}
 
 enum class StageKind : std::uint8_t {
   kEssential,  // always runs (reading the sensors, commanding the base)

@@ -4,9 +4,9 @@
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/navigation.hpp"
-#include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/people_stages.hpp"
 #include "socnav/firmware/protective_field.hpp"
+#include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/social_planner.hpp"
 #include "socnav/firmware/stage_hook.hpp"
@@ -28,8 +28,8 @@ struct SenseConfig {
 // first reading), then services the command channel.
 class SenseStage final : public StageHook {
  public:
-  SenseStage(const RobotIo& io, SensorSnapshot& snapshot, MapFrame& frame,
-             CommandChannel& channel, CommandTarget& commands)
+  SenseStage(const RobotIo& io, SensorSnapshot& snapshot, MapFrame& frame, CommandChannel& channel,
+             CommandTarget& commands)
       : io_(io), snapshot_(snapshot), frame_(frame), channel_(channel), commands_(commands) {}
   void configure(const SenseConfig& config) { config_ = config; }
   // Where the robot stands on the map when the base's first odometry arrives.
@@ -52,8 +52,13 @@ class SenseStage final : public StageHook {
 class BeliefStage final : public StageHook {
  public:
   BeliefStage(const SensorSnapshot& snapshot, const Navigation& navigation,
-              const perception::LaserPeople& people, const AwarenessStage& awareness, SocialPlanner& social)
-      : snapshot_(snapshot), navigation_(navigation), people_(people), awareness_(awareness), social_(social) {}
+              const perception::LaserPeople& people, const AwarenessStage& awareness,
+              SocialPlanner& social)
+      : snapshot_(snapshot),
+        navigation_(navigation),
+        people_(people),
+        awareness_(awareness),
+        social_(social) {}
   void run(const CycleContext& ctx) override;
 
  private:
@@ -72,8 +77,13 @@ class PlanStage final : public StageHook {
   PlanStage(const SensorSnapshot& snapshot, Navigation& navigation, MotionTarget& target,
             hal::EventLog& events, SocialPlanner& social, const perception::LaserPeople& people,
             const AwarenessStage& awareness)
-      : snapshot_(snapshot), navigation_(navigation), target_(target), events_(events), social_(social),
-        people_(people), awareness_(awareness) {}
+      : snapshot_(snapshot),
+        navigation_(navigation),
+        target_(target),
+        events_(events),
+        social_(social),
+        people_(people),
+        awareness_(awareness) {}
   // The search ends at the earlier of the cycle's deadline less `margin_ns` and the stage's
   // own `budget_ns` (less a millisecond for an Avoid replan and the target).
   void configure(bool social, hal::TimeNs margin_ns, hal::TimeNs budget_ns) {
@@ -137,7 +147,8 @@ class ControlStage final : public StageHook {
         navigation_(navigation),
         supervisor_(supervisor) {}
   void set_limits(const Limits& limits) { limits_ = limits; }
-  void set_protective_field(const ProtectiveFieldConfig& field, const perception::Pose2& lidar_mount) {
+  void set_protective_field(const ProtectiveFieldConfig& field,
+                            const perception::Pose2& lidar_mount) {
     field_ = field;
     lidar_mount_ = lidar_mount;
   }
@@ -168,8 +179,12 @@ class ReportStage final : public StageHook {
   ReportStage(const SensorSnapshot& snapshot, const ControlStage& control,
               const Supervisor& supervisor, TelemetryHistory& history, CommandChannel& channel,
               const CommandTarget& status)
-      : snapshot_(snapshot), control_(control), supervisor_(supervisor), history_(history),
-        channel_(channel), status_(status) {}
+      : snapshot_(snapshot),
+        control_(control),
+        supervisor_(supervisor),
+        history_(history),
+        channel_(channel),
+        status_(status) {}
   void run(const CycleContext& ctx) override;
 
  private:

@@ -27,8 +27,8 @@ inline constexpr std::size_t kStopReasonCount = static_cast<std::size_t>(StopRea
 const char* to_string(StopReason reason);
 
 struct SupervisorConfig {
-  hal::TimeNs lidar_timeout_ns = 200 * hal::kNsPerMs;    // 8 scans at 40 Hz
-  hal::TimeNs camera_timeout_ns = 500 * hal::kNsPerMs;   // 15 frames at 30 Hz
+  hal::TimeNs lidar_timeout_ns = 200 * hal::kNsPerMs;   // 8 scans at 40 Hz
+  hal::TimeNs camera_timeout_ns = 500 * hal::kNsPerMs;  // 15 frames at 30 Hz
   hal::TimeNs odometry_timeout_ns = 200 * hal::kNsPerMs;
   bool camera_required = false;  // without it people are tracked by laser alone
   std::uint32_t recovery_cycles = 3;

@@ -13,8 +13,10 @@ namespace socnav::firmware {
 inline constexpr const char* kTimingReportVersion = "socnav-timing v1";
 
 // With `planner`, a "planner" line (and object) after the stages.
-void print_timing_report(const Executive& executive, std::FILE* out, const PlannerReport* planner = nullptr);
+void print_timing_report(const Executive& executive, std::FILE* out,
+                         const PlannerReport* planner = nullptr);
 // Writes the "timing" object.
-void write_timing_json(const Executive& executive, JsonWriter& json, const PlannerReport* planner = nullptr);
+void write_timing_json(const Executive& executive, JsonWriter& json,
+                       const PlannerReport* planner = nullptr);
 
 }  // namespace socnav::firmware

@@ -17,7 +17,7 @@ const char* to_string(DeviceState state);
 
 struct DeviceHealth {
   DeviceState state = DeviceState::kNotStarted;
-  std::uint32_t error_count = 0;    // errors since start (checksums, timeouts, bad frames)
+  std::uint32_t error_count = 0;  // errors since start (checksums, timeouts, bad frames)
   std::uint32_t reconnect_count = 0;
   std::int32_t last_error_code = 0;  // device-specific code of the last error, 0 if none
 
@@ -26,8 +26,8 @@ struct DeviceHealth {
 
 // Result of asking a device for its latest sample.
 enum class ReadResult : std::uint8_t {
-  kNew,        // a sample newer than the one returned last time was copied out
-  kNoNewData,  // nothing new since the last call; the output was not touched
+  kNew,          // a sample newer than the one returned last time was copied out
+  kNoNewData,    // nothing new since the last call; the output was not touched
   kUnavailable,  // the device is not delivering (see health())
 };
 

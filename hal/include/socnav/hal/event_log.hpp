@@ -16,7 +16,7 @@ const char* to_string(Severity severity);
 struct Event {
   TimeNs stamp_ns = 0;
   Severity severity = Severity::kInfo;
-  std::uint16_t id = 0;      // what happened, from the emitter's own enumeration
+  std::uint16_t id = 0;       // what happened, from the emitter's own enumeration
   std::uint32_t repeats = 0;  // further occurrences folded into this line
   FixedString<120> text;
 };
@@ -26,7 +26,8 @@ class EventLog {
   static constexpr std::size_t kCapacity = 256;
   static constexpr std::size_t kThrottleSlots = 32;
 
-  explicit EventLog(TimeNs repeat_interval_ns = kNsPerS) : repeat_interval_ns_(repeat_interval_ns) {}
+  explicit EventLog(TimeNs repeat_interval_ns = kNsPerS)
+      : repeat_interval_ns_(repeat_interval_ns) {}
 
   // Records an event unless the same id was recorded less than the repeat interval ago, in which
   // case the earlier line's repeat count grows. Returns true when a line was written.

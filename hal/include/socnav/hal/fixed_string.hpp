@@ -32,8 +32,9 @@ class FixedString {
   }
   __attribute__((format(printf, 2, 0))) void vformat(const char* fmt, va_list args) {
     const int n = std::vsnprintf(chars_, Capacity, fmt, args);
-    size_ = n < 0 ? 0 : (static_cast<std::size_t>(n) < Capacity ? static_cast<std::size_t>(n)
-                                                                  : Capacity - 1);
+    size_ = n < 0 ? 0
+                  : (static_cast<std::size_t>(n) < Capacity ? static_cast<std::size_t>(n)
+                                                            : Capacity - 1);
   }
 
   const char* c_str() const { return chars_; }

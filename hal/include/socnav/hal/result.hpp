@@ -32,7 +32,7 @@ struct Error {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : ok_(true), value_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(T value) : ok_(true), value_(std::move(value)) {}       // NOLINT: implicit by design
   Result(Error error) : ok_(false), error_(std::move(error)) {}  // NOLINT: implicit by design
 
   bool ok() const { return ok_; }

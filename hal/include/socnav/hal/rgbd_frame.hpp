@@ -27,7 +27,7 @@ struct RgbdFrame {
   TimeNs stamp_ns = 0;
   std::uint32_t sequence = 0;
   CameraIntrinsics intrinsics;
-  std::array<std::uint8_t, kMaxPixels * 3> rgb{};  // row-major, R G B, width_px per row
+  std::array<std::uint8_t, kMaxPixels * 3> rgb{};    // row-major, R G B, width_px per row
   std::array<std::uint16_t, kMaxPixels> depth_mm{};  // registered to the colour image
 
   std::uint32_t pixel_index(std::uint16_t u, std::uint16_t v) const {

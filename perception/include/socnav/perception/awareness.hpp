@@ -23,7 +23,8 @@ struct AwarenessConfig {
   double decay_per_s = 1.0;
 };
 
-// One tracked person this cycle: their id, and p_gaze when the camera saw them (negative: not seen).
+// One tracked person this cycle: their id, and p_gaze when the camera saw them (negative: not
+// seen).
 struct GazeSample {
   std::uint32_t track_id = 0;
   double p_gaze = -1.0;

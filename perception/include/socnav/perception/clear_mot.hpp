@@ -26,9 +26,12 @@ struct MotCounts {
                              : 1.0 - static_cast<double>(misses + false_positives + id_switches) /
                                          static_cast<double>(ground_truth);
   }
-  double motp_m() const { return matches == 0 ? 0.0 : distance_sum_m / static_cast<double>(matches); }
+  double motp_m() const {
+    return matches == 0 ? 0.0 : distance_sum_m / static_cast<double>(matches);
+  }
   double recall() const {
-    return ground_truth == 0 ? 0.0 : static_cast<double>(matches) / static_cast<double>(ground_truth);
+    return ground_truth == 0 ? 0.0
+                             : static_cast<double>(matches) / static_cast<double>(ground_truth);
   }
 };
 

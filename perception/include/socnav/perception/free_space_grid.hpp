@@ -1,7 +1,7 @@
 #pragma once
 // Where the lidar has seen through: a square grid round the sensor, in the tracking frame, that
-// counts the beams that crossed each cell (saturating). Leigh et al. (ICRA 2015) start a track only in
-// space seen free before: a chair's legs look like a person's to any leg detector, but no beam
+// counts the beams that crossed each cell (saturating). Leigh et al. (ICRA 2015) start a track only
+// in space seen free before: a chair's legs look like a person's to any leg detector, but no beam
 // ever passes through the chair, while a person walks into space that was empty a moment ago.
 // The price, which they accept too, is that someone standing still since the first scan is not
 // tracked until they move.

@@ -18,7 +18,8 @@ class Assignment {
   // cost(r, c) for r < rows, c < cols (both at most Capacity). row_to_col[r] is the column of row
   // r or kUnassigned. Returns the total cost of the kept pairs.
   template <typename Cost>
-  double solve(int rows, int cols, Cost&& cost, double forbidden, std::array<int, Capacity>& row_to_col) {
+  double solve(int rows, int cols, Cost&& cost, double forbidden,
+               std::array<int, Capacity>& row_to_col) {
     for (int r = 0; r < static_cast<int>(Capacity); ++r) row_to_col[r] = kUnassigned;
     if (rows <= 0 || cols <= 0) return 0.0;
     // The algorithm wants rows <= cols; solve the transpose otherwise.

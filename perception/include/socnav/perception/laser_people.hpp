@@ -28,9 +28,12 @@ class LaserPeople {
   }
   // The two halves, for a loop that runs them as separate stages.
   void detect(const hal::LidarScan& scan) { detector_.detect(scan, legs_); }
-  void track(hal::TimeNs stamp_ns, const Pose2& sensor) { track(stamp_ns, sensor, legs_.people.span()); }
+  void track(hal::TimeNs stamp_ns, const Pose2& sensor) {
+    track(stamp_ns, sensor, legs_.people.span());
+  }
   // Tracks other candidates than the detector's own (the fused camera and laser people).
-  void track(hal::TimeNs stamp_ns, const Pose2& sensor, std::span<const PersonCandidate> candidates);
+  void track(hal::TimeNs stamp_ns, const Pose2& sensor,
+             std::span<const PersonCandidate> candidates);
   // Counts where the scan saw through, for the births of later scans (with
   // TrackerConfig::birth_min_free_beams set; else nothing). After track(): a person's own cell is
   // judged by the scans before theirs.

@@ -9,7 +9,6 @@
 // Patterns are searched in that order (the more specific first) and each segment serves one
 // person candidate. Positions are in the scan's frame (x forward, y left). Fixed capacities.
 #include <cstdint>
-
 #include <span>
 
 #include "socnav/hal/lidar_scan.hpp"
@@ -23,14 +22,14 @@ enum class LegPattern : std::uint8_t { kLegsApart, kForwardStraddle, kSingleLeg 
 const char* to_string(LegPattern pattern);
 
 struct LegDetectorConfig {
-  float jump_m = 0.10f;            // a range step larger than this separates segments
-  float leg_width_min_m = 0.05f;   // one leg, as a chord across the beams
+  float jump_m = 0.10f;           // a range step larger than this separates segments
+  float leg_width_min_m = 0.05f;  // one leg, as a chord across the beams
   float leg_width_max_m = 0.25f;
-  float legs_gap_max_m = 0.45f;    // LA: between the two legs' facing edges
+  float legs_gap_max_m = 0.45f;        // LA: between the two legs' facing edges
   float together_width_max_m = 0.45f;  // SL: two legs seen as one
-  float max_range_m = 8.0f;        // farther segments have too few beams to judge
-  std::uint32_t min_beams = 3;     // per leg segment
-  bool median_filter = true;       // of three beams, before anything else
+  float max_range_m = 8.0f;            // farther segments have too few beams to judge
+  std::uint32_t min_beams = 3;         // per leg segment
+  bool median_filter = true;           // of three beams, before anything else
   // With a classifier, a leg must also look like one: P(leg) at least this.
   const LegClassifierModel* classifier = &trained_leg_classifier();
   float leg_probability_min = 0.5f;
@@ -41,8 +40,8 @@ struct ScanSegment {
   std::uint16_t last = 0;
   float x_m = 0.0f;  // centroid
   float y_m = 0.0f;
-  float width_m = 0.0f;  // first to last point
-  float range_m = 0.0f;  // of the centroid
+  float width_m = 0.0f;            // first to last point
+  float range_m = 0.0f;            // of the centroid
   bool nearer_than_left = false;   // the range steps down into it from the previous beam
   bool nearer_than_right = false;  // and up out of it to the next
   SegmentFeatures features;

@@ -19,7 +19,7 @@ namespace socnav::perception {
 struct CameraPerson {
   float bearing_rad = 0.0f;  // in the lidar's frame (the caller maps camera to lidar)
   float range_m = 0.0f;
-  float p_gaze = -1.0f;      // eye contact in this frame, 0..1; negative: not judged
+  float p_gaze = -1.0f;  // eye contact in this frame, 0..1; negative: not judged
 };
 
 struct FusionConfig {

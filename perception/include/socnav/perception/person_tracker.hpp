@@ -8,9 +8,8 @@
 // `confirm_travel_m` from where it started: Leigh et al.'s test that tells a walking person from
 // a chair); drop it when it has not been seen for `delete_after_s` (a tentative one after
 // `tentative_delete_after_s`). Ids are never reused.
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "socnav/hal/static_vector.hpp"
 #include "socnav/hal/time.hpp"
@@ -33,7 +32,7 @@ struct TrackerConfig {
   // followed for a second or so before confirm_travel_m can confirm them, through the scans
   // where their legs were not found.
   double tentative_delete_after_s = 0.0;
-  double max_position_sigma_m = 1.5;     // a track this unsure is dropped
+  double max_position_sigma_m = 1.5;  // a track this unsure is dropped
   // A track starts only from a detection at least this sure (two legs seen, not one blob);
   // weaker ones only update tracks that exist.
   double birth_min_confidence = 0.75;
@@ -55,7 +54,7 @@ inline constexpr std::uint32_t kLeighFreeSpaceBeams = 7;
 struct Detection {
   double x_m = 0.0;  // in the tracking frame
   double y_m = 0.0;
-  double confidence = 1.0;  // 0..1: the measurement noise is scaled by 1 / confidence
+  double confidence = 1.0;                // 0..1: the measurement noise is scaled by 1 / confidence
   std::uint32_t free_beams = 0xFFFFFFFF;  // beams that crossed its cell before (unknown: many)
 };
 
@@ -64,11 +63,11 @@ struct Track {
   Eigen::Vector4d state = Eigen::Vector4d::Zero();  // x, y, vx, vy
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
   Eigen::Vector2d birth = Eigen::Vector2d::Zero();  // where it started
-  double travelled_m = 0.0;  // the farthest its estimate has been from there
+  double travelled_m = 0.0;                         // the farthest its estimate has been from there
   hal::TimeNs last_update_ns = 0;
   std::uint32_t hits = 0;
   bool confirmed = false;
-  bool updated = false;  // in the last step
+  bool updated = false;         // in the last step
   std::int16_t detection = -1;  // which of the last step's detections updated it (-1: none)
 };
 

@@ -26,24 +26,24 @@
 namespace socnav::planner {
 
 struct ContinuousModelConfig {
-  SocialModelConfig social;         // weights, radii, observation error rates, discount
-  double step_s = 1.5;              // one decision step
-  double speed_mps = 0.22;          // Go's speed
-  double grid_step_s = 0.75 / 0.22; // the grid model's step, for the time costs
+  SocialModelConfig social;          // weights, radii, observation error rates, discount
+  double step_s = 1.5;               // one decision step
+  double speed_mps = 0.22;           // Go's speed
+  double grid_step_s = 0.75 / 0.22;  // the grid model's step, for the time costs
   double side_step_m = 0.35;
-  double max_offset_m = 0.75;       // from the path, either side
-  double deviation_mps = 0.15;      // a walker's random deviation, per second of the step
-  double standing_sigma_m = 0.1;    // a standing person's shuffle per step
-  double observe_sigma_m = 0.15;    // the tracker's position noise
-  double window_half_m = 3.75;      // the 10 x 10-cell window of 0.75 m
+  double max_offset_m = 0.75;     // from the path, either side
+  double deviation_mps = 0.15;    // a walker's random deviation, per second of the step
+  double standing_sigma_m = 0.1;  // a standing person's shuffle per step
+  double observe_sigma_m = 0.15;  // the tracker's position noise
+  double window_half_m = 3.75;    // the 10 x 10-cell window of 0.75 m
 };
 
 class ContinuousSocialModel {
  public:
   static constexpr int kMaxPeople = SocialModel::kMaxPeople;
-  static constexpr std::size_t kMaxPath = 1024;     // path samples ahead
-  static constexpr double kSampleSpacingM = 0.1;    // 102 m of path at most
-  static constexpr int kBins = 11;                  // observation bins per axis
+  static constexpr std::size_t kMaxPath = 1024;   // path samples ahead
+  static constexpr double kSampleSpacingM = 0.1;  // 102 m of path at most
+  static constexpr int kBins = 11;                // observation bins per axis
   enum Action : int { kGo, kSlow, kWait, kSideLeft, kSideRight, kActionCount };
 
   using Person = PersonHypothesis;  // the belief's hypotheses are this model's people
@@ -68,7 +68,8 @@ class ContinuousSocialModel {
 
   int num_actions() const { return kActionCount; }
   double discount() const { return config_.social.discount; }
-  bool step(State& s, despot::StepRandom& rng, int action, double& reward, despot::Observation& obs) const;
+  bool step(State& s, despot::StepRandom& rng, int action, double& reward,
+            despot::Observation& obs) const;
   double observation_probability(const State& s, int action, despot::Observation obs) const;
   State sample_initial(despot::StepRandom& rng) const;
   double upper_bound(const State& s) const;

@@ -18,8 +18,8 @@ class ClampedCubicSpline {
                   double slope1) {
     const std::size_t n = t.size();
     if (n < 2 || n > MaxKnots || y.size() != n) {
-      return hal::Error::make(hal::ErrorCode::kCapacity,
-                              "spline: %zu knots (2 to %zu allowed)", n, MaxKnots);
+      return hal::Error::make(hal::ErrorCode::kCapacity, "spline: %zu knots (2 to %zu allowed)", n,
+                              MaxKnots);
     }
     for (std::size_t i = 0; i + 1 < n; ++i) {
       if (!(t[i + 1] > t[i])) {
@@ -62,8 +62,8 @@ class ClampedCubicSpline {
     const double b = t - t_[i];
     const double mi = moment_[i];
     const double mj = moment_[i + 1];
-    derivative = (-mi * a * a + mj * b * b) / (2.0 * hi) + (y_[i + 1] - y_[i]) / hi -
-                 (mj - mi) * hi / 6.0;
+    derivative =
+        (-mi * a * a + mj * b * b) / (2.0 * hi) + (y_[i + 1] - y_[i]) / hi - (mj - mi) * hi / 6.0;
     return mi * a * a * a / (6.0 * hi) + mj * b * b * b / (6.0 * hi) +
            (y_[i] / hi - mi * hi / 6.0) * a + (y_[i + 1] / hi - mj * hi / 6.0) * b;
   }

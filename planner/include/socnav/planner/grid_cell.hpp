@@ -33,8 +33,12 @@ inline constexpr std::array<Move, kMoveCount> kMoves = {{
     {1, -1, std::numbers::sqrt2, "SE"},
 }};
 
-constexpr bool is_diagonal(std::size_t move) { return (move & 1u) != 0; }
+constexpr bool is_diagonal(std::size_t move) {
+  return (move & 1u) != 0;
+}
 // The move that undoes `move`.
-constexpr std::size_t opposite(std::size_t move) { return (move + 4) % kMoveCount; }
+constexpr std::size_t opposite(std::size_t move) {
+  return (move + 4) % kMoveCount;
+}
 
 }  // namespace socnav::planner

@@ -19,7 +19,7 @@ struct MapLoadOptions {
 
 struct LoadedMap {
   MapMetadata metadata;
-  hal::FixedString<512> image_path;  // the file actually read
+  hal::FixedString<512> image_path;   // the file actually read
   bool image_path_rewritten = false;  // the YAML's path did not exist; the file beside it was read
   std::uint32_t occupied_pixels = 0;
   std::uint32_t unknown_pixels = 0;

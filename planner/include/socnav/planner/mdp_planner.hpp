@@ -2,7 +2,8 @@
 // The global planner of the paper (section III-B, Algorithm 1): the optimal policy of every free
 // cell towards a goal, as the fixed point of the Bellman equation on the 8-connected grid
 //   V(s) = min_a [ c(a) + sum_s' T(s, a, s') V(s') ],  V(goal) = 0,
-// with c = 1 for straight and sqrt 2 for diagonal moves (costs are the reward's negation, in cells).
+// with c = 1 for straight and sqrt 2 for diagonal moves (costs are the reward's negation, in
+// cells).
 //
 // How the fixed point is reached, fast:
 // - Deterministic moves: Bellman backups in Dijkstra order (from the goal outwards, each cell
@@ -32,8 +33,8 @@ struct MdpOptions {
 };
 
 struct MdpStats {
-  std::uint32_t sweeps = 0;      // Gauss-Seidel sweeps (0 for the deterministic pass)
-  double residual = 0.0;         // max |Bellman backup - V| at the end
+  std::uint32_t sweeps = 0;  // Gauss-Seidel sweeps (0 for the deterministic pass)
+  double residual = 0.0;     // max |Bellman backup - V| at the end
   std::uint32_t reachable_cells = 0;
   bool converged = false;
 };

@@ -42,16 +42,15 @@ class ObstacleMap {
   bool obstacle_near(double x_m, double y_m, double tolerance_m) const;
   // Whether every point of the segment (every 5 cm) is farther than `clearance_m` from the map's
   // obstacles: a check independent of the inflation, for moves off the planned path.
-  bool segment_keeps_clear(double x0_m, double y0_m, double x1_m, double y1_m, double clearance_m) const;
+  bool segment_keeps_clear(double x0_m, double y0_m, double x1_m, double y1_m,
+                           double clearance_m) const;
   // Whether every point of the segment is unblocked (sampled at a quarter pixel).
   bool segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const;
 
  private:
   static constexpr std::uint8_t kStateMask = 0x03;
   static constexpr std::uint8_t kInflatedBit = 0x80;
-  std::size_t index(std::uint32_t i, std::uint32_t j) const {
-    return std::size_t{j} * width_ + i;
-  }
+  std::size_t index(std::uint32_t i, std::uint32_t j) const { return std::size_t{j} * width_ + i; }
 
   std::uint32_t width_ = 0;
   std::uint32_t height_ = 0;

@@ -15,10 +15,10 @@ struct FollowerOptions {
   double max_speed_mps = 0.22;
   double max_yaw_rate_radps = 1.5;
   double goal_tolerance_m = 0.10;
-  double turn_in_place_rad = 1.0;  // heading error beyond which the robot turns without driving
-  double turn_gain = 2.0;          // yaw rate per radian of heading error when turning in place
-  double approach_gain = 0.8;      // speed per metre left near the end (1/s)
-  std::size_t search_window = 200;  // path points ahead searched for the robot's progress
+  double turn_in_place_rad = 1.0;     // heading error beyond which the robot turns without driving
+  double turn_gain = 2.0;             // yaw rate per radian of heading error when turning in place
+  double approach_gain = 0.8;         // speed per metre left near the end (1/s)
+  std::size_t search_window = 200;    // path points ahead searched for the robot's progress
   double offset_clearance_m = 0.265;  // kept from walls off the path: the base's radius and 5 cm
 };
 
@@ -41,7 +41,8 @@ class PathFollower {
   // The pursuit point is moved `target.lateral_offset_m` to the path's left when the way to it is
   // clear, else it stays on the path.
   FollowerCommand follow(const SmoothPath& path, const ObstacleMap& map, double x_m, double y_m,
-                         double yaw_rad, const FollowerOptions& options, const FollowerTarget& target = {});
+                         double yaw_rad, const FollowerOptions& options,
+                         const FollowerTarget& target = {});
   // Index of the path point nearest the robot (never moves backwards).
   std::size_t progress() const { return progress_; }
 

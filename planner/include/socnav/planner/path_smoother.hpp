@@ -17,7 +17,7 @@
 namespace socnav::planner {
 
 struct SmoothingOptions {
-  double step_m = 0.05;             // distance between samples
+  double step_m = 0.05;  // distance between samples
   std::uint32_t max_densify_rounds = 6;
 };
 

@@ -39,14 +39,14 @@ struct PersonReport {
 };
 
 struct PeopleBeliefConfig {
-  std::uint32_t particles = 5000;       // K_b, the authors' prototype
-  double accel_sigma_mps2 = 0.5;        // random acceleration of a walker (the tracker's model)
-  double awareness_error = 0.1;         // G's false-positive and false-negative rate
-  double awareness_change_per_s = 0.02; // how often a person's awareness may change
-  double evidence_time_s = 3.4;         // G counts as one observation per this much time
-  double min_sigma_m = 0.05;            // floor of the report's position spread
-  double min_speed_sigma_mps = 0.05;    // and of its velocity spread
-  double gate_sq = 18.4;                // chi-square, 4 dof, 0.1 %: beyond it a report is unexplained
+  std::uint32_t particles = 5000;        // K_b, the authors' prototype
+  double accel_sigma_mps2 = 0.5;         // random acceleration of a walker (the tracker's model)
+  double awareness_error = 0.1;          // G's false-positive and false-negative rate
+  double awareness_change_per_s = 0.02;  // how often a person's awareness may change
+  double evidence_time_s = 3.4;          // G counts as one observation per this much time
+  double min_sigma_m = 0.05;             // floor of the report's position spread
+  double min_speed_sigma_mps = 0.05;     // and of its velocity spread
+  double gate_sq = 18.4;  // chi-square, 4 dof, 0.1 %: beyond it a report is unexplained
 };
 
 struct PersonHypothesis {
@@ -62,9 +62,9 @@ class PeopleBelief {
   using Hypothesis = std::array<PersonHypothesis, kMaxPeople>;
 
   struct UpdateStats {
-    std::uint32_t births = 0;        // slots drawn for new tracks
-    std::uint32_t losses = 0;        // slots freed
-    std::uint32_t reinvigorated = 0; // slots drawn anew because no particle explained them
+    std::uint32_t births = 0;         // slots drawn for new tracks
+    std::uint32_t losses = 0;         // slots freed
+    std::uint32_t reinvigorated = 0;  // slots drawn anew because no particle explained them
     bool resampled = false;
     double effective_size = 0.0;
   };

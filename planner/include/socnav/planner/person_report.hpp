@@ -22,8 +22,8 @@ inline std::uint8_t person_code(despot::Observation obs, int k) {
 // is missed at the miss rate, else reported in window cell c with `cell_probability(c)` and with
 // G right with 1 - error.
 template <typename CellProbability>
-double person_report_probability(std::uint8_t code, bool present, bool aware, const SocialModelConfig& w,
-                                 CellProbability&& cell_probability) {
+double person_report_probability(std::uint8_t code, bool present, bool aware,
+                                 const SocialModelConfig& w, CellProbability&& cell_probability) {
   if (!present) return code == kNotReported ? 1.0 : kReportFloor;
   if (code == kNotReported) return w.observe_miss;
   const double cell = cell_probability(code & 0x7F);

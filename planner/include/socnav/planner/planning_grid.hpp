@@ -64,7 +64,8 @@ class PlanningGrid {
   double centre_y_m(GridCell c) const { return origin_y_m_ + (c.j + 0.5) * resolution_m_; }
 
   // The dynamic layer: the person's cell and the cells whose centre is within radius_m of the
-  // person become kPerson (free cells only). Returns false when the layer's capacity ran out (the rest are not marked).
+  // person become kPerson (free cells only). Returns false when the layer's capacity ran out (the
+  // rest are not marked).
   bool mark_person(double x_m, double y_m, double radius_m);
   void clear_people();
   std::size_t person_cells() const { return person_cells_.size(); }

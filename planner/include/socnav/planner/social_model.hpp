@@ -33,15 +33,17 @@ struct SocialModelConfig {
   double step_reward = -2.0;
   double wait_reward = -100.0;
   double collision_reward = -4000.0;
-  double aware_radius_m = 0.75;      // R_aware: an aware person lets the robot pass close
-  double non_aware_radius_m = 1.5;   // R_non_aware
-  double deviation = 0.2;            // chance an unaware person steps to a neighbour of its course
-  double observe_exact = 0.8;        // the tracker's cell is the true one; else a 4-neighbour
-  double observe_miss = 0.05;        // a present person not reported
-  double awareness_error = 0.1;      // false-positive and false-negative rate of G
+  double aware_radius_m = 0.75;     // R_aware: an aware person lets the robot pass close
+  double non_aware_radius_m = 1.5;  // R_non_aware
+  double deviation = 0.2;           // chance an unaware person steps to a neighbour of its course
+  double observe_exact = 0.8;       // the tracker's cell is the true one; else a 4-neighbour
+  double observe_miss = 0.05;       // a present person not reported
+  double awareness_error = 0.1;     // false-positive and false-negative rate of G
 
   // rho of the collision penalty round a person: R_aware or R_non_aware.
-  double collision_radius_m(bool aware) const { return aware ? aware_radius_m : non_aware_radius_m; }
+  double collision_radius_m(bool aware) const {
+    return aware ? aware_radius_m : non_aware_radius_m;
+  }
 };
 
 class SocialModel {
@@ -52,7 +54,7 @@ class SocialModel {
   enum Action : int { kGo, kWait, kActionCount };
 
   struct Person {
-    std::int16_t i = 0, j = 0;  // grid cell
+    std::int16_t i = 0, j = 0;   // grid cell
     std::int8_t vi = 0, vj = 0;  // cells per step
     std::uint8_t aware = 0;
     std::uint8_t present = 0;
@@ -70,7 +72,8 @@ class SocialModel {
 
   int num_actions() const { return kActionCount; }
   double discount() const { return config_.discount; }
-  bool step(State& s, despot::StepRandom& rng, int action, double& reward, despot::Observation& obs) const;
+  bool step(State& s, despot::StepRandom& rng, int action, double& reward,
+            despot::Observation& obs) const;
   double observation_probability(const State& s, int action, despot::Observation obs) const;
   State sample_initial(despot::StepRandom& rng) const;
   double upper_bound(const State& s) const;

@@ -10,7 +10,8 @@
 namespace socnav::planner {
 
 template <typename Weight, typename Emit>
-void systematic_resample(std::size_t items, std::size_t count, hal::Random& rng, Weight&& weight, Emit&& emit) {
+void systematic_resample(std::size_t items, std::size_t count, hal::Random& rng, Weight&& weight,
+                         Emit&& emit) {
   if (items == 0 || count == 0) return;
   const double step = 1.0 / static_cast<double>(count);
   double u = rng.uniform() * step;

@@ -27,6 +27,7 @@ struct BaseMotion {
 
 // Whether driving on as `base` says would bring it within the clearance of a walker of `people`
 // who is not known to be aware, and nearer than standing still would.
-bool walker_guard_holds(const BaseMotion& base, std::span<const PersonReport> people, const WalkerGuardConfig& config);
+bool walker_guard_holds(const BaseMotion& base, std::span<const PersonReport> people,
+                        const WalkerGuardConfig& config);
 
 }  // namespace socnav::planner

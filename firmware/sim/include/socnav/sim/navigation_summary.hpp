@@ -13,7 +13,7 @@ namespace socnav::firmware {
 struct NavigationSummary {
   std::uint64_t runs = 0;
   std::uint64_t reached_goal = 0;
-  std::uint64_t collisions = 0;       // robot-person contacts
+  std::uint64_t collisions = 0;         // robot-person contacts
   std::uint64_t collisions_driven = 0;  // of those, the robot moving into the person
   std::uint64_t wall_contacts = 0;
   std::uint64_t runs_with_steps = 0;  // runs that reached the goal: steps are counted over these

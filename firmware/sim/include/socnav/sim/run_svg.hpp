@@ -1,8 +1,8 @@
 #pragma once
 // A picture of one simulated run: the map, the robot's path (grey where the supervisor held it),
 // each person's path, start and goal. Written after the run.
-#include "socnav/sim/sim_session.hpp"
 #include "socnav/hal/result.hpp"
+#include "socnav/sim/sim_session.hpp"
 
 namespace socnav::firmware {
 

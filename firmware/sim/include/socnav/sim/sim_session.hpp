@@ -8,8 +8,6 @@
 #include "socnav/firmware/config.hpp"
 #include "socnav/firmware/firmware.hpp"
 #include "socnav/firmware/robot_io.hpp"
-#include "socnav/sim/sim_lidar_link.hpp"
-#include "socnav/sim/wait_distance.hpp"
 #include "socnav/hal/clock.hpp"
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/ring_buffer.hpp"
@@ -17,6 +15,8 @@
 #include "socnav/hal/sim/sim_world.hpp"
 #include "socnav/hal/static_vector.hpp"
 #include "socnav/perception/awareness.hpp"
+#include "socnav/sim/sim_lidar_link.hpp"
+#include "socnav/sim/wait_distance.hpp"
 
 namespace socnav::firmware {
 
@@ -70,8 +70,8 @@ class SimSession {
   // Loads a map_server map for the runs on it (initialisation).
   hal::Result<planner::LoadedMap> load_map_file(const char* yaml_path);
   // A scenario on the loaded map: the start and goal in the map's frame, nobody about.
-  hal::Result<hal::sim::Scenario> map_scenario(double start_x_m, double start_y_m,
-                                               double goal_x_m, double goal_y_m) const;
+  hal::Result<hal::sim::Scenario> map_scenario(double start_x_m, double start_y_m, double goal_x_m,
+                                               double goal_y_m) const;
 
   // One episode from `seed`, in two parts: begin_run sets up the world, the robot's map and
   // initial pose, and (without an operator's link) posts the scenario's goal as a command line
@@ -85,8 +85,8 @@ class SimSession {
   void start_result(SimRunResult& result) const;
   void run_cycle(SimRunResult& result, hal::TimeNs scheduled_start_ns = -1);
   void finish_result(SimRunResult& result) const;
-  hal::Status run(const hal::sim::Scenario& scenario, std::uint64_t seed,
-                  std::uint64_t max_cycles, SimRunResult& result);
+  hal::Status run(const hal::sim::Scenario& scenario, std::uint64_t seed, std::uint64_t max_cycles,
+                  SimRunResult& result);
 
   const Firmware& firmware() const { return firmware_; }
   Firmware& firmware() { return firmware_; }

@@ -27,13 +27,14 @@ enum class TrajectoryLayout : std::uint8_t {
 
 // Reads trajectory rows (tabs or spaces); frame_period_s is the time of one frame.
 hal::Result<std::vector<TrajectoryPoint>> load_trajectories(
-    const char* path, double frame_period_s, TrajectoryLayout layout = TrajectoryLayout::kFramePersonXY);
+    const char* path, double frame_period_s,
+    TrajectoryLayout layout = TrajectoryLayout::kFramePersonXY);
 
 struct TrajectoryEvalOptions {
-  double clutter = 0.0;          // share of beams replaced by a false return
-  double duration_s = 120.0;     // from the first row
-  double sensor_range_m = 8.0;   // people farther than this are not scored
-  double cycle_s = 0.1;          // the loop's period: one scan per cycle
+  double clutter = 0.0;         // share of beams replaced by a false return
+  double duration_s = 120.0;    // from the first row
+  double sensor_range_m = 8.0;  // people farther than this are not scored
+  double cycle_s = 0.1;         // the loop's period: one scan per cycle
   std::uint64_t seed = 1;
   std::uint32_t birth_min_free_beams = 0;  // perception::TrackerConfig's
 };

@@ -20,7 +20,8 @@ struct WaitDistance {
   }
   // NaN (null in the JSON) when the robot never waited near such a person.
   double mean_m() const {
-    return cycles > 0 ? sum_m / static_cast<double>(cycles) : std::numeric_limits<double>::quiet_NaN();
+    return cycles > 0 ? sum_m / static_cast<double>(cycles)
+                      : std::numeric_limits<double>::quiet_NaN();
   }
 };
 

@@ -77,9 +77,9 @@ concept Model = requires(const M& m, typename M::State& s, const typename M::Sta
 };
 
 template <typename M>
-concept HasAnalyticDefault =
-    requires(const M& m, std::span<const Particle<typename M::State>> particles) {
-      { m.analytic_default(particles) } -> std::same_as<ValuedAction>;
-    };
+concept HasAnalyticDefault = requires(const M& m,
+                                      std::span<const Particle<typename M::State>> particles) {
+  { m.analytic_default(particles) } -> std::same_as<ValuedAction>;
+};
 
 }  // namespace socnav::planner::despot

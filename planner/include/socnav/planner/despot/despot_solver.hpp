@@ -30,10 +30,10 @@
 namespace socnav::planner::despot {
 
 struct SolverConfig {
-  std::uint32_t scenarios = 500;     // K
-  std::uint32_t search_depth = 90;   // D
-  double xi = 0.95;                  // target gap, as a share of the root's gap
-  double lambda = 0.0;               // regularisation: the cost of one policy node
+  std::uint32_t scenarios = 500;    // K
+  std::uint32_t search_depth = 90;  // D
+  double xi = 0.95;                 // target gap, as a share of the root's gap
+  double lambda = 0.0;              // regularisation: the cost of one policy node
   std::uint32_t max_vnodes = 200'000;
   std::uint32_t max_qnodes = 200'000;
   std::uint32_t max_tree_particles = 2'000'000;
@@ -66,7 +66,7 @@ struct SearchStats {
   std::uint32_t tree_particles = 0;
   std::uint32_t max_depth = 0;
   std::uint32_t reused_rollouts = 0;  // nodes whose default policy's value came from the parent's
-  double root_lower = 0.0;  // bounds on the value of the root belief
+  double root_lower = 0.0;            // bounds on the value of the root belief
   double root_upper = 0.0;
   bool pool_exhausted = false;
   bool deadline_reached = false;
@@ -111,7 +111,8 @@ class Solver {
       rollout_return_ = std::make_unique<double[]>(config.scenarios);
       reused_return_ = std::make_unique<double[]>(config.scenarios);
     }
-    streams_ = std::make_unique<std::uint64_t[]>(std::size_t{config.scenarios} * config.search_depth);
+    streams_ =
+        std::make_unique<std::uint64_t[]>(std::size_t{config.scenarios} * config.search_depth);
     discount_pow_ = std::make_unique<double[]>(config.search_depth + 1);
     discount_pow_[0] = 1.0;
     for (std::uint32_t d = 1; d <= config.search_depth; ++d) {
@@ -127,8 +128,8 @@ class Solver {
     stats = SearchStats{};
     stats_ = &stats;
     vnode_count_ = qnode_count_ = particle_count_ = 0;
-    const std::uint32_t k = std::min<std::uint32_t>(config_.scenarios,
-                                                    static_cast<std::uint32_t>(starts.size()));
+    const std::uint32_t k =
+        std::min<std::uint32_t>(config_.scenarios, static_cast<std::uint32_t>(starts.size()));
     hal::Random streams(stream_seed);
     // Drawn scenario by scenario, stored depth by depth: a rollout steps every particle of a node
     // (in scenario order) at one depth, and reads them one after the other.
@@ -206,11 +207,14 @@ class Solver {
 
   std::size_t pool_bytes() const {
     return sizeof(VNode) * config_.max_vnodes + sizeof(QNode) * config_.max_qnodes +
-           sizeof(P) * (std::size_t{config_.max_tree_particles} + 2 * std::size_t{config_.scenarios}) +
+           sizeof(P) *
+               (std::size_t{config_.max_tree_particles} + 2 * std::size_t{config_.scenarios}) +
            3 * sizeof(Outcome) * config_.scenarios +
            2 * sizeof(std::uint32_t) * (std::size_t{config_.scenarios} + 1) +
            sizeof(std::uint64_t) * config_.scenarios * config_.search_depth +
-           (reuses_rollouts() ? sizeof(double) * (std::size_t{config_.max_tree_particles} + 2 * config_.scenarios) : 0);
+           (reuses_rollouts()
+                ? sizeof(double) * (std::size_t{config_.max_tree_particles} + 2 * config_.scenarios)
+                : 0);
   }
   const SolverConfig& config() const { return config_; }
 
@@ -246,9 +250,7 @@ class Solver {
   };
 
   double gap(const VNode& v) const { return v.upper - v.lower; }
-  double weu(const VNode& v) const {
-    return gap(v) - config_.xi * v.weight * gap(vnodes_[root_]);
-  }
+  double weu(const VNode& v) const { return gap(v) - config_.xi * v.weight * gap(vnodes_[root_]); }
 
   std::uint32_t new_vnode() {
     vnodes_[vnode_count_] = VNode{};
@@ -331,7 +333,8 @@ class Solver {
         const std::uint32_t begin = groups[g], end = groups[g + 1];
         int action = result.action;
         if (depth != v.depth) {
-          for (std::uint32_t i = begin; i < end; ++i) rollout_[i - begin] = rollout_split_[i].particle;
+          for (std::uint32_t i = begin; i < end; ++i)
+            rollout_[i - begin] = rollout_split_[i].particle;
           action = model_->default_action(std::span<const P>(rollout_.get(), end - begin));
         }
         const std::uint32_t first_kept = kept;
@@ -341,7 +344,8 @@ class Solver {
           double reward = 0.0;
           const bool terminal = model_->step(o.particle.state, rng, action, reward, o.obs);
           result.value += o.particle.weight * discount * reward;
-          if (keep && depth != v.depth) rollout_return_[o.particle.scenario] += later_discount * reward;
+          if (keep && depth != v.depth)
+            rollout_return_[o.particle.scenario] += later_discount * reward;
           if (!terminal) rollout_split_[kept++] = o;  // kept <= i: compaction in place
         }
         group_by_observation(first_kept, kept, next_groups, next_count);
@@ -387,7 +391,8 @@ class Solver {
       }
       const Observation pivot = first->obs;
       // The run already in place: often all of it (a move observes nothing new).
-      Outcome* kept = std::find_if(first, last, [pivot](const Outcome& o) { return o.obs != pivot; });
+      Outcome* kept =
+          std::find_if(first, last, [pivot](const Outcome& o) { return o.obs != pivot; });
       if (kept == last) return;
       Outcome* other = spare_.get();
       for (Outcome* o = kept; o != last; ++o) {
@@ -406,8 +411,9 @@ class Solver {
   // `particles`: the node's, in the pool or not yet.
   void init_bounds(VNode& v, std::span<const P> particles, const ValuedAction* known = nullptr) {
     const double discount = discount_pow_[std::min(v.depth, config_.search_depth)];
-    ValuedAction move = known != nullptr ? *known
-                        : v.depth < config_.search_depth ? default_policy(v, particles) : ValuedAction{};
+    ValuedAction move = known != nullptr                 ? *known
+                        : v.depth < config_.search_depth ? default_policy(v, particles)
+                                                         : ValuedAction{};
     move.value *= discount;
     v.default_move = move;
     v.lower = move.value;
@@ -434,8 +440,9 @@ class Solver {
       return false;
     }
     const hal::Clock* clock = limits_->clock;
-    const double work = static_cast<double>(a) * n *
-                        (config_.search_depth - std::min(vnodes_[vi].depth, config_.search_depth) + 1);
+    const double work =
+        static_cast<double>(a) * n *
+        (config_.search_depth - std::min(vnodes_[vi].depth, config_.search_depth) + 1);
     hal::TimeNs start_ns = 0;
     if (clock != nullptr) {
       start_ns = clock->now_ns();
@@ -525,7 +532,8 @@ class Solver {
       for (std::uint32_t k = begin; k < end; ++k) {
         placed[k - begin] = scratch_[k].particle;
         child.weight += scratch_[k].particle.weight;
-        if (reuse) reused += scratch_[k].particle.weight * reused_return_[scratch_[k].particle.scenario];
+        if (reuse)
+          reused += scratch_[k].particle.weight * reused_return_[scratch_[k].particle.scenario];
       }
       const std::span<const P> particles(placed, child.particle_count);
       if (reuse && child.depth < config_.search_depth) {
@@ -633,9 +641,7 @@ class Solver {
     }
   }
 
-  void collapse_to_default(VNode& v) {
-    v.lower = v.upper = v.utility_upper = v.default_move.value;
-  }
+  void collapse_to_default(VNode& v) { v.lower = v.upper = v.utility_upper = v.default_move.value; }
 
   void exploit_blockers(std::uint32_t vi) {
     for (std::uint32_t cur = vi; cur != kNone;) {
@@ -694,7 +700,7 @@ class Solver {
   std::unique_ptr<P[]> child_;  // a new child's particles while its bounds are computed (lazy)
   std::unique_ptr<P[]> rollout_;
   std::unique_ptr<Outcome[]> rollout_split_;
-  std::unique_ptr<Outcome[]> spare_;  // the grouping's second half
+  std::unique_ptr<Outcome[]> spare_;              // the grouping's second half
   std::unique_ptr<std::uint32_t[]> group_begin_;  // two rows of K + 1: this depth's, the next's
   std::unique_ptr<double[]> continuation_;    // per tree particle: its node's rollout past step one
   std::unique_ptr<double[]> rollout_return_;  // per scenario, while a rollout runs

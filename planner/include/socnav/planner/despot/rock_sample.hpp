@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
-#include <vector>
 #include <span>
+#include <vector>
 
 #include "socnav/hal/result.hpp"
 #include "socnav/planner/despot/despot_model.hpp"

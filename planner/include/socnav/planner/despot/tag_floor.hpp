@@ -60,7 +60,8 @@ class TagFloor : public TagActions {
     }
     reward = action == kTag ? -10.0 : -1.0;
     // The opponent moves away from where the robot is now.
-    opponent = static_cast<std::uint8_t>(opponent_after(robot, opponent, static_cast<int>(rng.below(kOpponentOutcomes))));
+    opponent = static_cast<std::uint8_t>(
+        opponent_after(robot, opponent, static_cast<int>(rng.below(kOpponentOutcomes))));
     robot = static_cast<std::uint8_t>(move(robot, action));
     return false;
   }

@@ -25,16 +25,16 @@ struct HokuyoConfig {
   std::string_view address = "192.168.0.10";  // copied at init
   std::uint16_t port = 10940;
   ScanRequest request;  // steps 0..1080, no clustering, ranges only (MD)
-  hal::TimeNs reply_timeout_ns = 1 * hal::kNsPerS;    // per command, and between scans
-  hal::TimeNs stale_after_ns = 200 * hal::kNsPerMs;   // no scan for this long: stale
+  hal::TimeNs reply_timeout_ns = 1 * hal::kNsPerS;   // per command, and between scans
+  hal::TimeNs stale_after_ns = 200 * hal::kNsPerMs;  // no scan for this long: stale
   hal::TimeNs reconnect_pause_ns = 1 * hal::kNsPerS;
   std::uint32_t time_sync_exchanges = 5;
-  std::uint32_t bad_frames_before_reconnect = 10;     // in a row
+  std::uint32_t bad_frames_before_reconnect = 10;  // in a row
 };
 
 struct HokuyoCounters {
-  std::uint64_t scans = 0;           // good scans published
-  std::uint64_t missed_scans = 0;    // gaps in the sensor's timestamps
+  std::uint64_t scans = 0;         // good scans published
+  std::uint64_t missed_scans = 0;  // gaps in the sensor's timestamps
   std::uint64_t checksum_errors = 0;
   std::uint64_t malformed_frames = 0;
   std::uint64_t status_errors = 0;
@@ -72,7 +72,15 @@ class HokuyoLidar final : public hal::Lidar {
 
  private:
   enum class Step : std::uint8_t {
-    kQuit, kScip2, kVersion, kParameters, kState, kTimeEnter, kTimeRead, kTimeLeave, kStream,
+    kQuit,
+    kScip2,
+    kVersion,
+    kParameters,
+    kState,
+    kTimeEnter,
+    kTimeRead,
+    kTimeLeave,
+    kStream,
   };
 
   void start_connecting(hal::TimeNs now);

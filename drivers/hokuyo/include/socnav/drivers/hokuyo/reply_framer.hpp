@@ -34,8 +34,8 @@ class ReplyFramer {
   void compact();
 
   std::array<char, kCapacity> buffer_{};
-  std::size_t begin_ = 0;  // start of the first reply not handed out
-  std::size_t end_ = 0;    // end of the received bytes
+  std::size_t begin_ = 0;    // start of the first reply not handed out
+  std::size_t end_ = 0;      // end of the received bytes
   std::size_t scanned_ = 0;  // where the search for "\n\n" resumes
   bool discarding_ = false;  // dropping the rest of an over-long reply
   std::uint64_t overflows_ = 0;

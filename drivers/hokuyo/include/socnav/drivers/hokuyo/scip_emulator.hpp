@@ -61,7 +61,9 @@ class ScipEmulator {
   void corrupt_next_scan() { corrupt_next_ = true; }
   void set_write_chunk(std::uint32_t bytes) { write_chunk_ = bytes; }  // 0: all at once
   void set_stalled(bool stalled) { stalled_ = stalled; }
-  void fail_next_scan_with_status(std::string_view two_digits) { failure_status_.assign(two_digits); }
+  void fail_next_scan_with_status(std::string_view two_digits) {
+    failure_status_.assign(two_digits);
+  }
   void drop_connection();
 
   bool client_connected() const { return client_fd_ >= 0; }

@@ -35,10 +35,10 @@ struct DecodedScan {
 
 enum class ScanDecode : std::uint8_t {
   kOk,
-  kNoTimestamp,    // missing or malformed timestamp line
-  kChecksum,       // a line's checksum does not match (bad_line says which)
-  kBadCharacter,   // a character outside the encoding
-  kWrongLength,    // not the number of values the request asked for
+  kNoTimestamp,   // missing or malformed timestamp line
+  kChecksum,      // a line's checksum does not match (bad_line says which)
+  kBadCharacter,  // a character outside the encoding
+  kWrongLength,   // not the number of values the request asked for
 };
 
 const char* to_string(ScanDecode result);

@@ -18,13 +18,13 @@ struct SensorVersion {  // VV
 
 struct SensorParameters {  // PP
   InfoText model;
-  std::uint32_t min_range_mm = 0;   // DMIN
-  std::uint32_t max_range_mm = 0;   // DMAX
-  std::uint32_t resolution = 0;     // ARES: steps in a full turn
-  std::uint32_t first_step = 0;     // AMIN
-  std::uint32_t last_step = 0;      // AMAX
-  std::uint32_t front_step = 0;     // AFRT: the step pointing forward
-  std::uint32_t scan_rpm = 0;       // SCAN
+  std::uint32_t min_range_mm = 0;  // DMIN
+  std::uint32_t max_range_mm = 0;  // DMAX
+  std::uint32_t resolution = 0;    // ARES: steps in a full turn
+  std::uint32_t first_step = 0;    // AMIN
+  std::uint32_t last_step = 0;     // AMAX
+  std::uint32_t front_step = 0;    // AFRT: the step pointing forward
+  std::uint32_t scan_rpm = 0;      // SCAN
 
   // angle(step) = (step - AFRT) * 2 pi / ARES, counter-clockwise from the front.
   double step_angle_rad(std::uint32_t step) const;

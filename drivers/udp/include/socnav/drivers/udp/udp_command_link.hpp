@@ -29,7 +29,8 @@ class UdpCommandLink final : public hal::CommandLink {
   bool is_open() const { return fd_ >= 0; }
   std::uint16_t port() const { return port_; }
 
-  hal::LinkReceive receive(std::span<char> buffer, std::size_t& length, hal::LinkPeer& from) override;
+  hal::LinkReceive receive(std::span<char> buffer, std::size_t& length,
+                           hal::LinkPeer& from) override;
   bool send(const hal::LinkPeer& to, std::span<const char> message) override;
   bool loopback_only() const override { return loopback_; }
   // Receive errors other than "nothing waiting" (counted, never fatal).

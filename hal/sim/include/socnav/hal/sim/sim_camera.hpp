@@ -23,9 +23,9 @@ struct CameraModel {
   std::uint16_t width_px = 640;
   std::uint16_t height_px = 480;
   double horizontal_fov_rad = 1.0122909661567112;  // 58 deg
-  double height_m = 1.0;       // optical centre above the floor
+  double height_m = 1.0;                           // optical centre above the floor
   double depth_min_m = 0.5;
-  double depth_max_m = 6.0;    // beyond this the Xtion gives no depth
+  double depth_max_m = 6.0;  // beyond this the Xtion gives no depth
   double wall_height_m = 2.2;
   TimeNs period_ns = 33'333'333;  // 30 Hz
   double detection_range_m = 6.0;

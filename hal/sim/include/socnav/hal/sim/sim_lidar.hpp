@@ -16,13 +16,13 @@ class SimMap;
 
 struct LidarModel {
   std::uint32_t beam_count = 1081;
-  double angle_min_rad = -2.356194490192345;  // -135 deg
+  double angle_min_rad = -2.356194490192345;          // -135 deg
   double angle_increment_rad = 0.004363323129985824;  // 0.25 deg
   double range_min_m = 0.02;
   double range_max_m = 20.0;
   double range_noise_sigma_m = 0.01;
   TimeNs period_ns = 25 * kNsPerMs;  // 40 Hz
-  double mount_x_m = 0.1675;  // HSR base_range_sensor_link, forward of the base centre
+  double mount_x_m = 0.1675;         // HSR base_range_sensor_link, forward of the base centre
   double mount_y_m = 0.0;
   double mount_yaw_rad = 0.0;
 };

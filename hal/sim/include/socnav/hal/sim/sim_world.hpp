@@ -28,7 +28,7 @@ struct WorldSettings {
 };
 
 struct WorldStats {
-  std::uint32_t wall_contacts = 0;    // physics steps in which the robot was stopped by a wall
+  std::uint32_t wall_contacts = 0;      // physics steps in which the robot was stopped by a wall
   std::uint32_t person_collisions = 0;  // distinct contacts between the robot and a person
   // Of those, the ones the robot drove into (it was moving towards the person as the contact
   // began); the rest are people walking into a robot that stood or turned on the spot.
@@ -64,7 +64,8 @@ class SimWorld {
   void step_physics(TimeNs dt_ns);
   void move_robot(TimeNs dt_ns);
   // An aware person who would step nearer a robot standing still walks round it instead.
-  void step_round(SimPerson& person, Point2 from, Point2 wanted, const RobotPose& robot, TimeNs dt_ns);
+  void step_round(SimPerson& person, Point2 from, Point2 wanted, const RobotPose& robot,
+                  TimeNs dt_ns);
   void render_due_sensors(TimeNs from_ns, TimeNs to_ns);
 
   VirtualClock clock_;
