@@ -35,7 +35,7 @@ set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fex
 # trajectory replay). socnav_sim and the tools link it; socnav_fw does not.
 add_subdirectory(sim)
 
-add_library(socnav_cli STATIC app/cli.cpp app/scan_file.cpp)
+add_library(socnav_cli STATIC app/cli.cpp)
 target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
 target_include_directories(socnav_cli PUBLIC app)
 
@@ -47,7 +47,9 @@ target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_loop_
 add_executable(socnav_ctl app/socnav_ctl.cpp)
 target_link_libraries(socnav_ctl PRIVATE socnav::drivers socnav_cli socnav_loop_options)
 
-foreach(program socnav_sim despot_bench scip_probe laser_eval leg_train trajectory_eval)
-  add_executable(${program} app/${program}.cpp)
-  target_link_libraries(${program} PRIVATE socnav::sim_session socnav_cli socnav_loop_options)
-endforeach()
+# The firmware on the simulated world.
+add_executable(socnav_sim app/socnav_sim.cpp)
+target_link_libraries(socnav_sim PRIVATE socnav::sim_session socnav_cli socnav_loop_options)
+
+# The evaluation and diagnostic tools.
+add_subdirectory(tools)

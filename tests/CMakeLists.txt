@@ -104,15 +104,13 @@ socnav_add_test(sim_session_tests
 
 if(NOT CMAKE_CROSSCOMPILING)
   # The programs, as a user runs them (host only: they are the same code as above).
-  add_executable(scip_emulator_server programs/scip_emulator_server.cpp)
-  target_link_libraries(scip_emulator_server PRIVATE socnav::scip_emulator socnav_build_options)
   # A port of this build tree's own, so that two trees tested at once do not meet.
   string(MD5 tree_hash "${CMAKE_BINARY_DIR}")
   string(SUBSTRING "${tree_hash}" 0 4 tree_hex)
   math(EXPR emulator_port "40000 + (0x${tree_hex} % 20000)")
   add_test(NAME scip_probe_against_emulator
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:scip_probe>
-            -DEMULATOR=$<TARGET_FILE:scip_emulator_server> -DPORT=${emulator_port}
+            -DEMULATOR=$<TARGET_FILE:scip_emulator> -DPORT=${emulator_port}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_scip_probe.cmake)
   add_test(NAME socnav_sim_paper_json
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper.json
@@ -138,7 +136,7 @@ if(NOT CMAKE_CROSSCOMPILING)
             ${CMAKE_CURRENT_BINARY_DIR}/sim_realtime)
   add_test(NAME socnav_fw_dry_run_against_scip_peer
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_robot.sh
-            $<TARGET_FILE:socnav_fw> $<TARGET_FILE:socnav_ctl> $<TARGET_FILE:scip_emulator_server>
+            $<TARGET_FILE:socnav_fw> $<TARGET_FILE:socnav_ctl> $<TARGET_FILE:scip_emulator>
             ${robot_lidar_port} ${robot_command_port} ${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml
             ${CMAKE_CURRENT_BINARY_DIR}/fw_robot)
   set_tests_properties(socnav_sim_realtime_command_channel socnav_fw_dry_run_against_scip_peer

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The program check of the robot program: socnav_fw against a SCIP 2.0 sensor on 127.0.0.1 (the
-# emulator), camera none and base none (a dry run), on the depot map. The loop runs, the legs and
+# stand-alone emulator, looking at the paper scenario's people), camera none and base none (a dry run), on the depot map. The loop runs, the legs and
 # track stages run every cycle, a goal sent over the channel is planned and its commands are
 # logged, and SIGTERM ends it with exit 0 and a report.
-#   check_socnav_fw_robot.sh SOCNAV_FW SOCNAV_CTL SCIP_EMULATOR_SERVER LIDAR_PORT COMMAND_PORT MAP WORKDIR
+#   check_socnav_fw_robot.sh SOCNAV_FW SOCNAV_CTL SCIP_EMULATOR LIDAR_PORT COMMAND_PORT MAP WORKDIR
 set -u
 fw=$1 ctl=$2 emulator=$3 lidar_port=$4 port=$5 map=$6 work=$7
 mkdir -p "$work"
@@ -22,7 +22,7 @@ command:
   port: $port
 YAML
 
-"$emulator" "$lidar_port" 60 > "$work/emulator.log" 2>&1 &
+"$emulator" --port "$lidar_port" --seconds 60 > "$work/emulator.log" 2>&1 &
 emulator_pid=$!
 sleep 0.3
 "$fw" --config "$work/robot.yaml" --json "$work/fw.json" > "$work/fw.log" 2>&1 &

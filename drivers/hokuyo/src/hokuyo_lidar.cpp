@@ -110,7 +110,7 @@ void HokuyoLidar::advance(hal::TimeNs now) {
           return;
         case TcpClient::Progress::kFailed:
           fail(DeviceState::kDisconnected, kCodeConnection, false, "connect %s:%u: %s",
-               address_.c_str(), config_.port, std::strerror(link_.last_error()));
+               address_.c_str(), config_.port, link_.last_error_text());
           return;
         case TcpClient::Progress::kConnecting:
           if (now - phase_started_ns_ > config_.reply_timeout_ns) {
@@ -123,7 +123,7 @@ void HokuyoLidar::advance(hal::TimeNs now) {
       return;
     case Phase::kHandshake:
     case Phase::kStreaming:
-      receive(now);
+      receive();
       break;
   }
   if (phase_ == Phase::kHandshake && now - step_sent_ns_ > config_.reply_timeout_ns) {
@@ -183,14 +183,15 @@ void HokuyoLidar::send_step(hal::TimeNs now) {
   }
   hal::FixedString<40> line;
   line.format("%s\n", text);
-  step_sent_ns_ = now;
+  // Stamped as it leaves (a later step in the same service call is sent later than `now`).
+  step_sent_ns_ = std::max(now, clock_->now_ns());
   if (!link_.send(line.view())) {
     fail(DeviceState::kDisconnected, kCodeConnection, false, "send %s: %s", text,
-         std::strerror(link_.last_error()));
+         link_.last_error_text());
   }
 }
 
-void HokuyoLidar::receive(hal::TimeNs now) {
+void HokuyoLidar::receive() {
   // Bounded: a cycle takes at most this many reads (each up to the framer's free space).
   for (int reads = 0; reads < 32 && (phase_ == Phase::kHandshake || phase_ == Phase::kStreaming);
        ++reads) {
@@ -198,13 +199,16 @@ void HokuyoLidar::receive(hal::TimeNs now) {
     const long n = link_.read_available(space);
     if (n < 0) {
       fail(DeviceState::kDisconnected, kCodeConnection, false, "connection lost: %s",
-           std::strerror(link_.last_error()));
+           link_.last_error_text());
       return;
     }
     if (n == 0) break;
+    // The replies in these bytes arrived now, not when the service call began: the TM round
+    // trip and the scans' clock mapping are measured to the read that brought them.
+    const hal::TimeNs arrived = clock_->now_ns();
     framer_.commit(static_cast<std::size_t>(n));
     std::string_view block;
-    while (phase_ != Phase::kPaused && framer_.next(block)) handle_reply(block, now);
+    while (phase_ != Phase::kPaused && framer_.next(block)) handle_reply(block, arrived);
   }
 }
 

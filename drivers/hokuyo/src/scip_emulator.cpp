@@ -213,7 +213,7 @@ void ScipEmulator::handle_command(std::string_view line) {
     if (!stream) {
       if (!laser_on_) return reply_status(line, "10");
       if (!has_scan_) return reply_status(line, "60");  // no measurement yet
-      queue_scan(last_scan_, line, request);
+      queue_scan(last_scan_, line, request, "00");      // a Gx reply's status (SCIP 2.0)
       return;
     }
     reply_status(line, "00");
@@ -266,18 +266,18 @@ void ScipEmulator::stream_scan(const hal::LidarScan& scan) {
                 e.data() + 15);
     if (stream_remaining_ == 0) streaming_ = false;
   }
-  queue_scan(scan, echo.view(), stream_request_);
+  queue_scan(scan, echo.view(), stream_request_, "99");  // streamed Mx data's status
 }
 
 void ScipEmulator::queue_scan(const hal::LidarScan& scan, std::string_view echo,
-                              const ScanRequest& request) {
+                              const ScanRequest& request, std::string_view status) {
   const std::uint32_t width = request.with_intensity ? 6 : 3;
   const std::size_t size_estimate = 64 + request.value_count() * width * 66 / 64;
   if (out_size_ + size_estimate > out_.size()) {
     ++counters_.scans_dropped;  // the client is not reading: the sensor does not wait for it
     return;
   }
-  queue_header(echo, "99");
+  queue_header(echo, status);
   // The timestamp is the time the beam pointing straight back passed, before the first step.
   const double back_step = sensor_.front_step - sensor_.resolution / 2.0;
   const double back_s =

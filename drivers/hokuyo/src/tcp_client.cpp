@@ -23,6 +23,7 @@ bool TcpClient::numeric_address(std::string_view address) {
 
 hal::Status TcpClient::start_connect(std::string_view address, std::uint16_t port) {
   close();
+  closed_by_peer_ = false;
   hal::FixedString<64> text;
   text.assign(address);
   sockaddr_in to{};
@@ -59,6 +60,7 @@ TcpClient::Progress TcpClient::poll_connect() {
   socklen_t length = sizeof error;
   if (::getsockopt(fd_, SOL_SOCKET, SO_ERROR, &error, &length) != 0 || error != 0) {
     last_errno_ = error != 0 ? error : errno;
+    closed_by_peer_ = false;
     close();
     return Progress::kFailed;
   }
@@ -72,9 +74,14 @@ long TcpClient::read_available(std::span<char> out) {
   const ssize_t n = ::recv(fd_, out.data(), out.size(), MSG_DONTWAIT);
   if (n > 0) return static_cast<long>(n);
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) return 0;
-  last_errno_ = n == 0 ? ECONNRESET : errno;
+  closed_by_peer_ = n == 0;
+  last_errno_ = n == 0 ? 0 : errno;
   close();
   return -1;
+}
+
+const char* TcpClient::last_error_text() const {
+  return closed_by_peer_ ? "the peer closed the connection" : std::strerror(last_errno_);
 }
 
 bool TcpClient::send(std::string_view bytes) {
@@ -82,6 +89,7 @@ bool TcpClient::send(std::string_view bytes) {
   const ssize_t n = ::send(fd_, bytes.data(), bytes.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
   if (n == static_cast<ssize_t>(bytes.size())) return true;
   last_errno_ = n < 0 ? errno : EAGAIN;
+  closed_by_peer_ = false;
   close();
   return false;
 }

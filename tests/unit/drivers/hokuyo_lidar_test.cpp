@@ -7,7 +7,10 @@
 #include <cmath>
 #include <memory>
 
+#include "socnav/drivers/hokuyo/reply_framer.hpp"
 #include "socnav/drivers/hokuyo/scip_emulator.hpp"
+#include "socnav/drivers/hokuyo/scip_scan.hpp"
+#include "socnav/drivers/hokuyo/tcp_client.hpp"
 #include "socnav/hal/alloc_counter.hpp"
 #include "socnav/hal/sim/virtual_clock.hpp"
 
@@ -127,6 +130,9 @@ TEST_F(HokuyoLidarTest, ReconnectsAfterTheConnectionDrops) {
   emulator_->drop_connection();
   run_ms(50);
   EXPECT_EQ(lidar_->health().state, DeviceState::kDisconnected);
+  // An orderly close is said as one, not as a reset.
+  EXPECT_NE(lidar_->last_error().find("the peer closed the connection"), std::string_view::npos)
+      << lidar_->last_error();
   EXPECT_EQ(lidar_->read_latest(out_), hal::ReadResult::kNew);  // the last scan before the drop
   EXPECT_EQ(lidar_->read_latest(out_), hal::ReadResult::kUnavailable);
   run_ms(static_cast<int>(config_.reconnect_pause_ns / hal::kNsPerMs) + 300);
@@ -134,6 +140,52 @@ TEST_F(HokuyoLidarTest, ReconnectsAfterTheConnectionDrops) {
   EXPECT_EQ(lidar_->health().state, DeviceState::kOk);
   EXPECT_EQ(lidar_->health().reconnect_count, 1u);
   EXPECT_EQ(emulator_->counters().connections, 2u);
+}
+
+// SCIP 2.0 answers a single-scan GD with status 00 (99 is for data streamed after MD/ME), and the
+// scan decodes as the request asked.
+TEST(ScipEmulator, AnswersGdWithStatusZeroAndTheScan) {
+  hal::sim::VirtualClock clock;
+  clock.reset(hal::kNsPerS);
+  auto emulator = std::make_unique<ScipEmulator>();
+  ASSERT_TRUE(emulator->start(EmulatedSensor{}, clock.now_ns()));
+  TcpClient client;
+  ASSERT_TRUE(client.start_connect("127.0.0.1", emulator->port()));
+  auto framer = std::make_unique<ReplyFramer>();
+  std::string_view block;
+  const auto exchange = [&](std::string_view command) {
+    for (int i = 0; i < 50 && client.poll_connect() != TcpClient::Progress::kConnected; ++i) {
+      emulator->service(clock.now_ns());
+    }
+    EXPECT_TRUE(client.send(command));
+    for (int i = 0; i < 200; ++i) {
+      emulator->service(clock.now_ns());
+      const std::span<char> space = framer->receive_space();
+      const long n = client.read_available(space);
+      if (n > 0) framer->commit(static_cast<std::size_t>(n));
+      if (framer->next(block)) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(exchange("BM\n"));
+  hal::LidarScan scan;
+  scan.stamp_ns = clock.now_ns();
+  scan.beam_count = 1081;
+  scan.range_min_m = 0.02f;
+  scan.range_max_m = 60.0f;
+  for (std::uint32_t i = 0; i < scan.beam_count; ++i) scan.ranges_m[i] = 2.0f;
+  emulator->publish(scan);
+  ASSERT_TRUE(exchange("GD0000108000\n"));
+  ScipReply reply;
+  ASSERT_EQ(parse_reply(block, reply), ReplyParse::kOk);
+  EXPECT_EQ(reply.status, "00");
+  ScanEcho echo;
+  ASSERT_TRUE(parse_scan_echo(reply.echo, echo));
+  auto decoded = std::make_unique<DecodedScan>();
+  std::uint32_t bad_line = 0;
+  ASSERT_EQ(decode_scan(reply, echo.request, *decoded, bad_line), ScanDecode::kOk);
+  EXPECT_EQ(decoded->count, 1081u);
+  EXPECT_EQ(decoded->range_mm[540], 2000u);
 }
 
 TEST_F(HokuyoLidarTest, AStalledSensorGoesStaleThenIsReconnected) {

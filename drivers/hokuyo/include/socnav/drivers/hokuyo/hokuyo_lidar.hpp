@@ -86,7 +86,7 @@ class HokuyoLidar final : public hal::Lidar {
   void start_connecting(hal::TimeNs now);
   void send_step(hal::TimeNs now);
   void advance(hal::TimeNs now);
-  void receive(hal::TimeNs now);
+  void receive();
   void handle_reply(std::string_view block, hal::TimeNs now);
   void handle_handshake(const ScipReply& reply, hal::TimeNs now);
   void handle_stream(const ScipReply& reply, hal::TimeNs now);

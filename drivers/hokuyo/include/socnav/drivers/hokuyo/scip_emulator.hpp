@@ -79,7 +79,9 @@ class ScipEmulator {
   void queue(std::string_view bytes);
   void queue_line_with_checksum(std::string_view payload);
   void queue_info_line(std::string_view key, std::string_view value);
-  void queue_scan(const hal::LidarScan& scan, std::string_view echo, const ScanRequest& request);
+  // `status`: "00" for a GD/GE reply, "99" for data streamed after MD/ME.
+  void queue_scan(const hal::LidarScan& scan, std::string_view echo, const ScanRequest& request,
+                  std::string_view status);
   void stream_scan(const hal::LidarScan& scan);
   // Seconds from the scan's first beam to a step.
   double seconds_after_first_beam(std::uint32_t step) const;

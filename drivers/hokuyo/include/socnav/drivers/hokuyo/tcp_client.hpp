@@ -33,10 +33,13 @@ class TcpClient {
   bool send(std::string_view bytes);
   void close();
   int last_error() const { return last_errno_; }
+  // The last error in words; an orderly close by the peer is not an error of the link.
+  const char* last_error_text() const;
 
  private:
   int fd_ = -1;
   bool connected_ = false;
+  bool closed_by_peer_ = false;
   int last_errno_ = 0;
 };
 

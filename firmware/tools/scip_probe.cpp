@@ -56,7 +56,9 @@ int replay(const char* path) {
                   reply.status_checksum_ok ? "ok" : "BAD");
       failures += reply.status_checksum_ok ? 0 : 1;
       hk::ScanEcho echo;
-      if (hk::parse_scan_echo(reply.echo, echo) && reply.status_is("99")) {
+      // SCIP 2.0: a GD/GE reply carries its scan with status 00, streamed MD/ME data with 99.
+      const bool single = reply.command() == "GD" || reply.command() == "GE";
+      if (hk::parse_scan_echo(reply.echo, echo) && reply.status_is(single ? "00" : "99")) {
         std::uint32_t bad_line = 0;
         const hk::ScanDecode result = hk::decode_scan(reply, echo.request, *scan, bad_line);
         if (result == hk::ScanDecode::kOk) {
@@ -127,8 +129,15 @@ int main(int argc, char** argv) {
   std::uint64_t received = 0;
   hal::TimeNs first_stamp = 0, last_stamp = 0;
   std::uint32_t first_sequence = 0, last_sequence = 0;
+  std::uint64_t rate_scans = 0, connection = 0;
   while (received < scans && clock.now_ns() < give_up) {
     const hal::ReadResult result = lidar->read_latest(*scan);
+    if (lidar->counters().connects != connection) {
+      // A new connection starts the sensor's stamps and sequence afresh: the rate is measured
+      // over the scans of one connection, the last.
+      connection = lidar->counters().connects;
+      rate_scans = 0;
+    }
     if (lidar->streaming() && !printed_identity) {
       printed_identity = true;
       const auto& v = lidar->version();
@@ -146,23 +155,28 @@ int main(int argc, char** argv) {
       std::printf("TM  round trip %.3f ms\n", lidar->sensor_clock().round_trip_ns() * 1e-6);
     }
     if (result == hal::ReadResult::kNew) {
-      if (received == 0) {
+      if (rate_scans == 0) {
         first_stamp = scan->stamp_ns;
         first_sequence = scan->sequence;
       }
       last_stamp = scan->stamp_ns;
       last_sequence = scan->sequence;
       ++received;
+      ++rate_scans;
     }
-    hal::sleep_until_monotonic_ns(clock.now_ns() + hal::kNsPerMs);  // a tool, not the loop
+    // A tool, not the loop: 1 ms between polls while streaming; during the handshake 20 us, so
+    // that the TM round trip is measured to the reply's arrival, not to the next poll.
+    const hal::TimeNs poll_ns = lidar->streaming() ? hal::kNsPerMs : 20 * hal::kNsPerUs;
+    hal::sleep_until_monotonic_ns(clock.now_ns() + poll_ns);
   }
   const auto& c = lidar->counters();
   std::printf("scans %" PRIu64 " of %" PRIu64 " in %.2f s", received, scans,
               hal::ns_to_s(clock.now_ns() - start));
-  if (received > 1) {
+  if (rate_scans > 1) {
     const double span_s = hal::ns_to_s(last_stamp - first_stamp);
-    std::printf(", %.2f Hz by the sensor's stamps (%u sensor periods)",
-                (last_sequence - first_sequence) / span_s, last_sequence - first_sequence);
+    std::printf(", %.2f Hz by the sensor's stamps (%u sensor periods%s)",
+                (last_sequence - first_sequence) / span_s, last_sequence - first_sequence,
+                c.connects > 1 ? ", over the last connection" : "");
   }
   std::printf("\nerrors: checksum %" PRIu64 ", malformed %" PRIu64 ", status %" PRIu64
               ", timeouts %" PRIu64 ", missed scans %" PRIu64 ", connections %" PRIu64 "\n",
@@ -173,7 +187,9 @@ int main(int argc, char** argv) {
                 lidar->last_error().data());
   }
   lidar->shutdown();
+  // Clean means all N scans over one connection: a reconnection is a lost link, even if the
+  // scans came in the end.
   const bool clean = received == scans && c.checksum_errors == 0 && c.malformed_frames == 0 &&
-                     c.status_errors == 0 && c.timeouts == 0;
+                     c.status_errors == 0 && c.timeouts == 0 && c.connects == 1;
   return clean ? 0 : 1;
 }

@@ -1,0 +1,13 @@
+# The evaluation and diagnostic tools: they link the simulator's session and evaluation where they
+# need them, and stay out of the robot program. Built next to the programs
+# (build/<preset>/firmware/), where the README names them.
+add_library(socnav_scan_file STATIC scan_file.cpp)
+target_link_libraries(socnav_scan_file PUBLIC socnav::hal PRIVATE socnav_loop_options)
+target_include_directories(socnav_scan_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+foreach(tool despot_bench laser_eval leg_train trajectory_eval scip_probe scip_emulator)
+  add_executable(${tool} ${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE socnav::sim_session socnav_cli socnav_scan_file
+                        socnav_loop_options)
+  set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/firmware)
+endforeach()
