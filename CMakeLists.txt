@@ -40,6 +40,7 @@ add_subdirectory(drivers)
 add_subdirectory(perception)
 add_subdirectory(planner)
 add_subdirectory(firmware)
+include(toolchain/cmake/packaging.cmake)
 
 if(SOCNAV_BUILD_TESTS)
   enable_testing()

@@ -141,6 +141,12 @@ if(NOT CMAKE_CROSSCOMPILING)
             ${CMAKE_CURRENT_BINARY_DIR}/fw_robot)
   set_tests_properties(socnav_sim_realtime_command_channel socnav_fw_dry_run_against_scip_peer
                        PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+  find_program(SOCNAV_DPKG_DEB dpkg-deb)
+  if(SOCNAV_DPKG_DEB)
+    add_test(NAME socnav_debian_package
+      COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_package.cmake)
+  endif()
   # The robot program carries no simulator: no symbol of the simulated world, the session or the
   # SCIP emulator is in its binary.
   add_test(NAME socnav_fw_links_no_simulator

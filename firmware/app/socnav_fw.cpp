@@ -15,6 +15,7 @@
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/firmware/dry_run_base.hpp"
 #include "socnav/firmware/firmware.hpp"
+#include "socnav/firmware/memory_report.hpp"
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/realtime_start.hpp"
 #include "socnav/firmware/report_file.hpp"
@@ -257,6 +258,7 @@ int main(int argc, char** argv) {
 
   const fw::PlannerReport planner = g_firmware.planner_report();
   fw::print_timing_report(g_firmware.executive(), stdout, &planner);
+  fw::print_memory_report(fw::memory_figures(g_firmware), stdout);
   if (const char* json_path = cli.text("json", nullptr)) {
     const RobotSection section;
     fw::ReportContents report;

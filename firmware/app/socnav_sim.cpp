@@ -14,6 +14,7 @@
 #include "cli.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #include "socnav/firmware/config_file.hpp"
+#include "socnav/firmware/memory_report.hpp"
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/realtime_start.hpp"
 #include "socnav/firmware/report_file.hpp"
@@ -293,6 +294,7 @@ int main(int argc, char** argv) {
   }
   std::printf("\n");
   fw::print_timing_report(g_session.firmware().executive(), stdout, &planner);
+  fw::print_memory_report(fw::memory_figures(g_session.firmware()), stdout);
 
   if (const char* json_path = cli.text("json", nullptr)) {
     fw::ReportContents report;

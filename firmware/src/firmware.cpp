@@ -1,6 +1,7 @@
 #include "socnav/firmware/firmware.hpp"
 
 #include "socnav/firmware/config_schema.hpp"
+#include "socnav/hal/alloc_counter.hpp"
 
 namespace socnav::firmware {
 
@@ -115,7 +116,9 @@ hal::Status Firmware::init(const Config& config) {
     sp.walker_guard.enabled = config.planner.walker_guard;
     sp.walker_guard.horizon_s = config.planner.walker_guard_horizon_s;
     sp.walker_guard.clearance_m = config.planner.walker_guard_clearance_m;
+    const hal::alloc::Scope social_heap;
     if (auto s = social_.init(sp); !s) return s;
+    init_heap_.social_planner_bytes = social_heap.bytes();
     executive_.attach(StageId::kBelief, belief_);
   }
   plan_.configure(config.planner.social, hal::us_to_ns(config.loop.plan_margin_us),

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "socnav/hal/alloc_counter.hpp"
+
 namespace socnav::firmware {
 
 const char* to_string(NavigationState state) {
@@ -60,7 +62,9 @@ const char* to_string(GoalState state) {
 
 hal::Result<planner::LoadedMap> Navigation::load_map_file(const char* yaml_path) {
   state_ = NavigationState::kNoMap;
+  const hal::alloc::Scope heap;
   auto loaded = planner::load_map(yaml_path, options_.map, map_, grid_);
+  map_heap_bytes_ = heap.bytes();
   if (loaded) {
     regions_.label(grid_);
     state_ = NavigationState::kIdle;

@@ -26,6 +26,11 @@ namespace socnav::firmware {
 // The planner and follower settings a configuration asks for.
 NavigationOptions navigation_options(const Config& config);
 
+// The heap each module's initialisation took (the allocation counter's bytes).
+struct InitHeap {
+  std::uint64_t social_planner_bytes = 0;  // DESPOT's pools, the belief's particles
+};
+
 class Firmware {
  public:
   // `io` must outlive the firmware. Its base and clocks are bound here; the other devices and
@@ -67,11 +72,13 @@ class Firmware {
   Navigation& navigation() { return navigation_; }
   const Navigation& navigation() const { return navigation_; }
   const Config& config() const { return config_; }
+  const InitHeap& init_heap() const { return init_heap_; }
   void clear_telemetry() { telemetry_.clear(); }
 
  private:
   const RobotIo& io_;
   Config config_;
+  InitHeap init_heap_;
   hal::EventLog events_;
   Supervisor supervisor_;
   Executive executive_;

@@ -93,6 +93,9 @@ class Navigation {
   double goal_x_m() const { return goal_x_m_; }
   double goal_y_m() const { return goal_y_m_; }
   std::uint32_t plans() const { return plans_; }
+  // The heap the last map's loading took (temporaries of the file's parsing; the grids are
+  // static).
+  std::uint64_t map_heap_bytes() const { return map_heap_bytes_; }
   // Changes whenever the grid path does (a plan, or an Avoid replan).
   std::uint32_t path_version() const { return path_version_; }
 
@@ -117,6 +120,7 @@ class Navigation {
   planner::PathFollower follower_;
   planner::LocalReplanner local_;
   bool last_avoid_local_ = false;
+  std::uint64_t map_heap_bytes_ = 0;
   std::uint32_t person_layer_overflows_ = 0;
 };
 
