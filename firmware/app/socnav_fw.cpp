@@ -81,14 +81,14 @@ bool start_lidar(const fw::DeviceConfig& d) {
 // Says which configured devices this build cannot run with. Returns how many.
 int report_unavailable(const fw::DeviceConfig& d) {
   int missing = 0;
-  if (d.camera_driver == "openni2") {
+  if (d.camera_driver == fw::CameraDriver::kOpenNi2) {
     std::fprintf(stderr,
                  "socnav_fw: camera: driver 'openni2' (device '%s') is not available in this "
                  "build; set devices.camera.driver to none to track people by laser alone\n",
                  d.camera_uri.empty() ? "first found" : d.camera_uri.c_str());
     ++missing;
   }
-  if (d.base_driver == "canopen") {
+  if (d.base_driver == fw::BaseDriver::kCanopen) {
     std::fprintf(stderr,
                  "socnav_fw: base: driver 'canopen' (node %u on %s) is not available in this "
                  "build; set devices.base.driver to none for a dry run that moves nothing\n",
@@ -128,7 +128,7 @@ class RobotSection final : public fw::ReportSection {
     json.value("telemetry_sent", c.telemetry_sent);
     json.end_object();
     json.begin_object("base");
-    json.value("driver", g_firmware.config().devices.base_driver.view());
+    json.value("driver", fw::name_of(g_firmware.config().devices.base_driver));
     json.value("commands", g_dry_run_base.commands());
     json.value("moving_commands", g_dry_run_base.moving_commands());
     json.value("stops", g_dry_run_base.stops());
@@ -178,8 +178,9 @@ int main(int argc, char** argv) {
   }
   const fw::Config& config = loaded.value();
   const fw::DeviceConfig& devices = config.devices;
-  if (devices.lidar_driver == "sim" || devices.camera_driver == "sim" ||
-      devices.base_driver == "sim") {
+  if (devices.lidar_driver == fw::LidarDriver::kSim ||
+      devices.camera_driver == fw::CameraDriver::kSim ||
+      devices.base_driver == fw::BaseDriver::kSim) {
     std::fprintf(stderr,
                  "socnav_fw: %s: the simulated devices run under socnav_sim --realtime (with "
                  "--command HOST:PORT for the command channel); socnav_fw drives real ones\n",
@@ -237,7 +238,7 @@ int main(int argc, char** argv) {
       "socnav_fw: running at %u us per cycle on %s; lidar %s:%u, camera %s, base %s; "
       "commands on %s:%u; pose: %s%s\n",
       config.loop.period_us, map.c_str(), devices.lidar_host.c_str(), devices.lidar_port,
-      devices.camera_driver.c_str(), devices.base_driver.c_str(),
+      fw::name_of(devices.camera_driver).data(), fw::name_of(devices.base_driver).data(),
       config.command.port != 0 ? config.command.address.c_str() : "(none)", g_command_link.port(),
       "odometry from the configured initial pose (no localiser yet)",
       max_cycles ? "" : " (SIGINT or SIGTERM stops)");

@@ -2,7 +2,7 @@
 
 namespace socnav::firmware {
 
-void CommandChannel::configure(hal::CommandLink* link, const CommandChannelConfig& config) {
+void CommandChannel::configure(hal::CommandLink* link, const CommandConfig& config) {
   link_ = link;
   config_ = config;
   reset();
@@ -90,7 +90,7 @@ void CommandChannel::handle(std::string_view line, const hal::LinkPeer& from, bo
         reply_error(from, &command, "refused", why.view());
         return;
       }
-      reply.value("lease_s", hal::ns_to_s(config_.watch_lease_ns));
+      reply.value("lease_s", hal::ns_to_s(hal::ms_to_ns(kWatchLeaseMs)));
       break;
     default: {
       hal::FixedString<256> refusal;
@@ -111,21 +111,21 @@ bool CommandChannel::watch(const hal::LinkPeer& peer, hal::TimeNs now_ns) {
   Watcher* free_slot = nullptr;
   for (Watcher& w : watchers_) {
     if (w.used && w.peer == peer) {
-      w.lease_end_ns = now_ns + config_.watch_lease_ns;
+      w.lease_end_ns = now_ns + hal::ms_to_ns(kWatchLeaseMs);
       return true;
     }
     if (!w.used && free_slot == nullptr) free_slot = &w;
   }
   if (free_slot == nullptr) return false;
-  *free_slot = Watcher{peer, now_ns + config_.watch_lease_ns, true};
+  *free_slot = Watcher{peer, now_ns + hal::ms_to_ns(kWatchLeaseMs), true};
   ++watchers_used_;
   return true;
 }
 
 void CommandChannel::publish(const CommandTarget& target, hal::TimeNs now_ns) {
-  if (link_ == nullptr || config_.telemetry_period_ns <= 0 || watchers_used_ == 0) return;
+  if (link_ == nullptr || config_.telemetry_period_ms == 0 || watchers_used_ == 0) return;
   if (now_ns < next_telemetry_ns_) return;
-  next_telemetry_ns_ = now_ns + config_.telemetry_period_ns;
+  next_telemetry_ns_ = now_ns + hal::ms_to_ns(config_.telemetry_period_ms);
   JsonWriter telemetry(reply_);
   telemetry.begin_object();
   telemetry.value("type", "telemetry");

@@ -109,17 +109,17 @@ class LoadVisitor final : public ConfigVisitor {
     }
   }
 
-  void choice(std::string_view path, hal::FixedString<32>& value,
+  void choice(std::string_view path, std::uint32_t& index,
               std::span<const std::string_view> allowed, const char* doc) override {
     const YAML::Node node = scalar(path);
     if (!node) return;
     std::vector<std::string> names;
-    for (std::string_view a : allowed) {
-      if (a == node.Scalar()) {
-        value.assign(a);
+    for (std::size_t i = 0; i < allowed.size(); ++i) {
+      if (allowed[i] == node.Scalar()) {
+        index = static_cast<std::uint32_t>(i);
         return;
       }
-      names.emplace_back(a);
+      names.emplace_back(allowed[i]);
     }
     fail(node, path, "'%s' is not one of: %s (%s)", node.Scalar().c_str(), join(names).c_str(),
          doc);
@@ -289,10 +289,10 @@ class PrintVisitor final : public ConfigVisitor {
     quoted += "\"";
     emit(path, quoted.c_str(), doc, "text");
   }
-  void choice(std::string_view path, hal::FixedString<32>& value,
+  void choice(std::string_view path, std::uint32_t& index,
               std::span<const std::string_view> allowed, const char* doc) override {
     std::vector<std::string> names(allowed.begin(), allowed.end());
-    emit(path, value.c_str(), doc, "one of %s", join(names).c_str());
+    emit(path, std::string(allowed[index]).c_str(), doc, "one of %s", join(names).c_str());
   }
 
  private:

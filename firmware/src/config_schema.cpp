@@ -3,6 +3,17 @@
 #include "socnav/drivers/udp/udp_command_link.hpp"
 
 namespace socnav::firmware {
+namespace {
+
+// A choice field through the visitor, by its position among the file's names.
+template <typename E>
+void choice(ConfigVisitor& v, std::string_view path, E& value, const char* doc) {
+  std::uint32_t index = static_cast<std::uint32_t>(value);
+  v.choice(path, index, choice_names<E>(), doc);
+  value = static_cast<E>(index);
+}
+
+}  // namespace
 
 void visit_config(Config& c, ConfigVisitor& v) {
   v.u32("loop.period_us", c.loop.period_us, 10'000, 1'000'000,
@@ -58,8 +69,8 @@ void visit_config(Config& c, ConfigVisitor& v) {
       "choose Go, Wait or Avoid among people with DESPOT (off: follow the path whoever is there)");
   v.u32("planner.social.scenarios", c.planner.social_scenarios, 10, 2'000,
         "DESPOT's K sampled scenarios");
-  v.choice("planner.social.model", c.planner.social_model, kSocialModels,
-           "grid: the paper's POMDP on 0.75 m cells; continuous: metres, with Slow and side-steps");
+  choice(v, "planner.social.model", c.planner.social_model,
+         "grid: the paper's POMDP on 0.75 m cells; continuous: metres, with Slow and side-steps");
   v.u32("planner.social.belief_particles", c.planner.belief_particles, 100, 50'000,
         "K_b, the particles of the belief over the people, corrected from the tracks each cycle");
   v.u32("planner.social.max_trials", c.planner.social_max_trials, 0, 1'000'000,
@@ -101,16 +112,16 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("controller.protective_margin_m", c.controller.protective_margin_m, 0.0, 2.0,
         "free space the protective field keeps ahead of the base, beyond its stopping distance");
 
-  v.choice("devices.lidar.driver", c.devices.lidar_driver, kLidarDrivers,
-           "lidar driver: Hokuyo SCIP 2.0 over TCP, or the simulated world");
+  choice(v, "devices.lidar.driver", c.devices.lidar_driver,
+         "lidar driver: Hokuyo SCIP 2.0 over TCP, or the simulated world");
   v.text("devices.lidar.host", c.devices.lidar_host, "lidar address");
   v.u32("devices.lidar.port", c.devices.lidar_port, 1, 65'535, "lidar TCP port");
-  v.choice("devices.camera.driver", c.devices.camera_driver, kCameraDrivers, "RGB-D camera driver");
+  choice(v, "devices.camera.driver", c.devices.camera_driver, "RGB-D camera driver");
   v.text("devices.camera.uri", c.devices.camera_uri,
          "OpenNI2 device URI; empty for the first device found");
-  v.choice("devices.base.driver", c.devices.base_driver, kBaseDrivers,
-           "base driver: CANopen (CiA 402) over SocketCAN; none, a dry run (commands are logged, "
-           "nothing moves); or the simulated world");
+  choice(v, "devices.base.driver", c.devices.base_driver,
+         "base driver: CANopen (CiA 402) over SocketCAN; none, a dry run (commands are logged, "
+         "nothing moves); or the simulated world");
   v.text("devices.base.can_interface", c.devices.base_can_interface, "SocketCAN interface");
   v.u32("devices.base.node_id", c.devices.base_node_id, 1, 127, "CANopen node id of the drive");
   v.u32("devices.base.command_timeout_ms", c.devices.base_command_timeout_ms, 20, 2'000,
@@ -137,21 +148,19 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "(0: track them all)");
   v.f64("perception.awareness.epsilon_s", c.perception.awareness_epsilon_s, 0.1, 60.0,
         "eye contact (integral of p_gaze) after which a person counts as aware");
-  v.choice("perception.awareness.mode", c.perception.awareness_mode, kAwarenessModes,
-           "latched: aware for good once reached; decaying: forgets while the person looks away");
+  choice(v, "perception.awareness.mode", c.perception.awareness_mode,
+         "latched: aware for good once reached; decaying: forgets while the person looks away");
   v.f64("perception.awareness.decay_per_s", c.perception.awareness_decay_per_s, 0.0, 10.0,
         "decaying mode: how fast the integral falls while the person looks away");
 
-  v.choice("sim.scenario", c.sim.scenario, kSimScenarios,
-           "simulated world for sim drivers (socnav_sim takes --scenario instead)");
   v.u32("sim.physics_step_us", c.sim.physics_step_us, 1'000, 50'000,
         "integration step of the simulated world");
   v.boolean("sim.render_camera", c.sim.render_camera,
             "render the simulated camera's images (the people list is always made)");
   v.f64("sim.lidar_noise_m", c.sim.lidar_noise_m, 0.0, 0.5,
         "standard deviation of the simulated range noise");
-  v.choice(
-      "sim.lidar_link", c.sim.lidar_link, kSimLidarLinks,
+  choice(
+      v, "sim.lidar_link", c.sim.lidar_link,
       "socnav_sim: scip, simulated scans reach the firmware through the SCIP 2.0 emulator and the "
       "Hokuyo driver over loopback TCP; direct: in memory");
 }
@@ -180,6 +189,8 @@ hal::FixedString<256> cross_check(const Config& c) {
         "command.address = %s is reachable from other machines: set command.secret, "
         "which every command must then carry",
         c.command.address.c_str());
+  } else if (c.command.secret.size() > 64) {
+    problem.format("command.secret is %zu characters long: at most 64", c.command.secret.size());
   } else if (std::uint64_t{c.devices.base_command_timeout_ms} * 1000 <= c.loop.period_us) {
     problem.format(
         "devices.base.command_timeout_ms = %u must be longer than one cycle "

@@ -48,13 +48,7 @@ hal::Status Firmware::init(const Config& config) {
   }
   config_ = config;
 
-  SupervisorConfig sc;
-  sc.lidar_timeout_ns = hal::ms_to_ns(config.supervisor.lidar_timeout_ms);
-  sc.camera_timeout_ns = hal::ms_to_ns(config.supervisor.camera_timeout_ms);
-  sc.odometry_timeout_ns = hal::ms_to_ns(config.supervisor.odometry_timeout_ms);
-  sc.camera_required = config.supervisor.camera_required;
-  sc.recovery_cycles = config.supervisor.recovery_cycles;
-  supervisor_.configure(sc);
+  supervisor_.configure(config.supervisor);
 
   control_.set_limits({static_cast<float>(config.robot.max_speed_mps),
                        static_cast<float>(config.robot.max_yaw_rate_radps)});
@@ -67,12 +61,9 @@ hal::Status Firmware::init(const Config& config) {
   sense.camera_mount = {config.robot.camera_x_m, config.robot.camera_y_m,
                         config.robot.camera_yaw_rad};
   sense.lidar_mount = lidar_mount;
-  sense.camera_timeout_ns = hal::ms_to_ns(config.supervisor.camera_timeout_ms);
+  sense.camera_timeout_ms = config.supervisor.camera_timeout_ms;
   sense_.configure(sense);
-  CommandChannelConfig channel;
-  channel.secret.assign(config.command.secret.view());
-  channel.telemetry_period_ns = hal::ms_to_ns(config.command.telemetry_period_ms);
-  channel_.configure(io_.command, channel);
+  channel_.configure(io_.command, config.command);
   operator_.set_social(config.planner.social);
   track_.set_lidar_mount(lidar_mount);
   track_.set_static_map(&navigation_.map(), config.perception.static_map_tolerance_m);
@@ -86,9 +77,7 @@ hal::Status Firmware::init(const Config& config) {
   executive_.attach(StageId::kTrack, track_);
   perception::AwarenessConfig awareness;
   awareness.epsilon_s = config.perception.awareness_epsilon_s;
-  awareness.mode = config.perception.awareness_mode == "decaying"
-                       ? perception::AwarenessMode::kDecaying
-                       : perception::AwarenessMode::kLatched;
+  awareness.mode = config.perception.awareness_mode;
   awareness.decay_per_s = config.perception.awareness_decay_per_s;
   awareness_.configure(awareness, hal::ns_to_s(hal::us_to_ns(config.loop.period_us)));
   executive_.attach(StageId::kAwareness, awareness_);
@@ -103,7 +92,7 @@ hal::Status Firmware::init(const Config& config) {
     sp.model.non_aware_radius_m = config.planner.non_aware_radius_m;
     sp.scenarios = config.planner.social_scenarios;
     sp.belief.particles = config.planner.belief_particles;
-    sp.continuous = config.planner.social_model == "continuous";
+    sp.continuous = config.planner.social_model == SocialModelKind::kContinuous;
     sp.belief.awareness_error = sp.model.awareness_error;
     // G is evidence once per planning step: one cell at the robot's speed.
     sp.belief.evidence_time_s =

@@ -52,7 +52,7 @@ void SenseStage::read_people(hal::TimeNs now_ns) {
   }
   // Fresh only: the detector delivering, and its newest frame within the camera's timeout.
   s.camera_people.valid = io_.people->health().ok() && s.detected.stamp_ns >= 0 &&
-                          now_ns - s.detected.stamp_ns <= config_.camera_timeout_ns;
+                          now_ns - s.detected.stamp_ns <= hal::ms_to_ns(config_.camera_timeout_ms);
 }
 
 namespace {

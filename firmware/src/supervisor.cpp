@@ -94,22 +94,23 @@ bool Supervisor::evaluate(const SensorStatus& status, hal::TimeNs now_ns) {
 
   clear_if_recovered(StopReason::kLidarFault, is_down(status.lidar), now_ns,
                      hal::to_string(status.lidar.state));
-  clear_if_recovered(StopReason::kLidarStale,
-                     age_ns(status.last_scan_ns, started_ns_, now_ns) > config_.lidar_timeout_ns,
-                     now_ns, "no new scan within the timeout");
+  clear_if_recovered(
+      StopReason::kLidarStale,
+      age_ns(status.last_scan_ns, started_ns_, now_ns) > hal::ms_to_ns(config_.lidar_timeout_ms),
+      now_ns, "no new scan within the timeout");
   const bool watch_camera = status.has_camera && config_.camera_required;
   clear_if_recovered(StopReason::kCameraFault, watch_camera && is_down(status.camera), now_ns,
                      hal::to_string(status.camera.state));
-  clear_if_recovered(
-      StopReason::kCameraStale,
-      watch_camera && age_ns(status.last_frame_ns, started_ns_, now_ns) > config_.camera_timeout_ns,
-      now_ns, "no new frame within the timeout");
+  clear_if_recovered(StopReason::kCameraStale,
+                     watch_camera && age_ns(status.last_frame_ns, started_ns_, now_ns) >
+                                         hal::ms_to_ns(config_.camera_timeout_ms),
+                     now_ns, "no new frame within the timeout");
   clear_if_recovered(StopReason::kBaseFault, is_down(status.base), now_ns,
                      hal::to_string(status.base.state));
-  clear_if_recovered(
-      StopReason::kOdometryStale,
-      age_ns(status.last_odometry_ns, started_ns_, now_ns) > config_.odometry_timeout_ns, now_ns,
-      "no odometry within the timeout");
+  clear_if_recovered(StopReason::kOdometryStale,
+                     age_ns(status.last_odometry_ns, started_ns_, now_ns) >
+                         hal::ms_to_ns(config_.odometry_timeout_ms),
+                     now_ns, "no odometry within the timeout");
   if (active_mask_ != 0) ++stopped_cycles_;
   return active_mask_ == 0;
 }

@@ -2,8 +2,10 @@
 # session's or the SCIP emulator's symbols in it. The same check on socnav_sim finds them, so the
 # check can fail.
 find_program(NM nm REQUIRED)
-set(simulator_symbols "socnav::hal::sim::" "socnav::firmware::SimSession" "ScipEmulator"
-    "socnav::firmware::SimLidarLink")
+# Members of the simulator's classes (a configuration enum such as SimLidarLinkKind is not code
+# of the simulator).
+set(simulator_symbols "socnav::hal::sim::" "socnav::firmware::SimSession::" "ScipEmulator::"
+    "socnav::firmware::SimLidarLink::")
 function(count_simulator_symbols binary out)
   execute_process(COMMAND ${NM} -C ${binary} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)

@@ -29,7 +29,7 @@ hal::Status SimSession::init(const Config& config, hal::CommandLink* operator_li
   io_.command = operator_link != nullptr ? operator_link : &command_link_;
   settings_ = world_settings(config);
   world_allocations_ = 0;
-  hal::Status link = lidar_link_.init(config.sim.lidar_link == "scip");
+  hal::Status link = lidar_link_.init(config.sim.lidar_link == SimLidarLinkKind::kScip);
   if (!link) return link;
   return firmware_.init(config);
 }

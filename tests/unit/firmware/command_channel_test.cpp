@@ -38,7 +38,7 @@ class CommandChannelTest : public ::testing::Test {
     return link_.take_reply(m) ? std::string(m.view()) : std::string("(none)");
   }
   hal::sim::MemoryCommandLink link_;
-  CommandChannelConfig config_;
+  CommandConfig config_;
   CommandChannel channel_;
   FakeTarget target_;
 };
@@ -109,23 +109,22 @@ TEST_F(CommandChannelTest, OffLoopbackWithoutASecretNothingIsCarriedOut) {
 }
 
 TEST_F(CommandChannelTest, SendsTelemetryToWatchersAtItsRateUntilTheirLeaseEnds) {
-  config_.telemetry_period_ns = 500 * hal::kNsPerMs;
-  config_.watch_lease_ns = 2 * hal::kNsPerS;
+  config_.telemetry_period_ms = 500;
   channel_.configure(&link_, config_);
   channel_.publish(target_, 0);
   EXPECT_EQ(reply(), "(none)");  // nobody watches
   ASSERT_TRUE(link_.post(R"({"cmd":"watch"})"));
   channel_.service(target_, 0);
-  EXPECT_NE(reply().find("\"lease_s\":2"), std::string::npos);
+  EXPECT_NE(reply().find("\"lease_s\":10"), std::string::npos);
   int telemetry = 0;
-  for (hal::TimeNs t = 0; t <= 4 * hal::kNsPerS; t += 100 * hal::kNsPerMs) {
+  for (hal::TimeNs t = 0; t <= 12 * hal::kNsPerS; t += 100 * hal::kNsPerMs) {
     channel_.publish(target_, t);
     for (std::string r = reply(); r != "(none)"; r = reply()) {
       EXPECT_EQ(r.rfind("{\"type\":\"telemetry\",\"goal_state\":\"none\"", 0), 0u) << r;
       ++telemetry;
     }
   }
-  EXPECT_EQ(telemetry, 5);  // 0, 0.5, ..., 2.0 s; then the lease has run out
+  EXPECT_EQ(telemetry, 21);  // 0, 0.5, ..., 10 s; then the lease has run out
   EXPECT_EQ(channel_.watchers(), 0u);
 }
 

@@ -40,7 +40,7 @@ TEST(ConfigFile, ReadsEveryKindOfField) {
   EXPECT_EQ(c.stage_table()[index_of(StageId::kPersons)].rate_divisor, 3u);
   EXPECT_TRUE(c.supervisor.camera_required);
   EXPECT_DOUBLE_EQ(c.robot.max_speed_mps, 0.3);
-  EXPECT_EQ(c.devices.lidar_driver, "sim");
+  EXPECT_EQ(c.devices.lidar_driver, LidarDriver::kSim);
   EXPECT_EQ(c.devices.lidar_host, "10.0.0.7");
 }
 

@@ -26,8 +26,9 @@ Config repeatable_config() {
 TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
-  config.sim.render_camera = false;        // the people list is still made; keeps qemu runs short
-  config.sim.lidar_link.assign("direct");  // the SCIP path has its own test below, shorter
+  config.sim.render_camera = false;  // the people list is still made; keeps qemu runs short
+  config.sim.lidar_link =
+      SimLidarLinkKind::kDirect;  // the SCIP path has its own test below, shorter
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("paper", 7);
   ASSERT_TRUE(scenario);
@@ -58,7 +59,7 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
 TEST(SimSession, ScansThroughTheScipDriverWithoutAHeapAllocation) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
-  ASSERT_EQ(config.sim.lidar_link, "scip");  // the default
+  ASSERT_EQ(config.sim.lidar_link, SimLidarLinkKind::kScip);  // the default
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("paper", 7);
   ASSERT_TRUE(scenario);
@@ -113,7 +114,7 @@ TEST(SimSession, AnUnreachableGoalIsReportedBeforeTheRobotMoves) {
 TEST(SimSession, CommandsDuringARunActAndNeverTouchTheHeap) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
-  config.sim.lidar_link.assign("direct");
+  config.sim.lidar_link = SimLidarLinkKind::kDirect;
   ASSERT_TRUE(session->init(config));
   auto scenario = hal::sim::make_scenario("empty", 1);
   ASSERT_TRUE(session->begin_run(scenario.value(), 1));
@@ -317,11 +318,11 @@ hal::sim::Scenario empty_hall() {
 // otherwise stop the robot for missed deadlines (its rollouts cost more than the grid model's).
 ::testing::AssertionResult begin_continuous_paper_run(SimSession& session) {
   Config config = repeatable_config();
-  config.planner.social_model.assign("continuous");
+  config.planner.social_model = SocialModelKind::kContinuous;
   config.planner.social_scenarios = 20;
   config.planner.social_max_trials = 5;
   config.planner.belief_particles = 1000;
-  config.sim.lidar_link.assign("direct");
+  config.sim.lidar_link = SimLidarLinkKind::kDirect;
   if (!session.init(config)) return ::testing::AssertionFailure() << "init";
   auto scenario = hal::sim::make_scenario("paper", 3);
   if (!scenario || !session.begin_run(scenario.value(), 3))
@@ -398,7 +399,7 @@ SimRunResult slanting_walker_run(bool guard, std::uint64_t& holds) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
   config.planner.walker_guard = guard;
-  config.sim.lidar_link.assign("direct");
+  config.sim.lidar_link = SimLidarLinkKind::kDirect;
   SimRunResult result;
   if (!session->init(config)) return result;
   hal::sim::Scenario hall = empty_hall();

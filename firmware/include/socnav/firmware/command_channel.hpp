@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "socnav/firmware/command.hpp"
+#include "socnav/firmware/config.hpp"
 #include "socnav/firmware/json_writer.hpp"
 #include "socnav/hal/command_link.hpp"
 #include "socnav/hal/fixed_string.hpp"
@@ -47,12 +48,6 @@ struct CommandCounters {
   }
 };
 
-struct CommandChannelConfig {
-  hal::FixedString<65> secret;  // empty: none needed (loopback links only)
-  hal::TimeNs telemetry_period_ns = 500 * hal::kNsPerMs;  // 0: none
-  hal::TimeNs watch_lease_ns = 10 * hal::kNsPerS;  // a watcher renews within this, or is dropped
-};
-
 class CommandChannel {
  public:
   static constexpr std::size_t kMaxLineBytes = 1024;
@@ -60,9 +55,12 @@ class CommandChannel {
   static constexpr std::size_t kMaxCommandsPerCycle = 4;
   static constexpr std::size_t kMaxWatchers = 4;
   static constexpr std::size_t kMaxReplyBytes = 4096;
+  // A watcher renews its watch within this, or is dropped.
+  static constexpr std::uint32_t kWatchLeaseMs = 10'000;
 
-  // `link` may be null: no channel.
-  void configure(hal::CommandLink* link, const CommandChannelConfig& config);
+  // `link` may be null: no channel. The config's secret and telemetry period (its address and
+  // port are the link's).
+  void configure(hal::CommandLink* link, const CommandConfig& config);
   void reset();  // clears watchers and counters
   bool connected() const { return link_ != nullptr; }
   // Off loopback every command must carry the secret.
@@ -92,7 +90,7 @@ class CommandChannel {
   bool secret_matches(const Command& command) const;
 
   hal::CommandLink* link_ = nullptr;
-  CommandChannelConfig config_;
+  CommandConfig config_;
   CommandCounters counters_;
   std::array<Watcher, kMaxWatchers> watchers_{};
   std::size_t watchers_used_ = 0;

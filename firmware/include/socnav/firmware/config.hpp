@@ -7,8 +7,12 @@
 #include <span>
 #include <string_view>
 
+#include "socnav/firmware/config_choices.hpp"
 #include "socnav/firmware/stage_table.hpp"
+#include "socnav/firmware/supervisor_config.hpp"
 #include "socnav/hal/fixed_string.hpp"
+#include "socnav/hal/hsr.hpp"
+#include "socnav/perception/awareness.hpp"
 
 namespace socnav::firmware {
 
@@ -26,20 +30,12 @@ struct StageConfig {
   std::uint32_t rate_divisor = 1;
 };
 
-struct SupervisorSettings {
-  std::uint32_t lidar_timeout_ms = 200;   // 8 scans at 40 Hz
-  std::uint32_t camera_timeout_ms = 500;  // 15 frames at 30 Hz
-  std::uint32_t odometry_timeout_ms = 200;
-  bool camera_required = false;  // without it, people are tracked by laser alone
-  std::uint32_t recovery_cycles = 3;
-};
-
 struct RobotConfig {
-  double max_speed_mps = 0.22;      // the HSR's speed in the paper
-  double max_yaw_rate_radps = 1.5;  // HSR navigation limit
-  double radius_m = 0.215;          // HSR base, 0.43 m across
+  double max_speed_mps = hal::hsr::kMaxSpeedMps;
+  double max_yaw_rate_radps = hal::hsr::kMaxYawRateRadps;
+  double radius_m = hal::hsr::kBaseRadiusM;
   // Where the lidar sits on the base (HSR: base_range_sensor_link, 0.1675 m forward).
-  double lidar_x_m = 0.1675;
+  double lidar_x_m = hal::hsr::kLidarForwardM;
   double lidar_y_m = 0.0;
   double lidar_yaw_rad = 0.0;
   // Where the camera's optical centre sits on the base: the simulated Xtion looks from the
@@ -61,7 +57,7 @@ struct PlannerConfig {
   std::uint32_t belief_particles = 5000;  // K_b, the authors' prototype
   // grid: the paper's model on 0.75 m cells (Go, Wait); continuous: people and robot in metres,
   // with Slow and side-steps as well (beyond the paper).
-  hal::FixedString<32> social_model{"grid"};
+  SocialModelKind social_model = SocialModelKind::kGrid;
   std::uint32_t social_max_trials = 0;  // 0: as many as the cycle's time allows; N: exactly N
   // Rollouts split by observation (DESPOT's history-based default policy) or one action for all
   // of a node's scenarios. Off: on the paper scenario the two give the same figures (25 runs,
@@ -92,9 +88,6 @@ struct ControllerConfig {
   double protective_margin_m = 0.25;
 };
 
-inline constexpr std::string_view kAwarenessModes[] = {"latched", "decaying"};
-inline constexpr std::string_view kSocialModels[] = {"grid", "continuous"};
-
 struct PerceptionConfig {
   // Leg candidates this near an obstacle of the static map are the map's (a post, a table leg),
   // not a person's: 0.15 m is a leg's radius and the map's usual misalignment; 0 keeps them all.
@@ -103,22 +96,17 @@ struct PerceptionConfig {
   double awareness_epsilon_s = 5.0;
   // latched: aware for the rest of the track once reached (the paper's experiment); decaying:
   // the integral falls back while the person looks away.
-  hal::FixedString<32> awareness_mode{"latched"};
+  perception::AwarenessMode awareness_mode = perception::AwarenessMode::kLatched;
   double awareness_decay_per_s = 1.0;
 };
 
-inline constexpr std::string_view kLidarDrivers[] = {"hokuyo_scip", "sim"};
-inline constexpr std::string_view kCameraDrivers[] = {"none", "openni2", "sim"};
-// none: a dry run; the loop plans and its commands are logged, nothing moves.
-inline constexpr std::string_view kBaseDrivers[] = {"canopen", "none", "sim"};
-
 struct DeviceConfig {
-  hal::FixedString<32> lidar_driver{"hokuyo_scip"};
+  LidarDriver lidar_driver = LidarDriver::kHokuyoScip;
   ConfigText lidar_host{"192.168.0.10"};  // the UST-20LX's factory address
   std::uint32_t lidar_port = 10940;
-  hal::FixedString<32> camera_driver{"openni2"};
+  CameraDriver camera_driver = CameraDriver::kOpenNi2;
   ConfigText camera_uri{""};  // empty: the first OpenNI2 device found
-  hal::FixedString<32> base_driver{"canopen"};
+  BaseDriver base_driver = BaseDriver::kCanopen;
   ConfigText base_can_interface{"can0"};
   std::uint32_t base_node_id = 1;
   // The drive stops when commands stop: 1.5 cycles, so one missing command stops the base within
@@ -126,17 +114,13 @@ struct DeviceConfig {
   std::uint32_t base_command_timeout_ms = 150;
 };
 
-inline constexpr std::string_view kSimScenarios[] = {"paper", "empty"};
-inline constexpr std::string_view kSimLidarLinks[] = {"scip", "direct"};
-
 struct SimConfig {
-  hal::FixedString<32> scenario{"paper"};  // the world socnav_fw runs against with sim drivers
   std::uint32_t physics_step_us = 5'000;
   // Off by default: no stage reads camera images yet (the people list stands in for vision).
   bool render_camera = false;
   double lidar_noise_m = 0.01;  // UST-20LX: +-40 mm accuracy, about 10 mm repeatability
   // scip: scans go through the SCIP 2.0 emulator and the Hokuyo driver; direct: in memory.
-  hal::FixedString<32> lidar_link{"scip"};
+  SimLidarLinkKind lidar_link = SimLidarLinkKind::kScip;
 };
 
 // The map the robot navigates on, and where it starts on it. Until a localiser runs, the pose is
@@ -160,7 +144,7 @@ struct CommandConfig {
 struct Config {
   LoopConfig loop;
   std::array<StageConfig, kStageCount> stages = default_stage_configs(kTargetStageTable);
-  SupervisorSettings supervisor;
+  SupervisorConfig supervisor;
   RobotConfig robot;
   PlannerConfig planner;
   ControllerConfig controller;

@@ -18,8 +18,9 @@ class ConfigVisitor {
                    const char* doc) = 0;
   virtual void boolean(std::string_view path, bool& value, const char* doc) = 0;
   virtual void text(std::string_view path, ConfigText& value, const char* doc) = 0;
-  virtual void choice(std::string_view path, hal::FixedString<32>& value,
-                      std::span<const std::string_view> allowed, const char* doc) = 0;
+  // One of `names`; `index` is the chosen one's position.
+  virtual void choice(std::string_view path, std::uint32_t& index,
+                      std::span<const std::string_view> names, const char* doc) = 0;
 };
 
 // Visits every field of `config` in file order.

@@ -7,6 +7,7 @@
 // within `map_tolerance_m` of an obstacle of the map are its walls, which the global path already
 // keeps clear of; only what the map does not know (people, things left about) stops the base.
 // Turning on the spot stays allowed, so a robot that waits can still turn onto an Avoid path.
+#include "socnav/hal/hsr.hpp"
 #include "socnav/hal/lidar_scan.hpp"
 #include "socnav/perception/laser_people.hpp"
 #include "socnav/planner/obstacle_map.hpp"
@@ -15,8 +16,8 @@ namespace socnav::firmware {
 
 struct ProtectiveFieldConfig {
   bool enabled = true;
-  double robot_radius_m = 0.215;  // HSR base
-  double front_margin_m = 0.25;   // free space kept ahead beyond the stopping distance
+  double robot_radius_m = hal::hsr::kBaseRadiusM;
+  double front_margin_m = 0.25;  // free space kept ahead beyond the stopping distance
   double side_margin_m = 0.05;
   double decel_mps2 = 1.0;        // the base's braking, for the stopping distance
   double map_tolerance_m = 0.10;  // lidar noise and localisation error round the map's walls

@@ -15,6 +15,7 @@
 
 #include "socnav/hal/base.hpp"
 #include "socnav/hal/clock.hpp"
+#include "socnav/hal/hsr.hpp"
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/perception/awareness.hpp"
@@ -34,8 +35,8 @@ struct SocialPlannerConfig {
   planner::SocialModelConfig model;
   std::uint32_t scenarios = 100;  // K, the authors' prototype
   std::uint32_t search_depth = 90;
-  double robot_speed_mps = 0.22;  // one step = one cell at this speed
-  double robot_radius_m = 0.215;
+  double robot_speed_mps = hal::hsr::kMaxSpeedMps;  // one step = one cell at this speed
+  double robot_radius_m = hal::hsr::kBaseRadiusM;
   double block_time_s = 5.0;  // waiting this long leads to Avoid
   std::uint32_t max_trials =
       0;  // N: exactly N trials per decision, no clock; 0: the deadline decides

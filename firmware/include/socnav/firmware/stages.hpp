@@ -12,6 +12,7 @@
 #include "socnav/firmware/stage_hook.hpp"
 #include "socnav/firmware/supervisor.hpp"
 #include "socnav/firmware/telemetry.hpp"
+#include "socnav/hal/hsr.hpp"
 
 namespace socnav::firmware {
 
@@ -20,7 +21,7 @@ namespace socnav::firmware {
 struct SenseConfig {
   perception::Pose2 camera_mount;
   perception::Pose2 lidar_mount;
-  hal::TimeNs camera_timeout_ns = 500 * hal::kNsPerMs;
+  std::uint32_t camera_timeout_ms = 500;  // supervisor.camera_timeout_ms
 };
 
 // sense: copies the latest complete scan, frame, camera people and odometry out of the drivers
@@ -135,8 +136,8 @@ class PlanStage final : public StageHook {
 class ControlStage final : public StageHook {
  public:
   struct Limits {
-    float max_speed_mps = 0.22f;
-    float max_yaw_rate_radps = 1.5f;
+    float max_speed_mps = static_cast<float>(hal::hsr::kMaxSpeedMps);
+    float max_yaw_rate_radps = static_cast<float>(hal::hsr::kMaxYawRateRadps);
   };
 
   ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, MotionTarget& target,

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "socnav/firmware/executive.hpp"
+#include "socnav/firmware/supervisor_config.hpp"
 #include "socnav/hal/base.hpp"
 #include "socnav/hal/device_health.hpp"
 #include "socnav/hal/event_log.hpp"
@@ -25,14 +26,6 @@ enum class StopReason : std::uint8_t {
 };
 inline constexpr std::size_t kStopReasonCount = static_cast<std::size_t>(StopReason::kCount);
 const char* to_string(StopReason reason);
-
-struct SupervisorConfig {
-  hal::TimeNs lidar_timeout_ns = 200 * hal::kNsPerMs;   // 8 scans at 40 Hz
-  hal::TimeNs camera_timeout_ns = 500 * hal::kNsPerMs;  // 15 frames at 30 Hz
-  hal::TimeNs odometry_timeout_ns = 200 * hal::kNsPerMs;
-  bool camera_required = false;  // without it people are tracked by laser alone
-  std::uint32_t recovery_cycles = 3;
-};
 
 // What the sense stage saw, for the freshness checks. Times are on the world clock.
 struct SensorStatus {

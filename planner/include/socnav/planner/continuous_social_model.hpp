@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <span>
 
+#include "socnav/hal/hsr.hpp"
 #include "socnav/planner/despot/despot_model.hpp"
 #include "socnav/planner/people_belief.hpp"
 #include "socnav/planner/social_model.hpp"
@@ -26,10 +27,10 @@
 namespace socnav::planner {
 
 struct ContinuousModelConfig {
-  SocialModelConfig social;          // weights, radii, observation error rates, discount
-  double step_s = 1.5;               // one decision step
-  double speed_mps = 0.22;           // Go's speed
-  double grid_step_s = 0.75 / 0.22;  // the grid model's step, for the time costs
+  SocialModelConfig social;                   // weights, radii, observation error rates, discount
+  double step_s = 1.5;                        // one decision step
+  double speed_mps = hal::hsr::kMaxSpeedMps;  // Go's speed
+  double grid_step_s = 0.75 / hal::hsr::kMaxSpeedMps;  // the grid model's step, for time costs
   double side_step_m = 0.35;
   double max_offset_m = 0.75;     // from the path, either side
   double deviation_mps = 0.15;    // a walker's random deviation, per second of the step

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "socnav/hal/fixed_string.hpp"
+#include "socnav/hal/hsr.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/planner/map_metadata.hpp"
 #include "socnav/planner/obstacle_map.hpp"
@@ -14,7 +15,7 @@ namespace socnav::planner {
 
 struct MapLoadOptions {
   double planning_resolution_m = 0.75;  // the paper's cell: the robot fits in one
-  double robot_radius_m = 0.215;
+  double robot_radius_m = hal::hsr::kBaseRadiusM;
 };
 
 struct LoadedMap {

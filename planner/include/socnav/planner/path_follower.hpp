@@ -5,6 +5,7 @@
 // inflated map, so the pursuit arc cannot cut a corner into an obstacle.
 #include <cstddef>
 
+#include "socnav/hal/hsr.hpp"
 #include "socnav/planner/grid_path.hpp"
 #include "socnav/planner/obstacle_map.hpp"
 
@@ -12,8 +13,8 @@ namespace socnav::planner {
 
 struct FollowerOptions {
   double lookahead_m = 0.6;
-  double max_speed_mps = 0.22;
-  double max_yaw_rate_radps = 1.5;
+  double max_speed_mps = hal::hsr::kMaxSpeedMps;
+  double max_yaw_rate_radps = hal::hsr::kMaxYawRateRadps;
   double goal_tolerance_m = 0.10;
   double turn_in_place_rad = 1.0;     // heading error beyond which the robot turns without driving
   double turn_gain = 2.0;             // yaw rate per radian of heading error when turning in place

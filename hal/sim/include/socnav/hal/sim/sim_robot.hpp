@@ -2,16 +2,17 @@
 // The simulated robot: unicycle kinematics with the HSR's speed and acceleration limits.
 #include <cstdint>
 
+#include "socnav/hal/hsr.hpp"
 #include "socnav/hal/time.hpp"
 
 namespace socnav::hal::sim {
 
 struct RobotLimits {
-  double max_speed_mps = 0.22;      // the paper's figure for the HSR
-  double max_yaw_rate_radps = 1.5;  // HSR navigation limit
+  double max_speed_mps = hsr::kMaxSpeedMps;
+  double max_yaw_rate_radps = hsr::kMaxYawRateRadps;
   double max_accel_mps2 = 1.0;
   double max_yaw_accel_radps2 = 3.0;
-  double radius_m = 0.215;  // HSR base: 0.43 m across
+  double radius_m = hsr::kBaseRadiusM;
 };
 
 struct RobotPose {

@@ -1,0 +1,59 @@
+#pragma once
+// The configuration's choices as enums, each with the names its file uses (in the enum's order):
+// the code compares enums, the file and its printed defaults read names.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "socnav/perception/awareness.hpp"
+
+namespace socnav::firmware {
+
+enum class LidarDriver : std::uint8_t { kHokuyoScip, kSim };
+enum class CameraDriver : std::uint8_t { kNone, kOpenNi2, kSim };
+// kNone: a dry run; the loop plans and its commands are logged, nothing moves.
+enum class BaseDriver : std::uint8_t { kCanopen, kNone, kSim };
+enum class SocialModelKind : std::uint8_t { kGrid, kContinuous };
+enum class SimLidarLinkKind : std::uint8_t { kScip, kDirect };
+
+template <typename E>
+struct ChoiceNames;
+template <>
+struct ChoiceNames<LidarDriver> {
+  static constexpr std::array<std::string_view, 2> names = {"hokuyo_scip", "sim"};
+};
+template <>
+struct ChoiceNames<CameraDriver> {
+  static constexpr std::array<std::string_view, 3> names = {"none", "openni2", "sim"};
+};
+template <>
+struct ChoiceNames<BaseDriver> {
+  static constexpr std::array<std::string_view, 3> names = {"canopen", "none", "sim"};
+};
+template <>
+struct ChoiceNames<SocialModelKind> {
+  static constexpr std::array<std::string_view, 2> names = {"grid", "continuous"};
+};
+template <>
+struct ChoiceNames<SimLidarLinkKind> {
+  static constexpr std::array<std::string_view, 2> names = {"scip", "direct"};
+};
+template <>
+struct ChoiceNames<perception::AwarenessMode> {
+  static constexpr std::array<std::string_view, 2> names = {"latched", "decaying"};
+};
+
+template <typename E>
+constexpr std::span<const std::string_view> choice_names() {
+  return ChoiceNames<E>::names;
+}
+
+// The name the configuration file uses for `value`.
+template <typename E>
+constexpr std::string_view name_of(E value) {
+  const std::size_t i = static_cast<std::size_t>(value);
+  return i < ChoiceNames<E>::names.size() ? ChoiceNames<E>::names[i] : std::string_view("?");
+}
+
+}  // namespace socnav::firmware
