@@ -30,12 +30,33 @@ Firmware::Firmware(const RobotIo& io)
       track_(snapshot_, frame_, people_),
       awareness_(snapshot_, frame_, people_, track_),
       belief_(snapshot_, navigation_, people_, awareness_, social_),
-      plan_(snapshot_, navigation_, motion_target_, events_, social_, people_, awareness_),
-      control_(io_, snapshot_, motion_target_, navigation_, supervisor_),
-      report_(snapshot_, control_, supervisor_, telemetry_, channel_, operator_),
+      plan_(snapshot_, control_status_, navigation_, motion_target_, events_, social_, people_,
+            awareness_),
+      control_(io_, snapshot_, motion_target_, navigation_, supervisor_, control_status_),
+      report_(snapshot_, control_status_, telemetry_, channel_, operator_),
       operator_(navigation_, supervisor_, frame_,
-                OperatorView{&snapshot_, &plan_, &control_, &people_, &awareness_, &executive_,
-                             &channel_, false}) {}
+                OperatorView{&snapshot_, &plan_, &control_status_, &people_, &awareness_,
+                             &executive_, &channel_, false}) {}
+
+// The stage table's slots (stage_table.hpp: order, rates, budgets) and what runs in each: the
+// whole schedule, read together. A slot without a handler is reported as not wired.
+std::array<StageBinding, kStageCount> Firmware::stage_bindings() {
+  const bool social = config_.planner.social;
+  const std::array<StageBinding, kStageCount> bindings = {{
+      {StageId::kSense, &sense_},          // sensors, camera people, odometry, commands
+      {StageId::kLegs, &legs_},            // leg candidates of a new scan
+      {StageId::kPersons, nullptr},        // the camera path's person detector: not wired
+      {StageId::kGaze, nullptr},           // faces and eye centres: not wired
+      {StageId::kTrack, &track_},          // fusion with the camera's people, Kalman tracks
+      {StageId::kAwareness, &awareness_},  // G(t) of each track
+      {StageId::kBelief, social ? &belief_ : nullptr},  // the social planner's particles
+      {StageId::kPlan, &plan_},                         // global path; Go / Wait / Avoid
+      {StageId::kControl, &control_},  // supervisor, follower, protective field, base command
+      {StageId::kReport, &report_},    // telemetry history and the channel's telemetry
+  }};
+  static_assert(kStageCount == 10, "a new stage needs its row here");
+  return bindings;
+}
 
 hal::Status Firmware::init(const Config& config) {
   if (!io_.complete()) {
@@ -72,15 +93,11 @@ hal::Status Firmware::init(const Config& config) {
   field.robot_radius_m = config.robot.radius_m;
   field.front_margin_m = config.controller.protective_margin_m;
   control_.set_protective_field(field, lidar_mount);
-  executive_.attach(StageId::kSense, sense_);
-  executive_.attach(StageId::kLegs, legs_);
-  executive_.attach(StageId::kTrack, track_);
   perception::AwarenessConfig awareness;
   awareness.epsilon_s = config.perception.awareness_epsilon_s;
   awareness.mode = config.perception.awareness_mode;
   awareness.decay_per_s = config.perception.awareness_decay_per_s;
   awareness_.configure(awareness, hal::ns_to_s(hal::us_to_ns(config.loop.period_us)));
-  executive_.attach(StageId::kAwareness, awareness_);
   if (config.planner.social) {
     SocialPlannerConfig sp;
     sp.model.cell_m = config.planner.resolution_m;
@@ -108,13 +125,12 @@ hal::Status Firmware::init(const Config& config) {
     const hal::alloc::Scope social_heap;
     if (auto s = social_.init(sp); !s) return s;
     init_heap_.social_planner_bytes = social_heap.bytes();
-    executive_.attach(StageId::kBelief, belief_);
   }
   plan_.configure(config.planner.social, hal::us_to_ns(config.loop.plan_margin_us),
                   hal::us_to_ns(config.stages[static_cast<std::size_t>(StageId::kPlan)].budget_us));
-  executive_.attach(StageId::kPlan, plan_);
-  executive_.attach(StageId::kControl, control_);
-  executive_.attach(StageId::kReport, report_);
+  for (const StageBinding& binding : stage_bindings()) {
+    if (binding.handler != nullptr) executive_.attach(binding.id, *binding.handler);
+  }
   executive_.set_deadline_handler(supervisor_);
   begin_run();
   return hal::Status::success();
@@ -135,6 +151,7 @@ void Firmware::begin_run(const MapPose& initial_pose) {
   snapshot_.detected = hal::DetectedPeople{};
   snapshot_.scans_received = snapshot_.frames_received = 0;
   motion_target_ = MotionTarget{};
+  control_status_ = ControlStatus{};
   people_.reset();
   track_.reset();
   awareness_.reset();

@@ -91,7 +91,7 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
     out.end_object();
   }
   out.value("action", action());
-  const hal::VelocityCommand& cmd = view_.control->last_command();
+  const hal::VelocityCommand& cmd = view_.control->command;
   out.begin_object("command");
   out.value("vx", static_cast<double>(cmd.vx_mps));
   out.value("wz", static_cast<double>(cmd.wz_radps));

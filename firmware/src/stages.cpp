@@ -95,7 +95,7 @@ void PlanStage::run(const CycleContext& ctx) {
     const hal::TimeNs deadline =
         std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
     decision_ =
-        social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns, target_.held_by_field);
+        social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns, control_.held_by_field);
     ++counts_[static_cast<int>(decision_.action)];
     trials_total_ += decision_.trials;
     trials_min_ = std::min(trials_min_, decision_.trials);
@@ -153,7 +153,7 @@ void ControlStage::run(const CycleContext& ctx) {
   // Only this cycle's target counts: a planner that did not run this cycle gets no motion.
   const bool go =
       target_.written && target_.cycle == ctx.cycle && target_.mode == MotionMode::kFollowPath;
-  target_.held_by_field = false;
+  status_.held_by_field = false;
   if (allowed && go) {
     const hal::Odometry& pose = snapshot_.odometry;
     const planner::FollowerCommand follow = navigation_.follow(
@@ -164,7 +164,7 @@ void ControlStage::run(const CycleContext& ctx) {
         protective_field_blocked(snapshot_.scan, lidar_mount_, {pose.x_m, pose.y_m, pose.yaw_rad},
                                  cmd.vx_mps, navigation_.map(), field_)) {
       cmd.vx_mps = 0.0f;
-      target_.held_by_field = true;
+      status_.held_by_field = true;
       ++protective_stops_;
     }
     cmd.wz_radps = std::clamp(static_cast<float>(follow.w_radps), -limits_.max_yaw_rate_radps,
@@ -172,7 +172,9 @@ void ControlStage::run(const CycleContext& ctx) {
   }
   const hal::CommandResult result = io_.base->command(cmd);
   supervisor_.on_command_result(result, ctx.world_now_ns);
-  last_command_ = cmd;
+  status_.command = cmd;
+  status_.motion_allowed = supervisor_.motion_allowed();
+  status_.cycle = ctx.cycle;
 }
 
 void ReportStage::run(const CycleContext& ctx) {
@@ -181,9 +183,9 @@ void ReportStage::run(const CycleContext& ctx) {
   sample.x_m = static_cast<float>(snapshot_.odometry.x_m);
   sample.y_m = static_cast<float>(snapshot_.odometry.y_m);
   sample.yaw_rad = static_cast<float>(snapshot_.odometry.yaw_rad);
-  sample.vx_cmd_mps = control_.last_command().vx_mps;
-  sample.wz_cmd_radps = control_.last_command().wz_radps;
-  sample.motion_allowed = supervisor_.motion_allowed();
+  sample.vx_cmd_mps = control_.command.vx_mps;
+  sample.wz_cmd_radps = control_.command.wz_radps;
+  sample.motion_allowed = control_.motion_allowed;
   (void)history_.push(sample);  // full: the oldest sample goes, and the ring counts it
   channel_.publish(status_, ctx.world_now_ns);
 }

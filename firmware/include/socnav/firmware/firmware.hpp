@@ -31,6 +31,12 @@ struct InitHeap {
   std::uint64_t social_planner_bytes = 0;  // DESPOT's pools, the belief's particles
 };
 
+// A slot of the stage table and the stage that runs in it (nullptr: not wired).
+struct StageBinding {
+  StageId id;
+  StageHook* handler;
+};
+
 class Firmware {
  public:
   // `io` must outlive the firmware. Its base and clocks are bound here; the other devices and
@@ -61,6 +67,7 @@ class Firmware {
   const perception::AwarenessIntegrator& awareness() const { return awareness_.integrator(); }
   const PlanStage& plan_stage() const { return plan_; }
   const ControlStage& control_stage() const { return control_; }
+  const ControlStatus& control_status() const { return control_status_; }
   const SocialPlanner& social_planner() const { return social_; }
   // The social planner's figures for the timing report (not wired without the social planner).
   PlannerReport planner_report() const;
@@ -76,6 +83,8 @@ class Firmware {
   void clear_telemetry() { telemetry_.clear(); }
 
  private:
+  std::array<StageBinding, kStageCount> stage_bindings();
+
   const RobotIo& io_;
   Config config_;
   InitHeap init_heap_;
@@ -84,6 +93,7 @@ class Firmware {
   Executive executive_;
   SensorSnapshot snapshot_;
   MotionTarget motion_target_;
+  ControlStatus control_status_;
   TelemetryHistory telemetry_;
   Navigation navigation_;
   perception::LaserPeople people_;

@@ -18,9 +18,6 @@ struct MotionTarget {
   double lateral_offset_m = 0.0;
   std::uint64_t cycle = 0;  // the cycle that wrote it
   bool written = false;
-  // Written back by the control stage: its protective field held the last Go. The plan stage
-  // counts such cycles as waiting, so a robot held by someone standing close still reaches Avoid.
-  bool held_by_field = false;
 };
 
 }  // namespace socnav::firmware

@@ -16,7 +16,7 @@ namespace socnav::firmware {
 struct OperatorView {
   const SensorSnapshot* snapshot = nullptr;
   const PlanStage* plan = nullptr;
-  const ControlStage* control = nullptr;
+  const ControlStatus* control = nullptr;
   const perception::LaserPeople* people = nullptr;
   const AwarenessStage* awareness = nullptr;
   const Executive* executive = nullptr;

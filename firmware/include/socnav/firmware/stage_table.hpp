@@ -1,7 +1,8 @@
 #pragma once
 // The cycle's stages, in the order they run, with a rate and a time budget each. The table is
 // data (ArduPilot's scheduler table, F Prime's rate groups): one per target, picked at compile
-// time, and the configuration file may override each entry.
+// time, and the configuration file may override each entry. What runs in each slot is bound next
+// to it, in one table: Firmware::stage_bindings() (firmware.cpp).
 #include <array>
 #include <cstdint>
 #include <string_view>

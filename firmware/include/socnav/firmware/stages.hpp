@@ -1,6 +1,7 @@
 #pragma once
 // The stages this firmware runs so far. Each is a StageHook the executive calls by the table.
 #include "socnav/firmware/command_channel.hpp"
+#include "socnav/firmware/control_status.hpp"
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/navigation.hpp"
@@ -75,10 +76,11 @@ class BeliefStage final : public StageHook {
 // what is left of the cycle minus the margin. Without the social planner: follow the path.
 class PlanStage final : public StageHook {
  public:
-  PlanStage(const SensorSnapshot& snapshot, Navigation& navigation, MotionTarget& target,
-            hal::EventLog& events, SocialPlanner& social, const perception::LaserPeople& people,
-            const AwarenessStage& awareness)
+  PlanStage(const SensorSnapshot& snapshot, const ControlStatus& control, Navigation& navigation,
+            MotionTarget& target, hal::EventLog& events, SocialPlanner& social,
+            const perception::LaserPeople& people, const AwarenessStage& awareness)
       : snapshot_(snapshot),
+        control_(control),
         navigation_(navigation),
         target_(target),
         events_(events),
@@ -112,6 +114,7 @@ class PlanStage final : public StageHook {
   bool avoid(const CycleContext& ctx);
 
   const SensorSnapshot& snapshot_;
+  const ControlStatus& control_;  // last cycle's
   Navigation& navigation_;
   MotionTarget& target_;
   hal::EventLog& events_;
@@ -140,13 +143,14 @@ class ControlStage final : public StageHook {
     float max_yaw_rate_radps = static_cast<float>(hal::hsr::kMaxYawRateRadps);
   };
 
-  ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, MotionTarget& target,
-               Navigation& navigation, Supervisor& supervisor)
+  ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, const MotionTarget& target,
+               Navigation& navigation, Supervisor& supervisor, ControlStatus& status)
       : io_(io),
         snapshot_(snapshot),
         target_(target),
         navigation_(navigation),
-        supervisor_(supervisor) {}
+        supervisor_(supervisor),
+        status_(status) {}
   void set_limits(const Limits& limits) { limits_ = limits; }
   void set_protective_field(const ProtectiveFieldConfig& field,
                             const perception::Pose2& lidar_mount) {
@@ -155,7 +159,6 @@ class ControlStage final : public StageHook {
   }
   void run(const CycleContext& ctx) override;
 
-  const hal::VelocityCommand& last_command() const { return last_command_; }
   // Cycles in which the protective field held the base against the planner's Go.
   std::uint64_t protective_stops() const { return protective_stops_; }
   void reset() { protective_stops_ = 0; }
@@ -163,26 +166,24 @@ class ControlStage final : public StageHook {
  private:
   const RobotIo& io_;
   const SensorSnapshot& snapshot_;
-  MotionTarget& target_;
+  const MotionTarget& target_;
   Navigation& navigation_;
   Supervisor& supervisor_;
+  ControlStatus& status_;
   Limits limits_;
   ProtectiveFieldConfig field_;
   perception::Pose2 lidar_mount_;
   std::uint64_t protective_stops_ = 0;
-  hal::VelocityCommand last_command_;
 };
 
 // report: appends the cycle's state to the telemetry history and sends the command channel's
 // telemetry when it is due.
 class ReportStage final : public StageHook {
  public:
-  ReportStage(const SensorSnapshot& snapshot, const ControlStage& control,
-              const Supervisor& supervisor, TelemetryHistory& history, CommandChannel& channel,
-              const CommandTarget& status)
+  ReportStage(const SensorSnapshot& snapshot, const ControlStatus& control,
+              TelemetryHistory& history, CommandChannel& channel, const CommandTarget& status)
       : snapshot_(snapshot),
         control_(control),
-        supervisor_(supervisor),
         history_(history),
         channel_(channel),
         status_(status) {}
@@ -190,8 +191,7 @@ class ReportStage final : public StageHook {
 
  private:
   const SensorSnapshot& snapshot_;
-  const ControlStage& control_;
-  const Supervisor& supervisor_;
+  const ControlStatus& control_;
   TelemetryHistory& history_;
   CommandChannel& channel_;
   const CommandTarget& status_;
