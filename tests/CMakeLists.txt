@@ -92,6 +92,7 @@ socnav_add_test(firmware_tests
     unit/firmware/map_frame_test.cpp
     unit/firmware/navigation_test.cpp
     unit/firmware/protective_field_test.cpp
+    unit/firmware/stages_test.cpp
     unit/firmware/supervisor_test.cpp
   LIBS socnav::firmware socnav::hal_sim socnav_cli)
 
