@@ -15,8 +15,5 @@ target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hok
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/udp/include)
 target_link_libraries(socnav_drivers PUBLIC socnav::hal)
 
-# The SCIP 2.0 sensor emulator: the host-side stand-in for the lidar that serves simulated scans
-# over loopback TCP (tests and socnav_sim). It speaks the driver's protocol, so it lives beside it.
-socnav_add_library(scip_emulator hokuyo/src/scip_emulator.cpp)
-target_include_directories(socnav_scip_emulator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include)
-target_link_libraries(socnav_scip_emulator PUBLIC socnav::drivers)
+# The SCIP 2.0 sensor emulator, beside the driver and outside its library (drivers/hokuyo/emulator).
+add_subdirectory(hokuyo/emulator)

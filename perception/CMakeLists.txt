@@ -3,7 +3,6 @@
 # SOCNAV_WITH_OPENCV) OpenCV. Built so far: leg detection and tracking.
 socnav_add_library(perception
   src/awareness.cpp
-  src/clear_mot.cpp
   src/leg_classifier.cpp
   src/leg_classifier_model.cpp
   src/segment_features.cpp
@@ -14,3 +13,7 @@ socnav_add_library(perception
   src/measurement_fusion.cpp
   src/person_tracker.cpp)
 target_link_libraries(socnav_perception PUBLIC socnav::hal Eigen3::Eigen)
+
+# socnav::perception_eval: CLEAR MOT scoring (Bernardin & Stiefelhagen 2008) of tracks against
+# annotated people, for laser_eval, trajectory_eval and the tests. Not in the loop.
+add_subdirectory(eval)

@@ -1,24 +1,15 @@
-# socnav::planner: occupancy grid and map loading, the MDP global planner, spline smoothing, the
-# local replan, and (with the issues that follow) DESPOT, the social POMDP and the path follower.
-# May include hal/ and Eigen only.
-socnav_add_library(planner
-  src/continuous_social_model.cpp
-  src/despot/laser_tag.cpp
-  src/despot/rock_sample.cpp
-  src/despot/tag.cpp
-  src/despot/tag_floor.cpp
-  src/grid_path.cpp
-  src/grid_regions.cpp
-  src/local_replanner.cpp
-  src/map_loader.cpp
-  src/map_metadata.cpp
-  src/mdp_planner.cpp
-  src/obstacle_map.cpp
-  src/path_follower.cpp
-  src/path_smoother.cpp
-  src/people_belief.cpp
-  src/pgm_image.cpp
-  src/planning_grid.cpp
-  src/social_model.cpp
-  src/walker_guard.cpp)
-target_link_libraries(socnav_planner PUBLIC socnav::hal)
+# planner/: three libraries, each from its own CMake file, none including perception/ (firmware/
+# maps tracked people into the planner's own PersonReport):
+#   socnav::despot          the generic DESPOT solver and particle belief (header-only templates)
+#   socnav::planner_global  maps, the planning grid, the MDP, the spline, the replan, the follower
+#   socnav::planner_social  the social POMDP models, the people belief, the walker guard
+# socnav::planner is all three, what the loop links. The DESPOT benchmark models (Tag, LaserTag,
+# RockSample) are socnav::despot_benchmarks, for despot_bench and the tests only.
+add_subdirectory(despot)
+add_subdirectory(global)
+add_subdirectory(social)
+
+add_library(socnav_planner INTERFACE)
+add_library(socnav::planner ALIAS socnav_planner)
+target_link_libraries(socnav_planner INTERFACE socnav::planner_global socnav::planner_social
+                                               socnav::despot)

@@ -49,7 +49,7 @@ socnav_add_test(perception_tests
     unit/perception/leg_detector_test.cpp
     unit/perception/measurement_fusion_test.cpp
     unit/perception/person_tracker_test.cpp
-  LIBS socnav::perception)
+  LIBS socnav::perception socnav::perception_eval)
 
 socnav_add_test(sim_tests
   SOURCES
@@ -77,7 +77,7 @@ socnav_add_test(planner_tests
     unit/planner/people_belief_test.cpp
     unit/planner/social_model_test.cpp
     unit/planner/walker_guard_test.cpp
-  LIBS socnav::planner)
+  LIBS socnav::planner socnav::despot_benchmarks)
 
 socnav_add_test(firmware_tests
   SOURCES

@@ -5,4 +5,4 @@ socnav_add_library(sim_session
   src/sim_session.cpp
   src/trajectory_eval.cpp)
 target_link_libraries(socnav_sim_session
-  PUBLIC socnav::firmware socnav::hal_sim socnav::scip_emulator)
+  PUBLIC socnav::firmware socnav::hal_sim socnav::scip_emulator socnav::perception_eval)

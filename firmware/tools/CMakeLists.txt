@@ -11,3 +11,4 @@ foreach(tool despot_bench laser_eval leg_train trajectory_eval scip_probe scip_e
                         socnav_loop_options)
   set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/firmware)
 endforeach()
+target_link_libraries(despot_bench PRIVATE socnav::despot_benchmarks)

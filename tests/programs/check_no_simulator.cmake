@@ -1,11 +1,14 @@
 # socnav_fw links no simulator code: `nm -C` finds none of the simulated world's, the simulator
-# session's or the SCIP emulator's symbols in it. The same check on socnav_sim finds them, so the
+# session's or the SCIP emulator's symbols in it, nor the DESPOT benchmark models' or the CLEAR MOT
+# scorer's (evaluation, not the loop). The same check on socnav_sim finds the simulator's, so the
 # check can fail.
 find_program(NM nm REQUIRED)
 # Members of the simulator's classes (a configuration enum such as SimLidarLinkKind is not code
 # of the simulator).
 set(simulator_symbols "socnav::hal::sim::" "socnav::firmware::SimSession::" "ScipEmulator::"
-    "socnav::firmware::SimLidarLink::")
+    "socnav::firmware::SimLidarLink::" "socnav::planner::despot::Tag::"
+    "socnav::planner::despot::LaserTag::" "socnav::planner::despot::RockSample::"
+    "socnav::perception::ClearMot::")
 function(count_simulator_symbols binary out)
   execute_process(COMMAND ${NM} -C ${binary} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
