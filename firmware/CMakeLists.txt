@@ -13,13 +13,11 @@ socnav_add_library(firmware
   src/latency_histogram.cpp
   src/map_frame.cpp
   src/memory_report.cpp
-  src/navigation.cpp
   src/operator_commands.cpp
   src/people_stages.cpp
   src/protective_field.cpp
   src/realtime_start.cpp
   src/report_file.cpp
-  src/social_planner.cpp
   src/stage_stats.cpp
   src/stages.cpp
   src/supervisor.cpp

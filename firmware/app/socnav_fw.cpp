@@ -138,7 +138,8 @@ class RobotSection final : public fw::ReportSection {
     json.value("scans_used", g_firmware.snapshot().scans_received);
     json.value("missed_scans", g_lidar.counters().missed_scans);
     json.end_object();
-    json.value("goal_state", fw::to_string(fw::goal_state(g_firmware.navigation().state())));
+    json.value("goal_state", socnav::planner::to_string(
+                                 socnav::planner::goal_state(g_firmware.navigation().state())));
   }
 };
 

@@ -5,8 +5,8 @@
 
 namespace socnav::firmware {
 
-NavigationOptions navigation_options(const Config& config) {
-  NavigationOptions o;
+planner::NavigationOptions navigation_options(const Config& config) {
+  planner::NavigationOptions o;
   o.person_radius_m = config.planner.person_radius_m;
   o.replan_window_cells = static_cast<std::int32_t>(config.planner.replan_window_cells);
   o.map.planning_resolution_m = config.planner.resolution_m;
@@ -99,7 +99,7 @@ hal::Status Firmware::init(const Config& config) {
   awareness.decay_per_s = config.perception.awareness_decay_per_s;
   awareness_.configure(awareness, hal::ns_to_s(hal::us_to_ns(config.loop.period_us)));
   if (config.planner.social) {
-    SocialPlannerConfig sp;
+    planner::SocialPlannerConfig sp;
     sp.model.cell_m = config.planner.resolution_m;
     sp.model.goal_reward = config.planner.goal_reward;
     sp.model.step_reward = config.planner.step_reward;
@@ -169,12 +169,12 @@ bool Firmware::run_cycle(hal::TimeNs scheduled_start_ns) {
 PlannerReport Firmware::planner_report() const {
   PlannerReport r;
   r.wired = config_.planner.social;
-  r.go = plan_.decisions(SocialAction::kGo);
-  r.wait = plan_.decisions(SocialAction::kWait);
-  r.avoid = plan_.decisions(SocialAction::kAvoid);
-  r.slow = plan_.decisions(SocialAction::kSlow);
-  r.side_step =
-      plan_.decisions(SocialAction::kSideLeft) + plan_.decisions(SocialAction::kSideRight);
+  r.go = plan_.decisions(planner::SocialAction::kGo);
+  r.wait = plan_.decisions(planner::SocialAction::kWait);
+  r.avoid = plan_.decisions(planner::SocialAction::kAvoid);
+  r.slow = plan_.decisions(planner::SocialAction::kSlow);
+  r.side_step = plan_.decisions(planner::SocialAction::kSideLeft) +
+                plan_.decisions(planner::SocialAction::kSideRight);
   r.trials_total = plan_.trials_total();
   r.trials_min = r.decisions() > 0 ? plan_.trials_min() : 0;
   r.trials_max = plan_.trials_max();

@@ -14,8 +14,8 @@ MemoryFigures memory_figures(const Firmware& firmware) {
   m.malloc_counted = hal::alloc::counts_malloc();
   const InitHeap& heap = firmware.init_heap();
   const ModuleMemory modules[] = {
-      {"navigation", sizeof(Navigation), firmware.navigation().map_heap_bytes()},
-      {"social_planner", sizeof(SocialPlanner), heap.social_planner_bytes},
+      {"navigation", sizeof(planner::Navigation), firmware.navigation().map_heap_bytes()},
+      {"social_planner", sizeof(planner::SocialPlanner), heap.social_planner_bytes},
       {"laser_people", sizeof(perception::LaserPeople), 0},
       {"sensor_snapshot", sizeof(SensorSnapshot), 0},
       {"telemetry", sizeof(TelemetryHistory), 0},

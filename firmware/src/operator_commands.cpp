@@ -13,7 +13,8 @@ bool OperatorCommands::execute(const Command& command, hal::TimeNs now_ns, JsonW
       if (!set_goal(command, refusal)) return false;
       break;
     case CommandKind::kCancel:
-      if (goal_state(navigation_.state()) == GoalState::kActive) navigation_.cancel();
+      if (planner::goal_state(navigation_.state()) == planner::GoalState::kActive)
+        navigation_.cancel();
       break;
     case CommandKind::kStop:
       supervisor_.set_operator_stop(true, now_ns);
@@ -28,7 +29,7 @@ bool OperatorCommands::execute(const Command& command, hal::TimeNs now_ns, JsonW
     case CommandKind::kWatch:
       break;  // the channel answers these itself
   }
-  reply.value("goal_state", to_string(goal_state(navigation_.state())));
+  reply.value("goal_state", to_string(planner::goal_state(navigation_.state())));
   return true;
 }
 
@@ -64,7 +65,7 @@ bool OperatorCommands::set_pose(const Command& command, hal::FixedString<256>& r
 }
 
 const char* OperatorCommands::action() const {
-  if (navigation_.state() != NavigationState::kFollowing) return "hold";
+  if (navigation_.state() != planner::NavigationState::kFollowing) return "hold";
   if (!view_.social) return "follow";
   return to_string(view_.plan->last_decision().action);
 }
@@ -79,9 +80,9 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
   out.end_object();
   out.value("frame", "map");
   out.value("pose_source", to_string(frame_.source()));
-  out.value("goal_state", to_string(goal_state(navigation_.state())));
-  if (navigation_.state() == NavigationState::kNoMap ||
-      navigation_.state() == NavigationState::kIdle) {
+  out.value("goal_state", to_string(planner::goal_state(navigation_.state())));
+  if (navigation_.state() == planner::NavigationState::kNoMap ||
+      navigation_.state() == planner::NavigationState::kIdle) {
     out.null("goal");
   } else {
     out.begin_object("goal");

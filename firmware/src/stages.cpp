@@ -66,19 +66,35 @@ constexpr std::uint16_t kEventAvoidFailed = 303;
 }  // namespace
 
 void BeliefStage::run(const CycleContext& ctx) {
+  std::size_t n = 0;
+  for (const perception::Track& t : people_.tracker().tracks()) {
+    if (!t.confirmed) continue;
+    reports_[n++] = {t.id,
+                     t.state(0),
+                     t.state(1),
+                     t.state(2),
+                     t.state(3),
+                     t.covariance(0, 0),
+                     t.covariance(0, 1),
+                     t.covariance(1, 1),
+                     t.covariance(2, 2),
+                     t.covariance(2, 3),
+                     t.covariance(3, 3),
+                     awareness_.integrator().awareness(t.id) == 1};
+  }
   // The belief follows the people whether or not the robot has somewhere to go.
-  const bool following = navigation_.state() == NavigationState::kFollowing;
+  const bool following = navigation_.state() == planner::NavigationState::kFollowing;
   social_.build_belief(
       navigation_.grid(),
       following ? navigation_.grid_path().span() : std::span<const planner::GridCell>{},
-      navigation_.path_version(), snapshot_.odometry, people_.tracker().tracks().span(),
-      awareness_.integrator(), ctx.world_now_ns);
+      navigation_.path_version(), snapshot_.odometry,
+      std::span<const planner::PersonReport>(reports_.data(), n), ctx.world_now_ns);
 }
 
 void PlanStage::run(const CycleContext& ctx) {
   const hal::TimeNs started_ns = ctx.timing_clock->now_ns();
   const hal::Odometry& pose = snapshot_.odometry;
-  if (navigation_.state() == NavigationState::kPlanPending) {
+  if (navigation_.state() == planner::NavigationState::kPlanPending) {
     const hal::Status planned = navigation_.plan(pose.x_m, pose.y_m);
     if (planned) {
       events_.record(ctx.world_now_ns, hal::Severity::kInfo, kEventPlanned,
@@ -90,7 +106,7 @@ void PlanStage::run(const CycleContext& ctx) {
                      planned.error().message.c_str());
     }
   }
-  bool go = navigation_.state() == NavigationState::kFollowing;
+  bool go = navigation_.state() == planner::NavigationState::kFollowing;
   if (go && social_enabled_) {
     const hal::TimeNs deadline =
         std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
@@ -103,11 +119,13 @@ void PlanStage::run(const CycleContext& ctx) {
     if (decision_.deadline_reached) ++deadline_cuts_;
     if (decision_.walker_guard_held) ++walker_guard_holds_;
     // Avoid goes on along the new path; with no way round the robot goes on waiting.
-    const SocialAction a = decision_.action;
-    go = a == SocialAction::kGo || a == SocialAction::kSlow || a == SocialAction::kSideLeft ||
-         a == SocialAction::kSideRight || (a == SocialAction::kAvoid && avoid(ctx));
-    target_.speed_scale = a == SocialAction::kAvoid ? 1.0 : decision_.speed_scale;
-    target_.lateral_offset_m = a == SocialAction::kAvoid ? 0.0 : decision_.lateral_offset_m;
+    const planner::SocialAction a = decision_.action;
+    go = a == planner::SocialAction::kGo || a == planner::SocialAction::kSlow ||
+         a == planner::SocialAction::kSideLeft || a == planner::SocialAction::kSideRight ||
+         (a == planner::SocialAction::kAvoid && avoid(ctx));
+    target_.speed_scale = a == planner::SocialAction::kAvoid ? 1.0 : decision_.speed_scale;
+    target_.lateral_offset_m =
+        a == planner::SocialAction::kAvoid ? 0.0 : decision_.lateral_offset_m;
   } else {
     target_.speed_scale = 1.0;
     target_.lateral_offset_m = 0.0;
@@ -117,14 +135,14 @@ void PlanStage::run(const CycleContext& ctx) {
   target_.written = true;
   // A path new since the last cycle (planned here, replanned by Avoid, or set before the loop
   // ran) is prepared for the social planner here, in this stage's budget, not the belief's.
-  if (social_enabled_ && navigation_.state() == NavigationState::kFollowing &&
+  if (social_enabled_ && navigation_.state() == planner::NavigationState::kFollowing &&
       social_.prepared_path_version() != navigation_.path_version()) {
     social_.prepare_path(navigation_.path(), navigation_.map(), navigation_.path_version());
   }
 }
 
 bool PlanStage::avoid(const CycleContext& ctx) {
-  std::array<PersonPosition, perception::PersonTracker::kMaxTracks> people{};
+  std::array<planner::PersonPosition, perception::PersonTracker::kMaxTracks> people{};
   std::size_t n = 0;
   // Round each person by their own collision radius, so the new path passes politely.
   const planner::SocialModelConfig& m = social_.model().config();
@@ -134,8 +152,8 @@ bool PlanStage::avoid(const CycleContext& ctx) {
     people[n++] = {t.state(0), t.state(1), m.collision_radius_m(aware)};
   }
   const hal::Odometry& pose = snapshot_.odometry;
-  const hal::Status replanned =
-      navigation_.avoid(std::span<const PersonPosition>(people.data(), n), pose.x_m, pose.y_m);
+  const hal::Status replanned = navigation_.avoid(
+      std::span<const planner::PersonPosition>(people.data(), n), pose.x_m, pose.y_m);
   if (replanned) {
     events_.record(ctx.world_now_ns, hal::Severity::kInfo, kEventAvoid,
                    "blocked: replanned round %zu people (%s)", n,

@@ -73,7 +73,7 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
   seed_ = seed;
   hal::Status lidar = lidar_link_.begin_run();
   if (!lidar) return lidar;
-  Navigation& nav = firmware_.navigation();
+  planner::Navigation& nav = firmware_.navigation();
   if (!scenario.map_rows.empty()) {
     // A built-in map: the robot knows the world's walls (the paper maps in advance).
     const hal::sim::SimMap& m = world_.map();
@@ -179,8 +179,9 @@ bool SimSession::robot_knew_aware(hal::sim::Point2 person) const {
 }
 
 void SimSession::record_wait(SimRunResult& result) const {
-  const SocialDecision& d = firmware_.plan_stage().last_decision();
-  if (d.action != SocialAction::kWait || d.no_path || !firmware_.config().planner.social) return;
+  const planner::SocialDecision& d = firmware_.plan_stage().last_decision();
+  if (d.action != planner::SocialAction::kWait || d.no_path || !firmware_.config().planner.social)
+    return;
   const hal::sim::RobotPose& robot = world_.robot().pose();
   const auto people = world_.people();
   double closest = std::numeric_limits<double>::infinity();

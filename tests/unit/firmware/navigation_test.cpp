@@ -1,4 +1,4 @@
-#include "socnav/firmware/navigation.hpp"
+#include "socnav/planner/navigation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,22 +20,22 @@ class NavigationTest : public ::testing::Test {
     ASSERT_TRUE(nav_->set_goal(10.5 * 0.75, 4.5 * 0.75));
     ASSERT_TRUE(nav_->plan(1.5 * 0.75, 4.5 * 0.75));
   }
-  std::unique_ptr<Navigation> nav_ = std::make_unique<Navigation>();
+  std::unique_ptr<planner::Navigation> nav_ = std::make_unique<planner::Navigation>();
 };
 
 TEST_F(NavigationTest, PlansStraightAcrossAnEmptyRoom) {
-  EXPECT_EQ(nav_->state(), NavigationState::kFollowing);
+  EXPECT_EQ(nav_->state(), planner::NavigationState::kFollowing);
   EXPECT_EQ(nav_->grid_path().size(), 10u);
   EXPECT_NEAR(nav_->path().length_m, 9 * 0.75, 1e-9);
 }
 
 TEST_F(NavigationTest, AvoidGoesRoundAPersonOnThePathWithoutTheHeap) {
-  const PersonPosition person{4.5 * 0.75, 4.5 * 0.75};  // three cells ahead, on the path
+  const planner::PersonPosition person{4.5 * 0.75, 4.5 * 0.75};  // three cells ahead, on the path
   const hal::alloc::Scope scope;
   ASSERT_TRUE(nav_->avoid({&person, 1}, 1.5 * 0.75, 4.5 * 0.75));
   EXPECT_EQ(scope.allocations(), 0u);
   EXPECT_TRUE(nav_->last_avoid_was_local());
-  EXPECT_EQ(nav_->state(), NavigationState::kFollowing);
+  EXPECT_EQ(nav_->state(), planner::NavigationState::kFollowing);
   for (const planner::GridCell& c : nav_->grid_path()) {
     EXPECT_NE(nav_->grid().occupancy(c), planner::CellOccupancy::kPerson);
   }
@@ -52,11 +52,11 @@ TEST_F(NavigationTest, AvoidFallsBackToTheWholeMapWhenTheWindowHasNoWay) {
   ASSERT_TRUE(nav_->set_map(12, 16, 0.75, 0.0, 0.0, states));
   ASSERT_TRUE(nav_->set_goal(10.5 * 0.75, 4.5 * 0.75));
   ASSERT_TRUE(nav_->plan(1.5 * 0.75, 4.5 * 0.75));
-  std::vector<PersonPosition> wall;
+  std::vector<planner::PersonPosition> wall;
   for (int j = 0; j < 13; ++j) wall.push_back({6.5 * 0.75, (j + 0.5) * 0.75});
   ASSERT_TRUE(nav_->avoid(wall, 1.5 * 0.75, 4.5 * 0.75));
   EXPECT_FALSE(nav_->last_avoid_was_local());
-  EXPECT_EQ(nav_->state(), NavigationState::kFollowing);
+  EXPECT_EQ(nav_->state(), planner::NavigationState::kFollowing);
   bool over_the_top = false;
   for (const planner::GridCell& c : nav_->grid_path()) over_the_top = over_the_top || c.j >= 13;
   EXPECT_TRUE(over_the_top);
@@ -66,10 +66,10 @@ TEST_F(NavigationTest, AvoidWithNoWayRoundKeepsThePath) {
   // People across the whole room: no way to the goal. The robot keeps its path and waits.
   const std::vector<planner::GridCell> before(nav_->grid_path().begin(), nav_->grid_path().end());
   const std::uint32_t version = nav_->path_version();
-  std::vector<PersonPosition> wall;
+  std::vector<planner::PersonPosition> wall;
   for (int j = 0; j < 8; ++j) wall.push_back({6.5 * 0.75, (j + 0.5) * 0.75});
   EXPECT_FALSE(nav_->avoid(wall, 1.5 * 0.75, 4.5 * 0.75));
-  EXPECT_EQ(nav_->state(), NavigationState::kFollowing);
+  EXPECT_EQ(nav_->state(), planner::NavigationState::kFollowing);
   EXPECT_EQ(nav_->path_version(), version);
   ASSERT_EQ(nav_->grid_path().size(), before.size());
   for (std::size_t k = 0; k < before.size(); ++k) EXPECT_EQ(nav_->grid_path()[k], before[k]);
@@ -101,14 +101,14 @@ class GoalCheckTest : public ::testing::Test {
     ASSERT_TRUE(nav_->set_map(12, 8, 0.75, 0.0, 0.0, states));
   }
   static double centre(int cell) { return (cell + 0.5) * 0.75; }
-  std::unique_ptr<Navigation> nav_ = std::make_unique<Navigation>();
+  std::unique_ptr<planner::Navigation> nav_ = std::make_unique<planner::Navigation>();
 };
 
 TEST_F(GoalCheckTest, AGoalInTheOtherRoomIsUnreachableAndChangesNothing) {
   const hal::Status across = nav_->check_goal(centre(9), centre(4), centre(1), centre(4));
   ASSERT_FALSE(across);
   EXPECT_NE(across.error().message.view().find("cannot be reached"), std::string_view::npos);
-  EXPECT_EQ(nav_->state(), NavigationState::kIdle);
+  EXPECT_EQ(nav_->state(), planner::NavigationState::kIdle);
   EXPECT_TRUE(nav_->check_goal(centre(4), centre(7), centre(1), centre(4)));
   EXPECT_TRUE(nav_->check_goal(centre(9), centre(0), centre(11), centre(7)));
 }
@@ -125,13 +125,13 @@ TEST_F(GoalCheckTest, AGoalInAWallOrOffTheMapIsRefusedByName) {
 TEST_F(GoalCheckTest, CancelHoldsAndReportsCancelledUntilTheNextGoal) {
   ASSERT_TRUE(nav_->set_goal(centre(4), centre(4)));
   ASSERT_TRUE(nav_->plan(centre(1), centre(4)));
-  EXPECT_EQ(goal_state(nav_->state()), GoalState::kActive);
+  EXPECT_EQ(planner::goal_state(nav_->state()), planner::GoalState::kActive);
   nav_->cancel();
-  EXPECT_EQ(goal_state(nav_->state()), GoalState::kCancelled);
+  EXPECT_EQ(planner::goal_state(nav_->state()), planner::GoalState::kCancelled);
   EXPECT_FALSE(nav_->plan(centre(1), centre(4)));  // nothing to plan for
   EXPECT_DOUBLE_EQ(nav_->follow(centre(1), centre(4), 0.0).v_mps, 0.0);
   ASSERT_TRUE(nav_->set_goal(centre(2), centre(2)));
-  EXPECT_EQ(goal_state(nav_->state()), GoalState::kActive);
+  EXPECT_EQ(planner::goal_state(nav_->state()), planner::GoalState::kActive);
 }
 
 }  // namespace

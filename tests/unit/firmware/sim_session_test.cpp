@@ -89,7 +89,7 @@ TEST(SimSession, FollowsTheFourteenMovePathToTheGoal) {
   ASSERT_TRUE(session->run(scenario.value(), 3, 0, result));
   EXPECT_TRUE(result.reached_goal);
   EXPECT_EQ(result.wall_contacts, 0u);
-  const Navigation& nav = session->firmware().navigation();
+  const planner::Navigation& nav = session->firmware().navigation();
   EXPECT_EQ(nav.grid_path().size(), 15u);  // 14 moves
   EXPECT_NE(nav.path().smoothing, planner::Smoothing::kPolyline);
   // 14 moves of 0.75 to 1.06 m at 0.22 m/s, with turns and the approach: 14 to 20 steps.
@@ -133,7 +133,7 @@ TEST(SimSession, CommandsDuringARunActAndNeverTouchTheHeap) {
   ASSERT_TRUE(link.take_reply(reply));
   EXPECT_NE(reply.view().find("\"id\":1,\"error\":\"refused\""), std::string_view::npos)
       << reply.c_str();
-  EXPECT_EQ(session->firmware().navigation().state(), NavigationState::kFollowing);
+  EXPECT_EQ(session->firmware().navigation().state(), planner::NavigationState::kFollowing);
   EXPECT_EQ(session->firmware().navigation().goal_x_m(), goal_x);
 
   ASSERT_TRUE(link.post(R"({"cmd":"stop"})"));
@@ -347,8 +347,8 @@ TEST(SimSession, APersonStandingOnThePathLeadsToWaitThenAvoid) {
   SimRunResult result;
   session->run_cycles(3000, result);
   const PlanStage& plan = session->firmware().plan_stage();
-  EXPECT_GT(plan.decisions(SocialAction::kWait), 10u);
-  EXPECT_GE(plan.decisions(SocialAction::kAvoid), 1u);
+  EXPECT_GT(plan.decisions(planner::SocialAction::kWait), 10u);
+  EXPECT_GE(plan.decisions(planner::SocialAction::kAvoid), 1u);
   EXPECT_GT(session->firmware().navigation().path_version(),
             paths_before);  // a new path round them
   EXPECT_TRUE(result.reached_goal);
@@ -461,7 +461,7 @@ TEST(SimSession, TheContinuousVariantGoesOnWithoutTheHeapOrAWall) {
   EXPECT_EQ(result.wall_contacts, 0u);
   EXPECT_EQ(result.person_collisions_driven, 0u);
   const PlanStage& plan = session->firmware().plan_stage();
-  EXPECT_GT(plan.decisions(SocialAction::kGo), 0u);
+  EXPECT_GT(plan.decisions(planner::SocialAction::kGo), 0u);
 }
 
 }  // namespace

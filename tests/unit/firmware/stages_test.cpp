@@ -116,12 +116,12 @@ class StagesTest : public ::testing::Test {
   CommandChannel channel_;
   Supervisor supervisor_{base_, events_};
   Executive executive_{clock_};
-  std::unique_ptr<Navigation> navigation_ = std::make_unique<Navigation>();
+  std::unique_ptr<planner::Navigation> navigation_ = std::make_unique<planner::Navigation>();
   std::unique_ptr<perception::LaserPeople> people_ = std::make_unique<perception::LaserPeople>();
   MotionTarget target_;
   ControlStatus control_status_;
   TelemetryHistory history_;
-  std::unique_ptr<SocialPlanner> social_ = std::make_unique<SocialPlanner>();
+  std::unique_ptr<planner::SocialPlanner> social_ = std::make_unique<planner::SocialPlanner>();
   TrackStage track_{*snapshot_, frame_, *people_};
   AwarenessStage awareness_{*snapshot_, frame_, *people_, track_};
   PlanStage plan_{*snapshot_, control_status_, *navigation_, target_,
@@ -245,7 +245,7 @@ TEST_F(StagesTest, PlanPlansANewGoalAndAsksControlToFollowThisCycleOnly) {
   ASSERT_TRUE(navigation_->set_goal(10.5 * kCell, 4.5 * kCell));
   ctx = next_cycle();
   plan_.run(ctx);
-  EXPECT_EQ(navigation_->state(), NavigationState::kFollowing);
+  EXPECT_EQ(navigation_->state(), planner::NavigationState::kFollowing);
   EXPECT_EQ(target_.mode, MotionMode::kFollowPath);
   EXPECT_EQ(target_.cycle, ctx.cycle);
   EXPECT_TRUE(target_.written);

@@ -9,7 +9,6 @@
 #include "socnav/firmware/executive.hpp"
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
-#include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/operator_commands.hpp"
 #include "socnav/firmware/people_stages.hpp"
 #include "socnav/firmware/planner_report.hpp"
@@ -20,11 +19,12 @@
 #include "socnav/firmware/telemetry.hpp"
 #include "socnav/hal/event_log.hpp"
 #include "socnav/hal/result.hpp"
+#include "socnav/planner/navigation.hpp"
 
 namespace socnav::firmware {
 
 // The planner and follower settings a configuration asks for.
-NavigationOptions navigation_options(const Config& config);
+planner::NavigationOptions navigation_options(const Config& config);
 
 // The heap each module's initialisation took (the allocation counter's bytes).
 struct InitHeap {
@@ -68,7 +68,7 @@ class Firmware {
   const PlanStage& plan_stage() const { return plan_; }
   const ControlStage& control_stage() const { return control_; }
   const ControlStatus& control_status() const { return control_status_; }
-  const SocialPlanner& social_planner() const { return social_; }
+  const planner::SocialPlanner& social_planner() const { return social_; }
   // The social planner's figures for the timing report (not wired without the social planner).
   PlannerReport planner_report() const;
   const MapFrame& map_frame() const { return frame_; }
@@ -76,8 +76,8 @@ class Firmware {
   const OperatorCommands& operator_commands() const { return operator_; }
   // The map is loaded or set before the loop runs (initialisation); goals come over the command
   // channel, and planning happens in the plan stage.
-  Navigation& navigation() { return navigation_; }
-  const Navigation& navigation() const { return navigation_; }
+  planner::Navigation& navigation() { return navigation_; }
+  const planner::Navigation& navigation() const { return navigation_; }
   const Config& config() const { return config_; }
   const InitHeap& init_heap() const { return init_heap_; }
   void clear_telemetry() { telemetry_.clear(); }
@@ -95,11 +95,11 @@ class Firmware {
   MotionTarget motion_target_;
   ControlStatus control_status_;
   TelemetryHistory telemetry_;
-  Navigation navigation_;
+  planner::Navigation navigation_;
   perception::LaserPeople people_;
   MapFrame frame_;
   CommandChannel channel_;
-  SocialPlanner social_;
+  planner::SocialPlanner social_;
   SenseStage sense_;
   LegsStage legs_;
   TrackStage track_;

@@ -6,10 +6,10 @@
 #include "socnav/firmware/command_channel.hpp"
 #include "socnav/firmware/executive.hpp"
 #include "socnav/firmware/map_frame.hpp"
-#include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stages.hpp"
 #include "socnav/firmware/supervisor.hpp"
+#include "socnav/planner/navigation.hpp"
 
 namespace socnav::firmware {
 
@@ -29,7 +29,7 @@ class OperatorCommands final : public CommandTarget {
   // The most people a status lists (the nearest first): keeps it within one reply.
   static constexpr std::size_t kMaxPeopleListed = 24;
 
-  OperatorCommands(Navigation& navigation, Supervisor& supervisor, MapFrame& frame,
+  OperatorCommands(planner::Navigation& navigation, Supervisor& supervisor, MapFrame& frame,
                    const OperatorView& view)
       : navigation_(navigation), supervisor_(supervisor), frame_(frame), view_(view) {}
 
@@ -48,7 +48,7 @@ class OperatorCommands final : public CommandTarget {
   bool set_pose(const Command& command, hal::FixedString<256>& refusal);
   const char* action() const;
 
-  Navigation& navigation_;
+  planner::Navigation& navigation_;
   Supervisor& supervisor_;
   MapFrame& frame_;
   OperatorView view_;

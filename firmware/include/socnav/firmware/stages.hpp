@@ -4,16 +4,16 @@
 #include "socnav/firmware/control_status.hpp"
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
-#include "socnav/firmware/navigation.hpp"
 #include "socnav/firmware/people_stages.hpp"
 #include "socnav/firmware/protective_field.hpp"
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
-#include "socnav/firmware/social_planner.hpp"
 #include "socnav/firmware/stage_hook.hpp"
 #include "socnav/firmware/supervisor.hpp"
 #include "socnav/firmware/telemetry.hpp"
 #include "socnav/hal/hsr.hpp"
+#include "socnav/planner/navigation.hpp"
+#include "socnav/planner/social_planner.hpp"
 
 namespace socnav::firmware {
 
@@ -53,9 +53,9 @@ class SenseStage final : public StageHook {
 // belief: the social planner's scenarios from this cycle's tracks and awareness.
 class BeliefStage final : public StageHook {
  public:
-  BeliefStage(const SensorSnapshot& snapshot, const Navigation& navigation,
+  BeliefStage(const SensorSnapshot& snapshot, const planner::Navigation& navigation,
               const perception::LaserPeople& people, const AwarenessStage& awareness,
-              SocialPlanner& social)
+              planner::SocialPlanner& social)
       : snapshot_(snapshot),
         navigation_(navigation),
         people_(people),
@@ -65,10 +65,15 @@ class BeliefStage final : public StageHook {
 
  private:
   const SensorSnapshot& snapshot_;
-  const Navigation& navigation_;
+  const planner::Navigation& navigation_;
   const perception::LaserPeople& people_;
   const AwarenessStage& awareness_;
-  SocialPlanner& social_;
+  planner::SocialPlanner& social_;
+  // The confirmed tracks as the planner's people: perception/ and planner/ do not include each
+  // other, firmware/ maps one into the other.
+  std::array<planner::PersonReport, perception::PersonTracker::kMaxTracks> reports_{};
+  static_assert(perception::PersonTracker::kMaxTracks <= planner::SocialPlanner::kMaxTrackedPeople,
+                "the planner looks through every track");
 };
 
 // plan: plans the global path when a new goal arrives; then, each cycle, the social planner
@@ -76,9 +81,10 @@ class BeliefStage final : public StageHook {
 // what is left of the cycle minus the margin. Without the social planner: follow the path.
 class PlanStage final : public StageHook {
  public:
-  PlanStage(const SensorSnapshot& snapshot, const ControlStatus& control, Navigation& navigation,
-            MotionTarget& target, hal::EventLog& events, SocialPlanner& social,
-            const perception::LaserPeople& people, const AwarenessStage& awareness)
+  PlanStage(const SensorSnapshot& snapshot, const ControlStatus& control,
+            planner::Navigation& navigation, MotionTarget& target, hal::EventLog& events,
+            planner::SocialPlanner& social, const perception::LaserPeople& people,
+            const AwarenessStage& awareness)
       : snapshot_(snapshot),
         control_(control),
         navigation_(navigation),
@@ -95,15 +101,15 @@ class PlanStage final : public StageHook {
     budget_ns_ = budget_ns;
   }
   void run(const CycleContext& ctx) override;
-  const SocialDecision& last_decision() const { return decision_; }
-  std::uint64_t decisions(SocialAction a) const { return counts_[static_cast<int>(a)]; }
+  const planner::SocialDecision& last_decision() const { return decision_; }
+  std::uint64_t decisions(planner::SocialAction a) const { return counts_[static_cast<int>(a)]; }
   std::uint64_t trials_total() const { return trials_total_; }
   std::uint32_t trials_min() const { return trials_min_; }
   std::uint32_t trials_max() const { return trials_max_; }
   std::uint64_t deadline_cuts() const { return deadline_cuts_; }
   std::uint64_t walker_guard_holds() const { return walker_guard_holds_; }
   void reset() {
-    decision_ = SocialDecision{};
+    decision_ = planner::SocialDecision{};
     counts_ = {};
     trials_total_ = deadline_cuts_ = walker_guard_holds_ = 0;
     trials_min_ = UINT32_MAX;
@@ -115,17 +121,17 @@ class PlanStage final : public StageHook {
 
   const SensorSnapshot& snapshot_;
   const ControlStatus& control_;  // last cycle's
-  Navigation& navigation_;
+  planner::Navigation& navigation_;
   MotionTarget& target_;
   hal::EventLog& events_;
-  SocialPlanner& social_;
+  planner::SocialPlanner& social_;
   const perception::LaserPeople& people_;
   const AwarenessStage& awareness_;
   bool social_enabled_ = false;
   hal::TimeNs margin_ns_ = 0;
   hal::TimeNs budget_ns_ = 0;
-  SocialDecision decision_;
-  std::array<std::uint64_t, kSocialActionCount> counts_{};
+  planner::SocialDecision decision_;
+  std::array<std::uint64_t, planner::kSocialActionCount> counts_{};
   std::uint64_t trials_total_ = 0;
   std::uint32_t trials_min_ = UINT32_MAX;
   std::uint32_t trials_max_ = 0;
@@ -144,7 +150,7 @@ class ControlStage final : public StageHook {
   };
 
   ControlStage(const RobotIo& io, const SensorSnapshot& snapshot, const MotionTarget& target,
-               Navigation& navigation, Supervisor& supervisor, ControlStatus& status)
+               planner::Navigation& navigation, Supervisor& supervisor, ControlStatus& status)
       : io_(io),
         snapshot_(snapshot),
         target_(target),
@@ -167,7 +173,7 @@ class ControlStage final : public StageHook {
   const RobotIo& io_;
   const SensorSnapshot& snapshot_;
   const MotionTarget& target_;
-  Navigation& navigation_;
+  planner::Navigation& navigation_;
   Supervisor& supervisor_;
   ControlStatus& status_;
   Limits limits_;

@@ -18,8 +18,6 @@
 #include "socnav/hal/hsr.hpp"
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/result.hpp"
-#include "socnav/perception/awareness.hpp"
-#include "socnav/perception/person_tracker.hpp"
 #include "socnav/planner/continuous_social_model.hpp"
 #include "socnav/planner/despot/despot_solver.hpp"
 #include "socnav/planner/grid_path.hpp"
@@ -29,10 +27,10 @@
 #include "socnav/planner/social_model.hpp"
 #include "socnav/planner/walker_guard.hpp"
 
-namespace socnav::firmware {
+namespace socnav::planner {
 
 struct SocialPlannerConfig {
-  planner::SocialModelConfig model;
+  SocialModelConfig model;
   std::uint32_t scenarios = 100;  // K, the authors' prototype
   std::uint32_t search_depth = 90;
   double robot_speed_mps = hal::hsr::kMaxSpeedMps;  // one step = one cell at this speed
@@ -43,11 +41,11 @@ struct SocialPlannerConfig {
   bool split_rollouts = false;  // the default policy's rollouts split by observation
   std::uint32_t max_vnodes = 60'000;
   std::uint32_t max_tree_particles = 400'000;
-  planner::PeopleBeliefConfig belief;
-  planner::WalkerGuardConfig walker_guard;
+  PeopleBeliefConfig belief;
+  WalkerGuardConfig walker_guard;
   // The continuous-position variant (metres; Go, Slow, Wait, side-steps) instead of the grid.
   bool continuous = false;
-  planner::ContinuousModelConfig continuous_model;
+  ContinuousModelConfig continuous_model;
 };
 
 enum class SocialAction : std::uint8_t { kGo, kWait, kAvoid, kSlow, kSideLeft, kSideRight };
@@ -68,20 +66,22 @@ struct SocialDecision {
 
 class SocialPlanner {
  public:
+  // The most tracked people build_belief looks through (the tracker's capacity).
+  static constexpr std::size_t kMaxTrackedPeople = 48;
+
   hal::Status init(const SocialPlannerConfig& config);
   void reset();
 
-  // belief: the scenarios from the tracks, for the robot at `pose` on `path` (`path_version`
-  // changes when the path does).
-  // `world_now_ns` is the cycle's time, for the belief's prediction.
-  void build_belief(const planner::PlanningGrid& grid, std::span<const planner::GridCell> path,
+  // belief: the scenarios from the tracked people (the tracker's confirmed tracks, in its
+  // order, with their awareness), for the robot at `pose` on `path` (`path_version` changes when
+  // the path does). `world_now_ns` is the cycle's time, for the belief's prediction.
+  void build_belief(const PlanningGrid& grid, std::span<const GridCell> path,
                     std::uint32_t path_version, const hal::Odometry& pose,
-                    std::span<const perception::Track> tracks,
-                    const perception::AwarenessIntegrator& awareness, hal::TimeNs world_now_ns);
+                    std::span<const PersonReport> people, hal::TimeNs world_now_ns);
   // A new smoothed path (`path_version`), for the continuous variant: sampled every 0.1 m with the
   // room `map` leaves beside it. Called by the plan stage (its budget pays for the map checks,
   // which grow with the path's length); until then the variant has no path and waits.
-  void prepare_path(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
+  void prepare_path(const SmoothPath& smooth, const ObstacleMap& map,
                     std::uint32_t path_version);
   std::uint32_t prepared_path_version() const { return samples_version_; }
   // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
@@ -89,35 +89,35 @@ class SocialPlanner {
   SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
                         bool held = false);
 
-  const planner::SocialModel& model() const { return *model_; }
+  const SocialModel& model() const { return *model_; }
   bool continuous() const { return config_.continuous; }
-  const planner::PeopleBelief& belief() const { return *belief_; }
+  const PeopleBelief& belief() const { return *belief_; }
   std::uint64_t belief_redraws() const { return belief_ != nullptr ? belief_->depletions() : 0; }
-  const planner::PeopleBelief::UpdateStats& last_belief_update() const { return belief_stats_; }
+  const PeopleBelief::UpdateStats& last_belief_update() const { return belief_stats_; }
   int path_index() const { return path_index_; }
 
  private:
   static constexpr std::size_t kMaxSamples = 4096;  // the continuous variant's whole path, 409.6 m
 
-  void build_grid_scenarios(const planner::PlanningGrid& grid);
+  void build_grid_scenarios(const PlanningGrid& grid);
   void build_continuous_scenarios(std::uint32_t plan_id, const hal::Odometry& pose);
   template <typename Model>
-  int search(planner::despot::Solver<Model>& solver,
+  int search(despot::Solver<Model>& solver,
              std::span<const typename Model::State> scenarios, const hal::Clock& clock,
              hal::TimeNs deadline_ns, SocialDecision& d);
 
   SocialPlannerConfig config_;
-  std::unique_ptr<planner::SocialModel> model_;
-  std::unique_ptr<planner::despot::Solver<planner::SocialModel>> solver_;
-  std::unique_ptr<planner::SocialModel::State[]> scenarios_;
-  std::unique_ptr<planner::PeopleBelief> belief_;
-  std::unique_ptr<planner::PeopleBelief::Hypothesis[]> drawn_;
-  planner::PeopleBelief::UpdateStats belief_stats_;
+  std::unique_ptr<SocialModel> model_;
+  std::unique_ptr<despot::Solver<SocialModel>> solver_;
+  std::unique_ptr<SocialModel::State[]> scenarios_;
+  std::unique_ptr<PeopleBelief> belief_;
+  std::unique_ptr<PeopleBelief::Hypothesis[]> drawn_;
+  PeopleBelief::UpdateStats belief_stats_;
   hal::TimeNs belief_time_ns_ = -1;
-  std::unique_ptr<planner::ContinuousSocialModel> cmodel_;
-  std::unique_ptr<planner::despot::Solver<planner::ContinuousSocialModel>> csolver_;
-  std::unique_ptr<planner::ContinuousSocialModel::State[]> cscenarios_;
-  std::unique_ptr<planner::ContinuousSocialModel::PathSample[]> samples_;
+  std::unique_ptr<ContinuousSocialModel> cmodel_;
+  std::unique_ptr<despot::Solver<ContinuousSocialModel>> csolver_;
+  std::unique_ptr<ContinuousSocialModel::State[]> cscenarios_;
+  std::unique_ptr<ContinuousSocialModel::PathSample[]> samples_;
   std::size_t sample_count_ = 0;
   std::size_t sample_index_ = 0;
   std::uint32_t samples_version_ = 0xFFFFFFFF;  // the path the samples were taken from
@@ -131,9 +131,9 @@ class SocialPlanner {
   bool have_path_ = false;
   hal::TimeNs waiting_since_ns_ = -1;
   std::uint32_t people_ = 0;
-  std::array<planner::PersonReport, planner::PeopleBelief::kMaxPeople>
+  std::array<PersonReport, PeopleBelief::kMaxPeople>
       reports_{};  // this cycle's, nearest first
-  planner::BaseMotion base_;
+  BaseMotion base_;
 };
 
-}  // namespace socnav::firmware
+}  // namespace socnav::planner

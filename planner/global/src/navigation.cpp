@@ -1,10 +1,10 @@
-#include "socnav/firmware/navigation.hpp"
+#include "socnav/planner/navigation.hpp"
 
 #include <cmath>
 
 #include "socnav/hal/alloc_counter.hpp"
 
-namespace socnav::firmware {
+namespace socnav::planner {
 
 const char* to_string(NavigationState state) {
   switch (state) {
@@ -60,10 +60,10 @@ const char* to_string(GoalState state) {
   return "?";
 }
 
-hal::Result<planner::LoadedMap> Navigation::load_map_file(const char* yaml_path) {
+hal::Result<LoadedMap> Navigation::load_map_file(const char* yaml_path) {
   state_ = NavigationState::kNoMap;
   const hal::alloc::Scope heap;
-  auto loaded = planner::load_map(yaml_path, options_.map, map_, grid_);
+  auto loaded = load_map(yaml_path, options_.map, map_, grid_);
   map_heap_bytes_ = heap.bytes();
   if (loaded) {
     regions_.label(grid_);
@@ -92,10 +92,10 @@ hal::Status Navigation::check_goal(double x_m, double y_m, double robot_x_m,
   const std::uint32_t goal_region = regions_.region(grid_.cell_at(x_m, y_m));
   // The robot's region: its own cell's, or (standing clear in a cell whose centre is too close
   // to an obstacle) that of any neighbour it can drive to in a straight line.
-  const planner::GridCell robot = grid_.cell_at(robot_x_m, robot_y_m);
+  const GridCell robot = grid_.cell_at(robot_x_m, robot_y_m);
   if (regions_.region(robot) == goal_region) return hal::Status::success();
-  for (const planner::Move& m : planner::kMoves) {
-    const planner::GridCell n{robot.i + m.di, robot.j + m.dj};
+  for (const Move& m : kMoves) {
+    const GridCell n{robot.i + m.di, robot.j + m.dj};
     if (regions_.region(n) == goal_region &&
         map_.segment_clear(robot_x_m, robot_y_m, grid_.centre_x_m(n), grid_.centre_y_m(n))) {
       return hal::Status::success();
@@ -117,12 +117,12 @@ hal::Status Navigation::check_free(double x_m, double y_m) const {
   if (state_ == NavigationState::kNoMap) {
     return hal::Error::make(hal::ErrorCode::kUnavailable, "a goal needs a map first");
   }
-  const planner::GridCell goal = grid_.cell_at(x_m, y_m);
+  const GridCell goal = grid_.cell_at(x_m, y_m);
   if (!grid_.contains(goal)) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
                             "the goal (%.2f, %.2f) m is outside the map", x_m, y_m);
   }
-  if (grid_.occupancy(goal) == planner::CellOccupancy::kObstacle || map_.blocked_at(x_m, y_m)) {
+  if (grid_.occupancy(goal) == CellOccupancy::kObstacle || map_.blocked_at(x_m, y_m)) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
                             "the goal (%.2f, %.2f) m is in an obstacle (or closer to one than "
                             "the robot's radius)",
@@ -146,7 +146,7 @@ hal::Status Navigation::plan(double x_m, double y_m) {
   }
   ++plans_;
   state_ = NavigationState::kFailed;
-  const planner::GridCell start = grid_.cell_at(x_m, y_m);
+  const GridCell start = grid_.cell_at(x_m, y_m);
   if (!grid_.contains(start)) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
                             "the robot at (%.2f, %.2f) m is outside the map", x_m, y_m);
@@ -154,14 +154,14 @@ hal::Status Navigation::plan(double x_m, double y_m) {
   hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
   if (!solved) return solved;
   hal::Status extracted =
-      planner::extract_path(mdp_, grid_, start_cell(start, x_m, y_m), grid_path_);
+      extract_path(mdp_, grid_, start_cell(start, x_m, y_m), grid_path_);
   if (!extracted) return extracted;
   return smooth_and_follow(x_m, y_m);
 }
 
 hal::Status Navigation::smooth_and_follow(double x_m, double y_m) {
   ++path_version_;
-  const planner::PathEnds ends{x_m, y_m, goal_x_m_, goal_y_m_};
+  const PathEnds ends{x_m, y_m, goal_x_m_, goal_y_m_};
   hal::Status smoothed =
       smoother_.smooth(grid_, map_, grid_path_, options_.smoothing, path_, &ends);
   if (!smoothed) {
@@ -188,7 +188,7 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
     }
   }
   // The local window, when the robot is on its path.
-  const planner::GridCell robot = grid_.cell_at(x_m, y_m);
+  const GridCell robot = grid_.cell_at(x_m, y_m);
   last_avoid_local_ = false;
   for (std::size_t k = 0; k < grid_path_.size(); ++k) {
     if (grid_path_[k] != robot) continue;
@@ -203,7 +203,7 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
   // No way round (people fill a corridor): the robot keeps its path and waits; the executive
   // tries again after the next block time, when the people may have moved on.
   hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
-  if (solved) solved = planner::extract_path(mdp_, grid_, start_cell(robot, x_m, y_m), replanned_);
+  if (solved) solved = extract_path(mdp_, grid_, start_cell(robot, x_m, y_m), replanned_);
   if (!solved) {
     grid_.clear_people();
     return solved;
@@ -212,16 +212,16 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
   return smooth_and_follow(x_m, y_m);
 }
 
-planner::GridCell Navigation::start_cell(planner::GridCell cell, double x_m, double y_m) const {
+GridCell Navigation::start_cell(GridCell cell, double x_m, double y_m) const {
   // A robot standing clear of obstacles in a cell whose centre is too close to one (a 0.75 m cell
   // is coarse) starts from the best neighbour it can drive to in a straight line.
-  if (grid_.occupancy(cell) != planner::CellOccupancy::kObstacle || map_.blocked_at(x_m, y_m)) {
+  if (grid_.occupancy(cell) != CellOccupancy::kObstacle || map_.blocked_at(x_m, y_m)) {
     return cell;
   }
-  planner::GridCell best = cell;
-  double best_cost = planner::MdpPlanner::kUnreachable;
-  for (const planner::Move& m : planner::kMoves) {
-    const planner::GridCell n{cell.i + m.di, cell.j + m.dj};
+  GridCell best = cell;
+  double best_cost = MdpPlanner::kUnreachable;
+  for (const Move& m : kMoves) {
+    const GridCell n{cell.i + m.di, cell.j + m.dj};
     if (!grid_.free(n) || !mdp_.reachable(n)) continue;
     const double cx = grid_.centre_x_m(n), cy = grid_.centre_y_m(n);
     const double cost = mdp_.value(n) + std::hypot(cx - x_m, cy - y_m) / grid_.resolution_m();
@@ -233,13 +233,13 @@ planner::GridCell Navigation::start_cell(planner::GridCell cell, double x_m, dou
   return best;
 }
 
-planner::FollowerCommand Navigation::follow(double x_m, double y_m, double yaw_rad,
-                                            const planner::FollowerTarget& target) {
+FollowerCommand Navigation::follow(double x_m, double y_m, double yaw_rad,
+                                            const FollowerTarget& target) {
   if (state_ != NavigationState::kFollowing) return {};
-  const planner::FollowerCommand cmd =
+  const FollowerCommand cmd =
       follower_.follow(path_, map_, x_m, y_m, yaw_rad, options_.follower, target);
   if (cmd.arrived) state_ = NavigationState::kArrived;
   return cmd;
 }
 
-}  // namespace socnav::firmware
+}  // namespace socnav::planner

@@ -17,7 +17,7 @@
 #include "socnav/planner/path_smoother.hpp"
 #include "socnav/planner/planning_grid.hpp"
 
-namespace socnav::firmware {
+namespace socnav::planner {
 
 enum class NavigationState : std::uint8_t {
   kNoMap,
@@ -45,10 +45,10 @@ struct PersonPosition {
 struct NavigationOptions {
   double person_radius_m = 0.5;           // cells within this of a person are taken (value 2)
   std::int32_t replan_window_cells = 10;  // the local window of the Avoid replan
-  planner::MapLoadOptions map;
-  planner::MdpOptions mdp;
-  planner::SmoothingOptions smoothing;
-  planner::FollowerOptions follower;
+  MapLoadOptions map;
+  MdpOptions mdp;
+  SmoothingOptions smoothing;
+  FollowerOptions follower;
 };
 
 class Navigation {
@@ -57,7 +57,7 @@ class Navigation {
 
   // Initialisation: a map_server map from disk, or a map given pixel by pixel (PixelState
   // values, row 0 at the bottom).
-  hal::Result<planner::LoadedMap> load_map_file(const char* yaml_path);
+  hal::Result<LoadedMap> load_map_file(const char* yaml_path);
   hal::Status set_map(std::uint32_t width, std::uint32_t height, double resolution_m,
                       double origin_x_m, double origin_y_m, std::span<const std::uint8_t> states);
 
@@ -81,15 +81,15 @@ class Navigation {
   std::uint32_t person_layer_overflows() const { return person_layer_overflows_; }
 
   // The follower's command for the robot at this pose (marks arrival).
-  planner::FollowerCommand follow(double x_m, double y_m, double yaw_rad,
-                                  const planner::FollowerTarget& target = {});
+  FollowerCommand follow(double x_m, double y_m, double yaw_rad,
+                                  const FollowerTarget& target = {});
 
   NavigationState state() const { return state_; }
-  const planner::PlanningGrid& grid() const { return grid_; }
-  const planner::ObstacleMap& map() const { return map_; }
-  const planner::MdpPlanner& mdp() const { return mdp_; }
-  const planner::GridPath& grid_path() const { return grid_path_; }
-  const planner::SmoothPath& path() const { return path_; }
+  const PlanningGrid& grid() const { return grid_; }
+  const ObstacleMap& map() const { return map_; }
+  const MdpPlanner& mdp() const { return mdp_; }
+  const GridPath& grid_path() const { return grid_path_; }
+  const SmoothPath& path() const { return path_; }
   double goal_x_m() const { return goal_x_m_; }
   double goal_y_m() const { return goal_y_m_; }
   std::uint32_t plans() const { return plans_; }
@@ -100,7 +100,7 @@ class Navigation {
   std::uint32_t path_version() const { return path_version_; }
 
  private:
-  planner::GridCell start_cell(planner::GridCell cell, double x_m, double y_m) const;
+  GridCell start_cell(GridCell cell, double x_m, double y_m) const;
   hal::Status smooth_and_follow(double x_m, double y_m);
 
   NavigationOptions options_;
@@ -109,19 +109,19 @@ class Navigation {
   double goal_y_m_ = 0.0;
   std::uint32_t plans_ = 0;
   std::uint32_t path_version_ = 0;
-  planner::ObstacleMap map_;
-  planner::PlanningGrid grid_;
-  planner::GridRegions regions_;
-  planner::MdpPlanner mdp_;
-  planner::PathSmoother smoother_;
-  planner::GridPath grid_path_;
-  planner::GridPath replanned_;
-  planner::SmoothPath path_;
-  planner::PathFollower follower_;
-  planner::LocalReplanner local_;
+  ObstacleMap map_;
+  PlanningGrid grid_;
+  GridRegions regions_;
+  MdpPlanner mdp_;
+  PathSmoother smoother_;
+  GridPath grid_path_;
+  GridPath replanned_;
+  SmoothPath path_;
+  PathFollower follower_;
+  LocalReplanner local_;
   bool last_avoid_local_ = false;
   std::uint64_t map_heap_bytes_ = 0;
   std::uint32_t person_layer_overflows_ = 0;
 };
 
-}  // namespace socnav::firmware
+}  // namespace socnav::planner

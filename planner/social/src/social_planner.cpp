@@ -1,9 +1,9 @@
-#include "socnav/firmware/social_planner.hpp"
+#include "socnav/planner/social_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace socnav::firmware {
+namespace socnav::planner {
 namespace {
 
 // Slower than this, a person is standing (people walk at 0.4 m/s and more).
@@ -33,9 +33,9 @@ const char* to_string(SocialAction action) {
 
 hal::Status SocialPlanner::init(const SocialPlannerConfig& config) {
   config_ = config;
-  model_ = std::make_unique<planner::SocialModel>(config.model);
-  solver_ = std::make_unique<planner::despot::Solver<planner::SocialModel>>();
-  planner::despot::SolverConfig sc;
+  model_ = std::make_unique<SocialModel>(config.model);
+  solver_ = std::make_unique<despot::Solver<SocialModel>>();
+  despot::SolverConfig sc;
   sc.scenarios = config.scenarios;
   sc.search_depth = config.search_depth;
   sc.max_vnodes = sc.max_qnodes = config.max_vnodes;
@@ -44,20 +44,20 @@ hal::Status SocialPlanner::init(const SocialPlannerConfig& config) {
   hal::Status ready = solver_->init(*model_, sc);
   if (!ready) return ready;
   if (config.continuous) {
-    planner::ContinuousModelConfig cm = config.continuous_model;
+    ContinuousModelConfig cm = config.continuous_model;
     cm.social = config.model;
     cm.speed_mps = config.robot_speed_mps;
     cm.grid_step_s = config.model.cell_m / std::max(0.05, config.robot_speed_mps);
-    cmodel_ = std::make_unique<planner::ContinuousSocialModel>(cm);
-    csolver_ = std::make_unique<planner::despot::Solver<planner::ContinuousSocialModel>>();
+    cmodel_ = std::make_unique<ContinuousSocialModel>(cm);
+    csolver_ = std::make_unique<despot::Solver<ContinuousSocialModel>>();
     if (hal::Status c = csolver_->init(*cmodel_, sc); !c) return c;
-    cscenarios_ = std::make_unique<planner::ContinuousSocialModel::State[]>(config.scenarios);
-    samples_ = std::make_unique<planner::ContinuousSocialModel::PathSample[]>(kMaxSamples);
+    cscenarios_ = std::make_unique<ContinuousSocialModel::State[]>(config.scenarios);
+    samples_ = std::make_unique<ContinuousSocialModel::PathSample[]>(kMaxSamples);
   }
-  scenarios_ = std::make_unique<planner::SocialModel::State[]>(config.scenarios);
-  belief_ = std::make_unique<planner::PeopleBelief>();
+  scenarios_ = std::make_unique<SocialModel::State[]>(config.scenarios);
+  belief_ = std::make_unique<PeopleBelief>();
   if (hal::Status b = belief_->init(config.belief); !b) return b;
-  drawn_ = std::make_unique<planner::PeopleBelief::Hypothesis[]>(config.scenarios);
+  drawn_ = std::make_unique<PeopleBelief::Hypothesis[]>(config.scenarios);
   reset();
   return hal::Status::success();
 }
@@ -77,65 +77,49 @@ void SocialPlanner::reset() {
   if (belief_ != nullptr) belief_->reset();
 }
 
-void SocialPlanner::build_belief(const planner::PlanningGrid& grid,
-                                 std::span<const planner::GridCell> path, std::uint32_t plan_id,
-                                 const hal::Odometry& pose,
-                                 std::span<const perception::Track> tracks,
-                                 const perception::AwarenessIntegrator& awareness,
+void SocialPlanner::build_belief(const PlanningGrid& grid, std::span<const GridCell> path,
+                                 std::uint32_t plan_id, const hal::Odometry& pose,
+                                 std::span<const PersonReport> people,
                                  hal::TimeNs world_now_ns) {
   scenario_count_ = 0;
   people_ = 0;
   have_path_ = false;
   if (model_ == nullptr || grid.cell_count() == 0) return;
-  const planner::GridCell robot = grid.cell_at(pose.x_m, pose.y_m);
+  const GridCell robot = grid.cell_at(pose.x_m, pose.y_m);
 
   // The nearest tracked people in the window, nearest first.
   struct Near {
-    const perception::Track* track;
+    const PersonReport* person;
     double d2;
   };
-  std::array<Near, perception::PersonTracker::kMaxTracks> near{};
+  std::array<Near, kMaxTrackedPeople> near{};
   std::size_t n = 0;
-  for (const perception::Track& t : tracks) {
-    if (!t.confirmed) continue;
-    const planner::GridCell c = grid.cell_at(t.state(0), t.state(1));
-    if (std::abs(c.i - robot.i) > planner::SocialModel::kWindowHalf ||
-        std::abs(c.j - robot.j) > planner::SocialModel::kWindowHalf) {
+  for (const PersonReport& p : people) {
+    if (n == near.size()) break;
+    const GridCell c = grid.cell_at(p.x_m, p.y_m);
+    if (std::abs(c.i - robot.i) > SocialModel::kWindowHalf ||
+        std::abs(c.j - robot.j) > SocialModel::kWindowHalf) {
       continue;
     }
-    const double dx = t.state(0) - pose.x_m, dy = t.state(1) - pose.y_m;
-    near[n++] = {&t, dx * dx + dy * dy};
+    const double dx = p.x_m - pose.x_m, dy = p.y_m - pose.y_m;
+    near[n++] = {&p, dx * dx + dy * dy};
   }
   std::sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n),
             [](const Near& a, const Near& b) { return a.d2 < b.d2; });
-  n = std::min<std::size_t>(n, planner::SocialModel::kMaxPeople);
+  n = std::min<std::size_t>(n, SocialModel::kMaxPeople);
   people_ = static_cast<std::uint32_t>(n);
 
   // Correct the belief with this cycle's reports (kept for the walker guard in `decide`).
-  for (std::size_t p = 0; p < n; ++p) {
-    const perception::Track& t = *near[p].track;
-    reports_[p] = {t.id,
-                   t.state(0),
-                   t.state(1),
-                   t.state(2),
-                   t.state(3),
-                   t.covariance(0, 0),
-                   t.covariance(0, 1),
-                   t.covariance(1, 1),
-                   t.covariance(2, 2),
-                   t.covariance(2, 3),
-                   t.covariance(3, 3),
-                   awareness.awareness(t.id) == 1};
-  }
+  for (std::size_t p = 0; p < n; ++p) reports_[p] = *near[p].person;
   const double dt_s = belief_time_ns_ < 0 ? 0.0 : hal::ns_to_s(world_now_ns - belief_time_ns_);
   belief_time_ns_ = world_now_ns;
   belief_stats_ =
-      belief_->update(std::span<const planner::PersonReport>(reports_.data(), n), dt_s, rng_);
+      belief_->update(std::span<const PersonReport>(reports_.data(), n), dt_s, rng_);
 
   base_ = {pose.x_m, pose.y_m, pose.yaw_rad, config_.robot_speed_mps};
   if (path.size() < 2) return;
   const bool new_path = plan_id != plan_id_;
-  belief_->sample(std::span<planner::PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios),
+  belief_->sample(std::span<PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios),
                   rng_);
   if (config_.continuous) {
     plan_id_ = plan_id;
@@ -160,18 +144,18 @@ void SocialPlanner::build_belief(const planner::PlanningGrid& grid,
         path_index_ = static_cast<int>(k);
     }
     const std::size_t ahead = std::min(path.size() - static_cast<std::size_t>(path_index_),
-                                       planner::SocialModel::kMaxPath);
+                                       SocialModel::kMaxPath);
     // In the goal's own cell the path is that one cell: the model ends there, and Go (the final
     // approach) is chosen unless someone is within reach.
     have_path_ = model_->set_path(
-        std::span<const planner::GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead));
+        std::span<const GridCell>(&path[static_cast<std::size_t>(path_index_)], ahead));
     if (!have_path_) return;
     build_grid_scenarios(grid);
   }
   scenario_count_ = have_path_ ? config_.scenarios : 0;
 }
 
-void SocialPlanner::build_grid_scenarios(const planner::PlanningGrid& grid) {
+void SocialPlanner::build_grid_scenarios(const PlanningGrid& grid) {
   // The scenarios: draws from the belief, in the model's cells.
   const double cell = grid.resolution_m();
   const double step_s = cell / std::max(0.05, config_.robot_speed_mps);
@@ -182,13 +166,13 @@ void SocialPlanner::build_grid_scenarios(const planner::PlanningGrid& grid) {
   // velocity spread round a person standing still is not a course.
   const double standing2 = kStandingSpeedMps * kStandingSpeedMps;
   for (std::uint32_t k = 0; k < config_.scenarios; ++k) {
-    planner::SocialModel::State& s = scenarios_[k];
-    s = planner::SocialModel::State{};
+    SocialModel::State& s = scenarios_[k];
+    s = SocialModel::State{};
     s.index = 0;
     int m = 0;
-    for (const planner::PersonHypothesis& h : drawn_[k]) {
+    for (const PersonHypothesis& h : drawn_[k]) {
       if (!h.present) continue;
-      const planner::GridCell c = grid.cell_at(h.x_m, h.y_m);
+      const GridCell c = grid.cell_at(h.x_m, h.y_m);
       const bool walking = h.vx_mps * h.vx_mps + h.vy_mps * h.vy_mps >= standing2;
       s.people[static_cast<std::size_t>(m++)] = {static_cast<std::int16_t>(c.i),
                                                  static_cast<std::int16_t>(c.j),
@@ -200,9 +184,8 @@ void SocialPlanner::build_grid_scenarios(const planner::PlanningGrid& grid) {
   }
 }
 
-void SocialPlanner::prepare_path(const planner::SmoothPath& smooth, const planner::ObstacleMap& map,
+void SocialPlanner::prepare_path(const SmoothPath& smooth, const ObstacleMap& map,
                                  std::uint32_t path_version) {
-  using planner::ContinuousSocialModel;
   samples_version_ = path_version;
   sample_count_ = sample_index_ = 0;
   offset_target_m_ = 0.0;
@@ -222,7 +205,7 @@ void SocialPlanner::prepare_path(const planner::SmoothPath& smooth, const planne
     const double s_m =
         std::min(total, static_cast<double>(n) * ContinuousSocialModel::kSampleSpacingM);
     while (k + 1 < pts.size() && pts[k + 1].s_m <= s_m) ++k;
-    const planner::PathPoint& p = pts[k];
+    const PathPoint& p = pts[k];
     ContinuousSocialModel::PathSample& out = samples_[n];
     out.x_m = static_cast<float>(p.x_m);
     out.y_m = static_cast<float>(p.y_m);
@@ -248,7 +231,6 @@ void SocialPlanner::prepare_path(const planner::SmoothPath& smooth, const planne
 }
 
 void SocialPlanner::build_continuous_scenarios(std::uint32_t plan_id, const hal::Odometry& pose) {
-  using planner::ContinuousSocialModel;
   // Samples of another path than this one (the plan stage prepares them with the path): nothing
   // to plan on, so the decision is Wait.
   if (samples_version_ != plan_id || sample_count_ == 0) return;
@@ -275,7 +257,7 @@ void SocialPlanner::build_continuous_scenarios(std::uint32_t plan_id, const hal:
     s = ContinuousSocialModel::State{};
     s.d_m = static_cast<float>(d);
     int m = 0;
-    for (const planner::PersonHypothesis& h : drawn_[k]) {
+    for (const PersonHypothesis& h : drawn_[k]) {
       if (!h.present) continue;
       s.people[static_cast<std::size_t>(m++)] = h;
     }
@@ -283,10 +265,10 @@ void SocialPlanner::build_continuous_scenarios(std::uint32_t plan_id, const hal:
 }
 
 template <typename Model>
-int SocialPlanner::search(planner::despot::Solver<Model>& solver,
+int SocialPlanner::search(despot::Solver<Model>& solver,
                           std::span<const typename Model::State> scenarios, const hal::Clock& clock,
                           hal::TimeNs deadline_ns, SocialDecision& d) {
-  planner::despot::SearchLimits limits;
+  despot::SearchLimits limits;
   if (config_.max_trials > 0) {
     // A fixed number of trials and no clock: the same decisions on any machine (tests and
     // repeatable simulation; the executive's deadline still guards the cycle).
@@ -295,7 +277,7 @@ int SocialPlanner::search(planner::despot::Solver<Model>& solver,
     limits.clock = &clock;
     limits.deadline_ns = deadline_ns;
   }
-  planner::despot::SearchStats stats;
+  despot::SearchStats stats;
   const auto chosen = solver.search(scenarios, rng_.next_u64(), limits, stats);
   d.trials = stats.trials;
   d.deadline_reached = stats.deadline_reached;
@@ -313,7 +295,6 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
     return d;  // Wait
   }
   if (config_.continuous) {
-    using planner::ContinuousSocialModel;
     const int a =
         search(*csolver_,
                std::span<const ContinuousSocialModel::State>(cscenarios_.get(), scenario_count_),
@@ -348,17 +329,17 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
     d.lateral_offset_m = offset_target_m_;
   } else {
     const int a = search(
-        *solver_, std::span<const planner::SocialModel::State>(scenarios_.get(), scenario_count_),
+        *solver_, std::span<const SocialModel::State>(scenarios_.get(), scenario_count_),
         clock, deadline_ns, d);
     if (a < 0) return d;  // no time: Wait
-    d.action = a == planner::SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
+    d.action = a == SocialModel::kGo ? SocialAction::kGo : SocialAction::kWait;
   }
   // Going on, whatever the model chose, may not walk the base into a walker's way.
   if (d.action != SocialAction::kWait) {
-    planner::BaseMotion base = base_;
+    BaseMotion base = base_;
     base.speed_mps *= d.speed_scale;
-    if (planner::walker_guard_holds(
-            base, std::span<const planner::PersonReport>(reports_.data(), people_),
+    if (walker_guard_holds(
+            base, std::span<const PersonReport>(reports_.data(), people_),
             config_.walker_guard)) {
       d.action = SocialAction::kWait;
       d.walker_guard_held = true;
@@ -377,4 +358,4 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
   return d;
 }
 
-}  // namespace socnav::firmware
+}  // namespace socnav::planner
