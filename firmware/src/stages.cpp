@@ -145,7 +145,7 @@ bool PlanStage::avoid(const CycleContext& ctx) {
   std::array<planner::PersonPosition, perception::PersonTracker::kMaxTracks> people{};
   std::size_t n = 0;
   // Round each person by their own collision radius, so the new path passes politely.
-  const planner::SocialModelConfig& m = social_.model().config();
+  const planner::SocialModelConfig& m = social_.config().model;
   for (const perception::Track& t : people_.tracker().tracks()) {
     if (!t.confirmed) continue;
     const bool aware = awareness_.integrator().awareness(t.id) == 1;

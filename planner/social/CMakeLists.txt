@@ -5,6 +5,8 @@ socnav_add_library(planner_social
   src/continuous_social_model.cpp
   src/people_belief.cpp
   src/social_model.cpp
+  src/continuous_social_strategy.cpp
+  src/grid_social_strategy.cpp
   src/social_planner.cpp
   src/walker_guard.cpp)
 target_link_libraries(socnav_planner_social PUBLIC socnav::despot socnav::planner_global)

@@ -1,0 +1,32 @@
+#pragma once
+// The social planner's settings, from the configuration's planner.* keys.
+#include <cstdint>
+
+#include "socnav/hal/hsr.hpp"
+#include "socnav/planner/continuous_social_model.hpp"
+#include "socnav/planner/people_belief.hpp"
+#include "socnav/planner/social_model.hpp"
+#include "socnav/planner/walker_guard.hpp"
+
+namespace socnav::planner {
+
+struct SocialPlannerConfig {
+  SocialModelConfig model;
+  std::uint32_t scenarios = 100;  // K, the authors' prototype
+  std::uint32_t search_depth = 90;
+  double robot_speed_mps = hal::hsr::kMaxSpeedMps;  // one step = one cell at this speed
+  double robot_radius_m = hal::hsr::kBaseRadiusM;
+  double block_time_s = 5.0;  // waiting this long leads to Avoid
+  std::uint32_t max_trials =
+      0;  // N: exactly N trials per decision, no clock; 0: the deadline decides
+  bool split_rollouts = false;  // the default policy's rollouts split by observation
+  std::uint32_t max_vnodes = 60'000;
+  std::uint32_t max_tree_particles = 400'000;
+  PeopleBeliefConfig belief;
+  WalkerGuardConfig walker_guard;
+  // The continuous-position variant (metres; Go, Slow, Wait, side-steps) instead of the grid.
+  bool continuous = false;
+  ContinuousModelConfig continuous_model;
+};
+
+}  // namespace socnav::planner
