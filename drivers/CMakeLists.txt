@@ -10,8 +10,10 @@ socnav_add_library(drivers
   hokuyo/src/sensor_clock.cpp
   hokuyo/src/sensor_info.cpp
   hokuyo/src/tcp_client.cpp
+  net/src/ipv4.cpp
   udp/src/udp_command_link.cpp)
 target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/net/include
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/udp/include)
 target_link_libraries(socnav_drivers PUBLIC socnav::hal)
 

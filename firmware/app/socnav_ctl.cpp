@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "cli.hpp"
+#include "socnav/drivers/net/ipv4.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #include "socnav/hal/clock.hpp"
 #include "socnav/hal/fixed_string.hpp"
@@ -46,8 +47,8 @@ bool parse_endpoint(const char* text, hal::LinkPeer& peer) {
   const unsigned long port = std::strtoul(colon + 1, &end, 10);
   if (end == colon + 1 || *end != '\0' || port == 0 || port > 65535) return false;
   peer.port = static_cast<std::uint16_t>(port);
-  return udp::parse_ipv4(std::string_view(text, static_cast<std::size_t>(colon - text)),
-                         peer.address);
+  return socnav::drivers::net::parse_ipv4(
+      std::string_view(text, static_cast<std::size_t>(colon - text)), peer.address);
 }
 
 bool parse_number(const char* text, double& out) {

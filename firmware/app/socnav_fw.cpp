@@ -114,19 +114,7 @@ fw::ConfigText map_path(const char* config_path, const fw::ConfigText& yaml) {
 class RobotSection final : public fw::ReportSection {
  public:
   void write(fw::JsonWriter& json) const override {
-    const fw::CommandCounters& c = g_firmware.command_channel().counters();
-    json.begin_object("commands");
-    json.value("received", c.received);
-    json.value("executed", c.executed);
-    json.value("errors", c.errors());
-    json.value("malformed", c.malformed);
-    json.value("unknown", c.unknown);
-    json.value("oversized", c.oversized);
-    json.value("unauthenticated", c.unauthenticated);
-    json.value("flood", c.flood);
-    json.value("refused", c.refused);
-    json.value("telemetry_sent", c.telemetry_sent);
-    json.end_object();
+    fw::write_command_counters(g_firmware.command_channel().counters(), json);
     json.begin_object("base");
     json.value("driver", fw::name_of(g_firmware.config().devices.base_driver));
     json.value("commands", g_dry_run_base.commands());

@@ -12,6 +12,7 @@
 #include <cstring>
 
 #include "cli.hpp"
+#include "socnav/drivers/net/ipv4.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/firmware/memory_report.hpp"
@@ -189,8 +190,8 @@ int main(int argc, char** argv) {
         std::string_view(command, static_cast<std::size_t>(colon - command)));
     config.command.port = static_cast<std::uint32_t>(port);
     std::uint32_t address = 0;
-    if (!socnav::drivers::udp::parse_ipv4(config.command.address.view(), address) ||
-        (!socnav::drivers::udp::is_loopback(address) && config.command.secret.empty())) {
+    if (!socnav::drivers::net::parse_ipv4(config.command.address.view(), address) ||
+        (!socnav::drivers::net::is_loopback(address) && config.command.secret.empty())) {
       std::fprintf(stderr,
                    "socnav_sim: --command %s: an IPv4 address, and off loopback the configuration "
                    "must set command.secret\n",

@@ -2,6 +2,22 @@
 
 namespace socnav::firmware {
 
+void write_command_counters(const CommandCounters& c, JsonWriter& out) {
+  out.begin_object("commands");
+  out.value("received", c.received);
+  out.value("executed", c.executed);
+  out.value("errors", c.errors());
+  out.value("malformed", c.malformed);
+  out.value("unknown", c.unknown);
+  out.value("oversized", c.oversized);
+  out.value("unauthenticated", c.unauthenticated);
+  out.value("flood", c.flood);
+  out.value("refused", c.refused);
+  out.value("send_failures", c.send_failures);
+  out.value("telemetry_sent", c.telemetry_sent);
+  out.end_object();
+}
+
 void CommandChannel::configure(hal::CommandLink* link, const CommandConfig& config) {
   link_ = link;
   config_ = config;

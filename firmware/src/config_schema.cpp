@@ -1,6 +1,6 @@
 #include "socnav/firmware/config_schema.hpp"
 
-#include "socnav/drivers/udp/udp_command_link.hpp"
+#include "socnav/drivers/net/ipv4.hpp"
 
 namespace socnav::firmware {
 namespace {
@@ -181,9 +181,9 @@ hal::FixedString<256> cross_check(const Config& c) {
     problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
                    c.loop.plan_margin_us, c.loop.period_us);
   } else if (std::uint32_t address = 0;
-             !drivers::udp::parse_ipv4(c.command.address.view(), address)) {
+             !drivers::net::parse_ipv4(c.command.address.view(), address)) {
     problem.format("command.address = '%s' is not an IPv4 address", c.command.address.c_str());
-  } else if (!drivers::udp::is_loopback(address) && c.command.port != 0 &&
+  } else if (!drivers::net::is_loopback(address) && c.command.port != 0 &&
              c.command.secret.empty()) {
     problem.format(
         "command.address = %s is reachable from other machines: set command.secret, "

@@ -135,17 +135,7 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
   const LoopStats& loop = view_.executive->loop_stats();
   out.value("cycles", loop.cycles);
   out.value("deadline_misses", loop.deadline_misses);
-  const CommandCounters& c = view_.channel->counters();
-  out.begin_object("commands");
-  out.value("received", c.received);
-  out.value("executed", c.executed);
-  out.value("malformed", c.malformed);
-  out.value("unknown", c.unknown);
-  out.value("oversized", c.oversized);
-  out.value("unauthenticated", c.unauthenticated);
-  out.value("flood", c.flood);
-  out.value("refused", c.refused);
-  out.end_object();
+  write_command_counters(view_.channel->counters(), out);
 }
 
 }  // namespace socnav::firmware

@@ -11,14 +11,14 @@
 #include <cerrno>
 #include <cstring>
 
+#include "socnav/drivers/net/ipv4.hpp"
 #include "socnav/hal/fixed_string.hpp"
 
 namespace socnav::drivers::hokuyo {
 
 bool TcpClient::numeric_address(std::string_view address) {
-  hal::FixedString<64> text;
-  in_addr parsed{};
-  return text.assign(address) && inet_pton(AF_INET, text.c_str(), &parsed) == 1;
+  std::uint32_t parsed = 0;
+  return net::parse_ipv4(address, parsed);
 }
 
 hal::Status TcpClient::start_connect(std::string_view address, std::uint16_t port) {

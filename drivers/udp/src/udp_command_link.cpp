@@ -9,26 +9,14 @@
 #include <cerrno>
 #include <cstring>
 
+#include "socnav/drivers/net/ipv4.hpp"
+
 namespace socnav::drivers::udp {
-
-bool parse_ipv4(std::string_view text, std::uint32_t& address) {
-  char buffer[INET_ADDRSTRLEN] = {};
-  if (text.empty() || text.size() >= sizeof buffer) return false;
-  std::memcpy(buffer, text.data(), text.size());
-  in_addr parsed{};
-  if (inet_pton(AF_INET, buffer, &parsed) != 1) return false;
-  address = ntohl(parsed.s_addr);
-  return true;
-}
-
-bool is_loopback(std::uint32_t address) {
-  return (address >> 24) == 127;
-}
 
 hal::Status UdpCommandLink::open(std::string_view address, std::uint16_t port) {
   close();
   std::uint32_t host = 0;
-  if (!parse_ipv4(address, host)) {
+  if (!net::parse_ipv4(address, host)) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
                             "command channel: '%.*s' is not an IPv4 address",
                             static_cast<int>(address.size()), address.data());
@@ -52,7 +40,7 @@ hal::Status UdpCommandLink::open(std::string_view address, std::uint16_t port) {
   socklen_t size = sizeof local;
   ::getsockname(fd_, reinterpret_cast<sockaddr*>(&local), &size);
   port_ = ntohs(local.sin_port);
-  loopback_ = is_loopback(host);
+  loopback_ = net::is_loopback(host);
   return hal::Status::success();
 }
 

@@ -48,6 +48,9 @@ struct CommandCounters {
   }
 };
 
+// The counters as the status and the report show them: a "commands" object.
+void write_command_counters(const CommandCounters& counters, JsonWriter& out);
+
 class CommandChannel {
  public:
   static constexpr std::size_t kMaxLineBytes = 1024;

@@ -12,10 +12,6 @@
 
 namespace socnav::drivers::udp {
 
-// "A.B.C.D" (IPv4) to a peer address; false when it is not one.
-bool parse_ipv4(std::string_view text, std::uint32_t& address);
-bool is_loopback(std::uint32_t address);
-
 class UdpCommandLink final : public hal::CommandLink {
  public:
   UdpCommandLink() = default;
