@@ -5,14 +5,12 @@
 #include <cstdint>
 
 #include "socnav/hal/base.hpp"
+#include "socnav/perception/pose2.hpp"
 
 namespace socnav::firmware {
 
-struct MapPose {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
-};
+// A pose in the map frame.
+using MapPose = perception::Pose2;
 
 enum class PoseSource : std::uint8_t {
   kNone,           // no odometry yet
