@@ -153,8 +153,7 @@ hal::Status Navigation::plan(double x_m, double y_m) {
   }
   hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
   if (!solved) return solved;
-  hal::Status extracted =
-      extract_path(mdp_, grid_, start_cell(start, x_m, y_m), grid_path_);
+  hal::Status extracted = extract_path(mdp_, grid_, start_cell(start, x_m, y_m), grid_path_);
   if (!extracted) return extracted;
   return smooth_and_follow(x_m, y_m);
 }
@@ -234,7 +233,7 @@ GridCell Navigation::start_cell(GridCell cell, double x_m, double y_m) const {
 }
 
 FollowerCommand Navigation::follow(double x_m, double y_m, double yaw_rad,
-                                            const FollowerTarget& target) {
+                                   const FollowerTarget& target) {
   if (state_ != NavigationState::kFollowing) return {};
   const FollowerCommand cmd =
       follower_.follow(path_, map_, x_m, y_m, yaw_rad, options_.follower, target);

@@ -81,8 +81,7 @@ class Navigation {
   std::uint32_t person_layer_overflows() const { return person_layer_overflows_; }
 
   // The follower's command for the robot at this pose (marks arrival).
-  FollowerCommand follow(double x_m, double y_m, double yaw_rad,
-                                  const FollowerTarget& target = {});
+  FollowerCommand follow(double x_m, double y_m, double yaw_rad, const FollowerTarget& target = {});
 
   NavigationState state() const { return state_; }
   const PlanningGrid& grid() const { return grid_; }
