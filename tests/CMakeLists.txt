@@ -38,6 +38,7 @@ socnav_add_test(driver_tests
     unit/drivers/scip_codec_test.cpp
     unit/drivers/scip_fuzz_test.cpp
     unit/drivers/hokuyo_lidar_test.cpp
+    unit/drivers/ipv4_test.cpp
     unit/drivers/scip_reply_test.cpp
   LIBS socnav::drivers socnav::scip_emulator socnav::hal_sim)
 

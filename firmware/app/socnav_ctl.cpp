@@ -41,14 +41,10 @@ void request_stop(int) {
 }
 
 bool parse_endpoint(const char* text, hal::LinkPeer& peer) {
-  const char* colon = std::strrchr(text, ':');
-  if (colon == nullptr) return false;
-  char* end = nullptr;
-  const unsigned long port = std::strtoul(colon + 1, &end, 10);
-  if (end == colon + 1 || *end != '\0' || port == 0 || port > 65535) return false;
-  peer.port = static_cast<std::uint16_t>(port);
-  return socnav::drivers::net::parse_ipv4(
-      std::string_view(text, static_cast<std::size_t>(colon - text)), peer.address);
+  namespace net = socnav::drivers::net;
+  std::string_view host;
+  return net::parse_ipv4_endpoint(text, host, peer.port) && peer.port != 0 &&
+         net::parse_ipv4(host, peer.address);
 }
 
 bool parse_number(const char* text, double& out) {

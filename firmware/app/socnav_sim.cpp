@@ -15,6 +15,7 @@
 #include "socnav/drivers/net/ipv4.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #include "socnav/firmware/config_file.hpp"
+#include "socnav/firmware/config_schema.hpp"
 #include "socnav/firmware/memory_report.hpp"
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/realtime_start.hpp"
@@ -178,29 +179,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (command != nullptr) {
-    // The channel binds where the operator's client will send: HOST:PORT, IPv4.
-    const char* colon = std::strrchr(command, ':');
-    char* end = nullptr;
-    const unsigned long port = colon != nullptr ? std::strtoul(colon + 1, &end, 10) : 0;
-    if (colon == nullptr || end == colon + 1 || *end != '\0' || port > 65535) {
-      std::fprintf(stderr, "socnav_sim: --command '%s': expected HOST:PORT\n", command);
+    // The channel binds where the operator's client will send: HOST:PORT, IPv4. The
+    // configuration's own checks then apply (off loopback it needs command.secret).
+    std::string_view host;
+    std::uint16_t port = 0;
+    if (!socnav::drivers::net::parse_ipv4_endpoint(command, host, port)) {
+      std::fprintf(stderr, "socnav_sim: --command '%s': expected HOST:PORT (IPv4)\n", command);
       return 2;
     }
-    config.command.address.assign(
-        std::string_view(command, static_cast<std::size_t>(colon - command)));
-    config.command.port = static_cast<std::uint32_t>(port);
-    std::uint32_t address = 0;
-    if (!socnav::drivers::net::parse_ipv4(config.command.address.view(), address) ||
-        (!socnav::drivers::net::is_loopback(address) && config.command.secret.empty())) {
-      std::fprintf(stderr,
-                   "socnav_sim: --command %s: an IPv4 address, and off loopback the configuration "
-                   "must set command.secret\n",
-                   command);
+    config.command.address.assign(host);
+    config.command.port = port;
+    if (const auto problem = fw::cross_check(config); !problem.empty()) {
+      std::fprintf(stderr, "socnav_sim: --command %s: %s\n", command, problem.c_str());
       return 2;
     }
-    if (auto opened =
-            g_command_link.open(config.command.address.view(), static_cast<std::uint16_t>(port));
-        !opened) {
+    if (auto opened = g_command_link.open(config.command.address.view(), port); !opened) {
       std::fprintf(stderr, "socnav_sim: %s\n", opened.error().message.c_str());
       return 3;
     }
