@@ -39,6 +39,7 @@ socnav_add_test(hal_tests
     unit/hal/ring_buffer_test.cpp
     unit/hal/static_arena_test.cpp
     unit/hal/static_vector_test.cpp
+    unit/hal/triple_buffer_test.cpp
   LIBS socnav::hal)
 
 socnav_add_test(driver_tests

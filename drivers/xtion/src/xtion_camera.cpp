@@ -193,13 +193,11 @@ void XtionCamera::publish_if_paired() {
   if (depth_stamp_ns_ <= published_ns_ || colour_stamp_ns_ <= published_ns_) return;
   published_ns_ = std::max(depth_stamp_ns_, colour_stamp_ns_);
   const std::size_t pixels = std::size_t{width_} * height_;
-  Slot& slot = slots_[back_];
+  Slot& slot = pairs_buffer_.back();
   std::copy_n(depth_.begin(), pixels, slot.depth.begin());
   std::copy_n(colour_.begin(), 3 * pixels, slot.rgb.begin());
   slot.stamp_ns = published_ns_;
-  // Release: the loop that takes this slot sees its pixels.
-  back_ =
-      static_cast<std::uint8_t>(middle_.exchange(back_ | kFresh, std::memory_order_acq_rel) & 3);
+  pairs_buffer_.publish();
 }
 
 hal::ReadResult XtionCamera::read_latest(hal::RgbdFrame& out) {
@@ -211,9 +209,8 @@ hal::ReadResult XtionCamera::read_latest(hal::RgbdFrame& out) {
   health_.error_count = std::max(health_.error_count, errors_.load());
   health_.last_error_code = last_error_code_.load();
   if (stalled) return hal::ReadResult::kUnavailable;
-  if ((middle_.load(std::memory_order_acquire) & kFresh) == 0) return hal::ReadResult::kNoNewData;
-  front_ = static_cast<std::uint8_t>(middle_.exchange(front_, std::memory_order_acq_rel) & 3);
-  const Slot& slot = slots_[front_];
+  if (!pairs_buffer_.take()) return hal::ReadResult::kNoNewData;
+  const Slot& slot = pairs_buffer_.front();
   const std::size_t pixels = std::size_t{width_} * height_;
   out.stamp_ns = slot.stamp_ns;
   out.sequence = ++sequence_;

@@ -19,6 +19,7 @@
 #include "socnav/hal/clock.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/hal/rgbd_camera.hpp"
+#include "socnav/hal/triple_buffer.hpp"
 
 namespace socnav::drivers::xtion {
 
@@ -59,7 +60,6 @@ class XtionCamera final : public hal::RgbdCamera {
     std::array<std::uint8_t, hal::RgbdFrame::kMaxPixels * 3> rgb{};
     hal::TimeNs stamp_ns = 0;
   };
-  static constexpr std::uint8_t kFresh = 4;  // in middle_: the slot there is unread
 
   explicit XtionCamera(const hal::Clock& clock);
   void read_device();  // the reader thread
@@ -82,12 +82,8 @@ class XtionCamera final : public hal::RgbdCamera {
   hal::TimeNs depth_stamp_ns_ = -1;
   hal::TimeNs colour_stamp_ns_ = -1;
   hal::TimeNs published_ns_ = -1;
-  // Triple buffer: the reader fills slots_[back_] and swaps it into middle_; the loop swaps
-  // middle_ into front_ when it is fresh. Neither waits for the other.
-  std::array<Slot, 3> slots_;
-  std::uint8_t back_ = 0;
-  std::atomic<std::uint8_t> middle_{1};
-  std::uint8_t front_ = 2;
+  // The reader publishes pairs, the loop takes the newest; neither waits for the other.
+  hal::TripleBuffer<Slot> pairs_buffer_;
   // Shared counters and the stall clock, written by the reader.
   std::atomic<hal::TimeNs> last_frame_ns_{0};
   std::atomic<std::uint64_t> depth_frames_{0};
