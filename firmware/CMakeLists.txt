@@ -38,9 +38,21 @@ add_library(socnav_cli STATIC app/cli.cpp)
 target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
 target_include_directories(socnav_cli PUBLIC app)
 
+# The gaze stage's face finder as configured (a learned one needs OpenCV), for both programs.
+add_library(socnav_face_finder STATIC app/face_finder_setup.cpp)
+target_link_libraries(socnav_face_finder PUBLIC socnav::firmware PRIVATE socnav_loop_options)
+target_include_directories(socnav_face_finder PUBLIC app)
+if(SOCNAV_WITH_OPENCV)
+  target_link_libraries(socnav_face_finder PRIVATE socnav::perception_vision)
+  target_compile_definitions(socnav_face_finder PRIVATE SOCNAV_HAS_OPENCV=1)
+else()
+  target_compile_definitions(socnav_face_finder PRIVATE SOCNAV_HAS_OPENCV=0)
+endif()
+
 # The robot program: the loop on the configured devices.
 add_executable(socnav_fw app/socnav_fw.cpp)
-target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_loop_options)
+target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_face_finder
+                                        socnav_loop_options)
 if(SOCNAV_WITH_OPENNI2)
   target_link_libraries(socnav_fw PRIVATE socnav::xtion)
   target_compile_definitions(socnav_fw PRIVATE SOCNAV_HAS_XTION=1)
@@ -54,7 +66,8 @@ target_link_libraries(socnav_ctl PRIVATE socnav::drivers socnav_cli socnav_loop_
 
 # The firmware on the simulated world.
 add_executable(socnav_sim app/socnav_sim.cpp)
-target_link_libraries(socnav_sim PRIVATE socnav::sim_session socnav_cli socnav_loop_options)
+target_link_libraries(socnav_sim PRIVATE socnav::sim_session socnav_cli socnav_face_finder
+                                         socnav_loop_options)
 
 # The evaluation and diagnostic tools.
 add_subdirectory(tools)

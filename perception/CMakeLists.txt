@@ -11,6 +11,7 @@ socnav_add_library(perception
   src/face_gaze.cpp
   src/gaze_rule.cpp
   src/grey_image.cpp
+  src/gaze_worker.cpp
   src/head_gaze.cpp
   src/leg_classifier.cpp
   src/leg_classifier_model.cpp

@@ -59,6 +59,7 @@ socnav_add_test(perception_tests
     unit/perception/eye_centre_test.cpp
     unit/perception/free_space_grid_test.cpp
     unit/perception/gaze_rule_test.cpp
+    unit/perception/gaze_worker_test.cpp
     unit/perception/head_gaze_test.cpp
     unit/perception/leg_detector_test.cpp
     unit/perception/measurement_fusion_test.cpp
@@ -80,7 +81,8 @@ if(SOCNAV_WITH_OPENCV)
   socnav_add_test(vision_tests
     SOURCES
       unit/vision/face_detector_test.cpp
-    LIBS socnav::perception_vision)
+      unit/vision/face_finder_test.cpp
+    LIBS socnav::perception_vision socnav::hal_sim)
 endif()
 
 socnav_add_test(sim_tests

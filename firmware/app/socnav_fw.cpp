@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "cli.hpp"
+#include "face_finder_setup.hpp"
 #include "socnav/drivers/hokuyo/hokuyo_lidar.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #if SOCNAV_HAS_XTION
@@ -57,6 +58,8 @@ fw::DryRunBase g_dry_run_base(g_clock);
 // no camera), the dry-run base. The command link is dropped at start-up when the configuration
 // turns it off; the camera is set at start-up when one is configured.
 fw::RobotIo g_io{&g_lidar, nullptr, nullptr, &g_dry_run_base, &g_clock, &g_clock, &g_command_link};
+// Made before the firmware, so that it outlives the gaze worker that uses it.
+std::unique_ptr<socnav::perception::FaceFinder> g_face_finder;
 fw::Firmware g_firmware(g_io);
 #if SOCNAV_HAS_XTION
 std::unique_ptr<drivers::xtion::XtionCamera> g_camera;  // opened once at start-up
@@ -122,14 +125,15 @@ int report_unavailable(const fw::DeviceConfig& d) {
   return missing;
 }
 
-// map.yaml as given, or beside the configuration file when relative.
-fw::ConfigText map_path(const char* config_path, const fw::ConfigText& yaml) {
+// A file the configuration names (the map, the face model): as given, or beside the configuration
+// file when relative.
+fw::ConfigText beside_config(const char* config_path, const fw::ConfigText& file) {
   fw::ConfigText path;
   const char* slash = std::strrchr(config_path, '/');
-  if (yaml.view().front() == '/' || slash == nullptr) {
-    path = yaml;
+  if (file.view().front() == '/' || slash == nullptr) {
+    path = file;
   } else {
-    path.format("%.*s/%s", static_cast<int>(slash - config_path), config_path, yaml.c_str());
+    path.format("%.*s/%s", static_cast<int>(slash - config_path), config_path, file.c_str());
   }
   return path;
 }
@@ -226,11 +230,25 @@ int main(int argc, char** argv) {
     }
     g_io.command = &g_command_link;
   }
+  // The face finder's model, like the map, may be given relative to the configuration file.
+  fw::PerceptionConfig perception = config.perception;
+  if (!perception.face_model.empty()) {
+    perception.face_model = beside_config(config_path, perception.face_model);
+  }
+  auto face_finder = socnav::app::make_face_finder(perception);
+  if (!face_finder) {
+    std::fprintf(stderr, "socnav_fw: perception.gaze.face_finder: %s\n",
+                 face_finder.error().message.c_str());
+    return kExitConfig;
+  }
+  g_face_finder = std::move(face_finder.value());
+  g_io.face_finder = g_face_finder.get();
+  g_io.face_finder_on_thread = true;  // cv::dnn allocates, and takes milliseconds a head
   if (auto status = g_firmware.init(config); !status) {
     std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
     return kExitConfig;
   }
-  const fw::ConfigText map = map_path(config_path, config.map.yaml);
+  const fw::ConfigText map = beside_config(config_path, config.map.yaml);
   if (auto map_loaded = g_firmware.navigation().load_map_file(map.c_str()); !map_loaded) {
     std::fprintf(stderr, "socnav_fw: map.yaml: %s\n", map_loaded.error().message.c_str());
     return kExitConfig;
@@ -280,7 +298,8 @@ int main(int argc, char** argv) {
               g_stop_requested ? " by signal" : "");
 
   const fw::PlannerReport planner = g_firmware.planner_report();
-  fw::print_timing_report(g_firmware.executive(), stdout, &planner);
+  const fw::GazeReport gaze = g_firmware.gaze_report();
+  fw::print_timing_report(g_firmware.executive(), stdout, &planner, &gaze);
   fw::print_memory_report(fw::memory_figures(g_firmware), stdout);
   if (const char* json_path = cli.text("json", nullptr)) {
     const RobotSection section;

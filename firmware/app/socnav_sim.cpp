@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 
 #include "cli.hpp"
+#include "face_finder_setup.hpp"
 #include "socnav/drivers/net/ipv4.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #include "socnav/firmware/config_file.hpp"
@@ -62,6 +64,8 @@ void request_stop(int) {
 socnav::drivers::udp::UdpCommandLink g_command_link;
 
 // Static storage: the session holds the world, the firmware and their buffers.
+// Made before the session, so that it outlives the gaze stage that uses it.
+std::unique_ptr<socnav::perception::FaceFinder> g_face_finder;
 fw::SimSession g_session;
 std::array<fw::SimRunResult, kMaxRuns> g_results;
 
@@ -198,7 +202,15 @@ int main(int argc, char** argv) {
       return 3;
     }
   }
-  if (auto status = g_session.init(config, command != nullptr ? &g_command_link : nullptr);
+  auto face_finder = socnav::app::make_face_finder(config.perception);
+  if (!face_finder) {
+    std::fprintf(stderr, "socnav_sim: perception.gaze.face_finder: %s\n",
+                 face_finder.error().message.c_str());
+    return 2;
+  }
+  g_face_finder = std::move(face_finder.value());
+  if (auto status = g_session.init(config, command != nullptr ? &g_command_link : nullptr,
+                                   g_face_finder.get());
       !status) {
     std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
     return 2;
@@ -295,7 +307,8 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("\n");
-  fw::print_timing_report(g_session.firmware().executive(), stdout, &planner);
+  const fw::GazeReport gaze = g_session.firmware().gaze_report();
+  fw::print_timing_report(g_session.firmware().executive(), stdout, &planner, &gaze);
   fw::print_memory_report(fw::memory_figures(g_session.firmware()), stdout);
 
   if (const char* json_path = cli.text("json", nullptr)) {

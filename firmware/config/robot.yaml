@@ -25,9 +25,13 @@ devices:
     node_id: 1
     command_timeout_ms: 150
 
-# Eye contact judged from the Xtion's own frames (the persons and gaze stages).
+# Eye contact judged from the Xtion's own frames (the persons and gaze stages), with BlazeFace
+# finding the face in each head on the gaze worker's thread (toolchain/install-deps.sh installs
+# the model).
 perception:
   camera_people: vision
+  gaze:
+    face_finder: blazeface
 
 # The robot's map (ROS map_server), and where it stands on it when the program starts.
 map:

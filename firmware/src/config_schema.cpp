@@ -165,6 +165,11 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "C(R): the centre rectangle's width, as a share of the eye opening's");
   v.f64("perception.gaze.centre_height", c.perception.gaze_centre_height, 0.05, 1.0,
         "C(R): the centre rectangle's height, as a share of the eye opening's");
+  choice(v, "perception.gaze.face_finder", c.perception.face_finder,
+         "head_box: the head's box from depth is the face; blazeface or haar (built with OpenCV): "
+         "a face detector in the head's box, on a thread of its own on the robot");
+  v.text("perception.gaze.face_model", c.perception.face_model,
+         "the face finder's model file (BlazeFace ONNX or Haar XML); empty: the installed one");
 
   v.u32("sim.physics_step_us", c.sim.physics_step_us, 1'000, 50'000,
         "integration step of the simulated world");
@@ -213,6 +218,12 @@ hal::FixedString<256> cross_check(const Config& c) {
              c.devices.camera_driver == CameraDriver::kNone) {
     problem.assign(
         "perception.camera_people = vision needs a camera: devices.camera.driver is none");
+  } else if (c.perception.face_finder != FaceFinderKind::kHeadBox &&
+             c.perception.camera_people != CameraPeopleSource::kVision) {
+    problem.format(
+        "perception.gaze.face_finder = %s is the vision stages' finder: set "
+        "perception.camera_people to vision, or the face finder to head_box",
+        name_of(c.perception.face_finder).data());
   }
   return problem;
 }

@@ -105,7 +105,10 @@ hal::Status Firmware::init(const Config& config) {
                    static_cast<float>(config.perception.gaze_centre_height)};
   vision.camera_timeout_ms = config.supervisor.camera_timeout_ms;
   persons_.configure(vision);
-  gaze_.configure(vision);
+  gaze_.configure(vision, io_.face_finder,
+                  io_.face_finder != nullptr && io_.face_finder_on_thread
+                      ? perception::GazeWorkerMode::kThread
+                      : perception::GazeWorkerMode::kInline);
   const CameraPeople& camera_people = config.perception.camera_people == CameraPeopleSource::kVision
                                           ? gaze_.people()
                                           : snapshot_.camera_people;
@@ -195,6 +198,11 @@ void Firmware::begin_run(const MapPose& initial_pose) {
 
 bool Firmware::run_cycle(hal::TimeNs scheduled_start_ns) {
   return executive_.run_cycle(io_.world_clock->now_ns(), scheduled_start_ns);
+}
+
+GazeReport Firmware::gaze_report() const {
+  return config_.perception.camera_people == CameraPeopleSource::kVision ? gaze_.report()
+                                                                         : GazeReport{};
 }
 
 PlannerReport Firmware::planner_report() const {

@@ -25,7 +25,8 @@ hal::Status write_report_file(const char* path, const ReportContents& c) {
   }
   if (c.section != nullptr) c.section->write(json);
   const PlannerReport planner = c.planner != nullptr ? *c.planner : c.firmware->planner_report();
-  write_timing_json(c.firmware->executive(), json, &planner);
+  const GazeReport gaze = c.firmware->gaze_report();  // counted over all runs
+  write_timing_json(c.firmware->executive(), json, &planner, &gaze);
   MemoryFigures memory = memory_figures(*c.firmware);
   if (c.host_stub_bytes > 0) {
     memory.host_stub_bytes = c.host_stub_bytes;

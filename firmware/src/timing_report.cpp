@@ -30,7 +30,8 @@ const char* kind_name(StageKind kind) {
 
 }  // namespace
 
-void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport* planner) {
+void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport* planner,
+                         const GazeReport* gaze) {
   const LoopStats& loop = e.loop_stats();
   const StageStats& c = loop.cycle;
   std::fprintf(out, "%s target=%.*s period_us=%u clock=monotonic\n", kTimingReportVersion,
@@ -81,6 +82,16 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
                  p.trials_min, p.trials_max, p.deadline_cut, p.belief_particles, p.belief_redraws,
                  p.walker_guard_holds, p.protective_stops);
   }
+  if (gaze != nullptr && gaze->wired) {
+    const GazeReport& g = *gaze;
+    std::fprintf(out,
+                 "gaze face_finder=\"%s\" on=%s frames_judged=%" PRIu64
+                 " frames_superseded=%" PRIu64 " heads_seen=%" PRIu64 " heads_judged=%" PRIu64
+                 " heap_per_frame_max=%" PRIu64 " cpu_per_frame_max_ms=%.2f\n",
+                 g.face_finder, g.on_worker_thread ? "worker-thread" : "loop-thread",
+                 g.frames_judged, g.frames_superseded, g.heads_seen, g.heads_judged,
+                 g.heap_per_frame_max, g.cpu_per_frame_max_ms);
+  }
   std::fputs("cycle/period", out);
   for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
     if (b < kCycleShareBinEdges.size()) {
@@ -93,7 +104,8 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
   std::fputs("\nEND\n", out);
 }
 
-void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport* planner) {
+void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport* planner,
+                       const GazeReport* gaze) {
   const LoopStats& loop = e.loop_stats();
   json.begin_object("timing");
   json.value("version", kTimingReportVersion);
@@ -170,6 +182,19 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
     json.value("belief_redraws", p.belief_redraws);
     json.value("walker_guard_holds", p.walker_guard_holds);
     json.value("protective_stops", p.protective_stops);
+    json.end_object();
+  }
+  if (gaze != nullptr && gaze->wired) {
+    const GazeReport& g = *gaze;
+    json.begin_object("gaze");
+    json.value("face_finder", g.face_finder);
+    json.value("on_worker_thread", g.on_worker_thread);
+    json.value("frames_judged", g.frames_judged);
+    json.value("frames_superseded", g.frames_superseded);
+    json.value("heads_seen", g.heads_seen);
+    json.value("heads_judged", g.heads_judged);
+    json.value("heap_per_frame_max", g.heap_per_frame_max);
+    json.value("cpu_per_frame_max_ms", g.cpu_per_frame_max_ms);
     json.end_object();
   }
   json.end_object();

@@ -1,5 +1,6 @@
 #include "socnav/firmware/vision_stages.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace socnav::firmware {
@@ -22,49 +23,74 @@ void PersonsStage::run(const CycleContext&) {
   has_boxes_ = true;
 }
 
-void GazeStage::configure(const VisionConfig& config) {
+void GazeStage::configure(const VisionConfig& config, perception::FaceFinder* finder,
+                          perception::GazeWorkerMode mode) {
   config_ = config;
-  gaze_.set_centre(config.centre);
+  finder_name_ = finder != nullptr ? finder->name() : "head box";
+  worker_.start(mode, finder, config.centre);
   reset();
   heads_judged_ = heads_seen_ = 0;
+  judgement_heap_max_ = 0;
+  judgement_cpu_max_ns_ = 0;
 }
 
 void GazeStage::reset() {
   people_ = CameraPeople{};
   detected_ = hal::DetectedPeople{};
   detected_.stamp_ns = -1;
-  judged_any_ = false;
+  submitted_any_ = false;
+  // A judgement of the run before is not this run's: drop it.
+  (void)worker_.take();
 }
 
 void GazeStage::run(const CycleContext& ctx) {
   const hal::RgbdFrame& frame = snapshot_.frame;
-  // Once per frame, and only on boxes found in the frame the snapshot holds: a skipped persons
+  // Once per frame, and only boxes found in the frame the snapshot holds: a skipped persons
   // stage leaves boxes of an older frame, whose heads are elsewhere in this one.
   const bool boxes_match = persons_.has_boxes() && persons_.boxes_frame() == frame.sequence;
-  if (boxes_match && !(judged_any_ && judged_frame_ == frame.sequence)) {
-    judged_any_ = true;
-    judged_frame_ = frame.sequence;
-    const auto& boxes = persons_.boxes();
-    gaze_.estimate(frame, boxes.span(), std::span(faces_).first(boxes.size()));
-    detected_.stamp_ns = frame.stamp_ns;
+  if (boxes_match && !(submitted_any_ && submitted_frame_ == frame.sequence)) {
+    submitted_any_ = true;
+    submitted_frame_ = frame.sequence;
+    worker_.submit(frame, persons_.boxes().span());
+  }
+  if (const perception::GazeJudgement* j = worker_.take()) {
+    judgement_heap_max_ = std::max(judgement_heap_max_, j->heap_allocations);
+    judgement_cpu_max_ns_ = std::max(judgement_cpu_max_ns_, j->cpu_ns);
+    detected_.stamp_ns = j->stamp_ns;
     detected_.people.clear();
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
+    for (std::size_t i = 0; i < j->boxes.size(); ++i) {
+      const perception::PersonBox& box = j->boxes[i];
       hal::DetectedPerson p;
-      p.bearing_rad = boxes[i].bearing_rad;
-      p.range_m = boxes[i].range_m;
+      p.bearing_rad = box.bearing_rad;
+      p.range_m = box.range_m;
       // A head the image cuts is not judged (negative): out of view is not looking away.
-      p.p_gaze = boxes[i].head.empty() ? -1.0 : faces_[i].p_gaze;
-      if (!boxes[i].head.empty()) {
+      p.p_gaze = box.head.empty() ? -1.0 : j->faces[i].p_gaze;
+      if (!box.head.empty()) {
         ++heads_seen_;
-        if (faces_[i].eyes_found) ++heads_judged_;
+        if (j->faces[i].eyes_found) ++heads_judged_;
       }
       if (!detected_.people.try_push_back(p)) break;
     }
     to_lidar_frame(detected_, config_.camera_mount, config_.lidar_mount, people_);
   }
-  // By the frame the people were judged in, not the newest: a skipped stage leaves older ones.
+  // By the frame the people were judged in, not the newest: a skipped stage, or the worker,
+  // leaves older ones.
   people_.valid = people_fresh(snapshot_.status.has_camera && snapshot_.status.camera.ok(),
                                detected_.stamp_ns, ctx.world_now_ns, config_.camera_timeout_ms);
+}
+
+GazeReport GazeStage::report() const {
+  GazeReport r;
+  r.wired = true;
+  r.face_finder = finder_name_;
+  r.on_worker_thread = worker_.mode() == perception::GazeWorkerMode::kThread;
+  r.frames_judged = worker_.judged();
+  r.frames_superseded = worker_.superseded();
+  r.heads_seen = heads_seen_;
+  r.heads_judged = heads_judged_;
+  r.heap_per_frame_max = judgement_heap_max_;
+  r.cpu_per_frame_max_ms = static_cast<double>(judgement_cpu_max_ns_) * 1e-6;
+  return r;
 }
 
 }  // namespace socnav::firmware

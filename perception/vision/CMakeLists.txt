@@ -4,6 +4,7 @@
 # as OpenCV needs, and turn every cv::Exception into an error value.
 socnav_add_library(perception_vision
   src/blazeface_detector.cpp
+  src/detector_face_finder.cpp
   src/face_detector.cpp
   src/haar_face_detector.cpp
   src/hog_person_detector.cpp
@@ -11,6 +12,7 @@ socnav_add_library(perception_vision
   src/yolo_person_detector.cpp)
 target_link_libraries(socnav_perception_vision PUBLIC socnav::perception ${OpenCV_LIBS})
 target_include_directories(socnav_perception_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-set_source_files_properties(src/blazeface_detector.cpp src/face_detector.cpp src/haar_face_detector.cpp
+set_source_files_properties(src/blazeface_detector.cpp src/detector_face_finder.cpp
+                            src/face_detector.cpp src/haar_face_detector.cpp
                             src/hog_person_detector.cpp src/yolo_person_detector.cpp
                             PROPERTIES COMPILE_OPTIONS "-fexceptions;-frtti")

@@ -27,8 +27,11 @@ SimSession::SimSession()
           &world_.clock(), &timing_clock_,   &command_link_},
       firmware_(io_) {}
 
-hal::Status SimSession::init(const Config& config, hal::CommandLink* operator_link) {
+hal::Status SimSession::init(const Config& config, hal::CommandLink* operator_link,
+                             perception::FaceFinder* face_finder) {
   io_.command = operator_link != nullptr ? operator_link : &command_link_;
+  io_.face_finder = face_finder;
+  io_.face_finder_on_thread = false;
   // With the vision stages the camera model's people list (and its truth of eye contact) stays
   // out of the loop: only the frames go in.
   io_.people = config.perception.camera_people == CameraPeopleSource::kVision

@@ -92,6 +92,17 @@ TEST(ConfigFile, TheBaseWatchdogMustOutlastACycle) {
   EXPECT_NE(m.find("longer than one cycle"), std::string::npos) << m;
 }
 
+TEST(ConfigFile, AFaceFinderBelongsToTheVisionStages) {
+  const std::string m = message_of("perception:\n  gaze: {face_finder: blazeface}\n");
+  EXPECT_NE(m.find("set perception.camera_people to vision"), std::string::npos) << m;
+  auto c = load_config_text(
+      "perception: {camera_people: vision, gaze: {face_finder: haar}}\n"
+      "devices: {camera: {driver: sim}}\n",
+      "robot.yaml");
+  ASSERT_TRUE(c) << c.error().message.c_str();
+  EXPECT_EQ(c.value().perception.face_finder, FaceFinderKind::kHaar);
+}
+
 TEST(ConfigFile, AMissingFileIsAnError) {
   auto result = load_config_file("/nonexistent/socnav.yaml");
   ASSERT_FALSE(result);

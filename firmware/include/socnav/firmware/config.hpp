@@ -114,6 +114,11 @@ struct PerceptionConfig {
   // C(R), the centre rectangle of each eye's opening, as shares of its width and height.
   double gaze_centre_width = 0.3;
   double gaze_centre_height = 0.6;
+  // The face in each head's box. head_box needs no model and runs in the stage; blazeface and
+  // haar run on the gaze worker's thread on the robot (inline in simulation).
+  FaceFinderKind face_finder = FaceFinderKind::kHeadBox;
+  // The finder's model: BlazeFace's ONNX file or the cascade's XML; empty: the installed one.
+  ConfigText face_model{""};
 };
 
 struct DeviceConfig {

@@ -19,6 +19,9 @@ enum class SimLidarLinkKind : std::uint8_t { kScip, kDirect };
 // Where the camera's people come from: a people detector behind the HAL (the simulator's model),
 // or the loop's own vision stages on the camera's frames.
 enum class CameraPeopleSource : std::uint8_t { kDetector, kVision };
+// How the gaze stage finds a face in a head's box: the box itself (its proportions place the
+// eyes), BlazeFace through cv::dnn, or OpenCV's Haar cascade. The learned two need OpenCV.
+enum class FaceFinderKind : std::uint8_t { kHeadBox, kBlazeFace, kHaar };
 
 template <typename E>
 struct ChoiceNames;
@@ -45,6 +48,10 @@ struct ChoiceNames<SimLidarLinkKind> {
 template <>
 struct ChoiceNames<CameraPeopleSource> {
   static constexpr std::array<std::string_view, 2> names = {"detector", "vision"};
+};
+template <>
+struct ChoiceNames<FaceFinderKind> {
+  static constexpr std::array<std::string_view, 3> names = {"head_box", "blazeface", "haar"};
 };
 template <>
 struct ChoiceNames<perception::AwarenessMode> {

@@ -76,6 +76,8 @@ class Firmware {
   const planner::SocialPlanner& social_planner() const { return social_; }
   // The social planner's figures for the timing report (not wired without the social planner).
   PlannerReport planner_report() const;
+  // The gaze stage's figures (not wired unless perception.camera_people is vision).
+  GazeReport gaze_report() const;
   const MapFrame& map_frame() const { return frame_; }
   const CommandChannel& command_channel() const { return channel_; }
   const OperatorCommands& operator_commands() const { return operator_; }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "socnav/firmware/executive.hpp"
+#include "socnav/firmware/gaze_report.hpp"
 #include "socnav/firmware/json_writer.hpp"
 #include "socnav/firmware/planner_report.hpp"
 
@@ -12,11 +13,11 @@ namespace socnav::firmware {
 
 inline constexpr const char* kTimingReportVersion = "socnav-timing v1";
 
-// With `planner`, a "planner" line (and object) after the stages.
+// With `planner`, a "planner" line (and object) after the stages; with `gaze`, a "gaze" line.
 void print_timing_report(const Executive& executive, std::FILE* out,
-                         const PlannerReport* planner = nullptr);
+                         const PlannerReport* planner = nullptr, const GazeReport* gaze = nullptr);
 // Writes the "timing" object.
 void write_timing_json(const Executive& executive, JsonWriter& json,
-                       const PlannerReport* planner = nullptr);
+                       const PlannerReport* planner = nullptr, const GazeReport* gaze = nullptr);
 
 }  // namespace socnav::firmware

@@ -5,14 +5,17 @@
 // C(R) rule. Their output is the cycle's CameraPeople, which `track` fuses with the laser's and
 // `awareness` integrates, exactly as it does the people a detector delivers.
 // Both run on a new frame only; the people stay valid while the frame is within the camera's
-// timeout. No heap: fixed buffers throughout.
+// timeout. No heap on the loop's thread: fixed buffers throughout. With a learned face finder the
+// judging runs on the gaze worker's thread, and the people of a frame reach `track` when it is
+// judged, a cycle or so later (gaze_worker.hpp).
 #include <array>
 
 #include "socnav/firmware/camera_people.hpp"
+#include "socnav/firmware/gaze_report.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
 #include "socnav/perception/depth_person_finder.hpp"
-#include "socnav/perception/head_gaze.hpp"
+#include "socnav/perception/gaze_worker.hpp"
 #include "socnav/perception/laser_people.hpp"
 
 namespace socnav::firmware {
@@ -55,7 +58,9 @@ class GazeStage final : public StageHook {
  public:
   GazeStage(const SensorSnapshot& snapshot, const PersonsStage& persons)
       : snapshot_(snapshot), persons_(persons) {}
-  void configure(const VisionConfig& config);
+  // Judges with `finder` (nullptr: the head box is the face), on the worker's thread or inline.
+  void configure(const VisionConfig& config, perception::FaceFinder* finder = nullptr,
+                 perception::GazeWorkerMode mode = perception::GazeWorkerMode::kInline);
   // A new run: no people until a frame of it is judged.
   void reset();
   void run(const CycleContext& ctx) override;
@@ -64,19 +69,23 @@ class GazeStage final : public StageHook {
   // Heads judged (eyes found in view) and heads seen, since configure().
   std::uint64_t heads_judged() const { return heads_judged_; }
   std::uint64_t heads_seen() const { return heads_seen_; }
+  const perception::GazeWorker& worker() const { return worker_; }
+  GazeReport report() const;
 
  private:
   const SensorSnapshot& snapshot_;
   const PersonsStage& persons_;
   VisionConfig config_;
-  perception::HeadGaze gaze_;
-  std::array<perception::FaceGaze, perception::DepthPersonFinder::kMaxBoxes> faces_{};
+  perception::GazeWorker worker_;
+  const char* finder_name_ = "head box";
+  std::uint64_t judgement_heap_max_ = 0;
+  hal::TimeNs judgement_cpu_max_ns_ = 0;
   hal::DetectedPeople detected_;
   CameraPeople people_;
   std::uint64_t heads_judged_ = 0;
   std::uint64_t heads_seen_ = 0;
-  std::uint32_t judged_frame_ = 0;
-  bool judged_any_ = false;
+  std::uint32_t submitted_frame_ = 0;
+  bool submitted_any_ = false;
 };
 
 }  // namespace socnav::firmware

@@ -25,7 +25,8 @@ class TripleBuffer {
   // True, with the newest value at front(), when one was published since the last take().
   bool take() {
     if ((middle_.load(std::memory_order_acquire) & kFresh) == 0) return false;
-    front_ = static_cast<std::uint8_t>(middle_.exchange(front_, std::memory_order_acq_rel) & kIndex);
+    front_ =
+        static_cast<std::uint8_t>(middle_.exchange(front_, std::memory_order_acq_rel) & kIndex);
     return true;
   }
   // The reader's slot: the value the last successful take() returned.

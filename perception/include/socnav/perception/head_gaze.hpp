@@ -20,6 +20,7 @@ class FaceFinder {
   virtual ~FaceFinder() = default;
   // False: no face in `head` (a head seen from behind, or too small).
   virtual bool find(const hal::RgbdFrame& frame, const PixelRect& head, FaceObservation& face) = 0;
+  virtual const char* name() const = 0;
 };
 
 // Where the eyes sit in a head box from depth (crown to chin, ear to ear): 0.10 m below the

@@ -74,7 +74,10 @@ class SimSession {
   // `operator_link`: the command channel the operator uses (socnav_sim --realtime --command);
   // without one, each run's goal is posted on an in-memory link. Either way goals reach the
   // firmware through its command channel, as on the robot.
-  hal::Status init(const Config& config, hal::CommandLink* operator_link = nullptr);
+  // `face_finder`: the gaze stage's, when perception.gaze.face_finder names a learned one; it is
+  // run inline (virtual time), so that a run repeats exactly.
+  hal::Status init(const Config& config, hal::CommandLink* operator_link = nullptr,
+                   perception::FaceFinder* face_finder = nullptr);
   // Loads a map_server map for the runs on it (initialisation).
   hal::Result<planner::LoadedMap> load_map_file(const char* yaml_path);
   // A scenario on the loaded map: the start and goal in the map's frame, nobody about.

@@ -1,0 +1,22 @@
+#pragma once
+// The gaze stage's line of the timing-budget report: how faces were found, where the judging ran,
+// how many frames and heads it judged, and what a frame's judging cost on its thread. On the
+// worker's thread the heap it allocates (cv::dnn's) is reported here, not in the stage's row,
+// which counts the loop's thread alone.
+#include <cstdint>
+
+namespace socnav::firmware {
+
+struct GazeReport {
+  bool wired = false;
+  const char* face_finder = "head box";
+  bool on_worker_thread = false;
+  std::uint64_t frames_judged = 0;
+  std::uint64_t frames_superseded = 0;  // handed over and replaced before the worker took them
+  std::uint64_t heads_seen = 0;
+  std::uint64_t heads_judged = 0;  // both eyes found
+  std::uint64_t heap_per_frame_max = 0;
+  double cpu_per_frame_max_ms = 0.0;
+};
+
+}  // namespace socnav::firmware
