@@ -38,27 +38,28 @@ add_library(socnav_cli STATIC app/cli.cpp)
 target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
 target_include_directories(socnav_cli PUBLIC app)
 
+# Links `library` into `target` where `option` is on, and defines `macro` 1 there, 0 elsewhere: a
+# program that can use an optional part says so in its own words when the build lacks it.
+function(socnav_link_optional target option library macro)
+  if(${option})
+    target_link_libraries(${target} PRIVATE ${library})
+    target_compile_definitions(${target} PRIVATE ${macro}=1)
+  else()
+    target_compile_definitions(${target} PRIVATE ${macro}=0)
+  endif()
+endfunction()
+
 # The gaze stage's face finder as configured (a learned one needs OpenCV), for both programs.
 add_library(socnav_face_finder STATIC app/face_finder_setup.cpp)
 target_link_libraries(socnav_face_finder PUBLIC socnav::firmware PRIVATE socnav_loop_options)
 target_include_directories(socnav_face_finder PUBLIC app)
-if(SOCNAV_WITH_OPENCV)
-  target_link_libraries(socnav_face_finder PRIVATE socnav::perception_vision)
-  target_compile_definitions(socnav_face_finder PRIVATE SOCNAV_HAS_OPENCV=1)
-else()
-  target_compile_definitions(socnav_face_finder PRIVATE SOCNAV_HAS_OPENCV=0)
-endif()
+socnav_link_optional(socnav_face_finder SOCNAV_WITH_OPENCV socnav::perception_vision SOCNAV_HAS_OPENCV)
 
 # The robot program: the loop on the configured devices.
 add_executable(socnav_fw app/socnav_fw.cpp)
 target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_face_finder
                                         socnav_loop_options)
-if(SOCNAV_WITH_OPENNI2)
-  target_link_libraries(socnav_fw PRIVATE socnav::xtion)
-  target_compile_definitions(socnav_fw PRIVATE SOCNAV_HAS_XTION=1)
-else()
-  target_compile_definitions(socnav_fw PRIVATE SOCNAV_HAS_XTION=0)
-endif()
+socnav_link_optional(socnav_fw SOCNAV_WITH_OPENNI2 socnav::xtion SOCNAV_HAS_XTION)
 
 # The operator's client of the command channel (both programs).
 add_executable(socnav_ctl app/socnav_ctl.cpp)
