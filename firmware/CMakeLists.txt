@@ -50,14 +50,14 @@ function(socnav_link_optional target option library macro)
 endfunction()
 
 # The gaze stage's face finder as configured (a learned one needs OpenCV), for both programs.
-add_library(socnav_face_finder STATIC app/face_finder_setup.cpp)
-target_link_libraries(socnav_face_finder PUBLIC socnav::firmware PRIVATE socnav_loop_options)
-target_include_directories(socnav_face_finder PUBLIC app)
-socnav_link_optional(socnav_face_finder SOCNAV_WITH_OPENCV socnav::perception_vision SOCNAV_HAS_OPENCV)
+add_library(socnav_camera_finders STATIC app/camera_finders.cpp)
+target_link_libraries(socnav_camera_finders PUBLIC socnav::firmware PRIVATE socnav_loop_options)
+target_include_directories(socnav_camera_finders PUBLIC app)
+socnav_link_optional(socnav_camera_finders SOCNAV_WITH_OPENCV socnav::perception_vision SOCNAV_HAS_OPENCV)
 
 # The robot program: the loop on the configured devices.
 add_executable(socnav_fw app/socnav_fw.cpp)
-target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_face_finder
+target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_camera_finders
                                         socnav_loop_options)
 socnav_link_optional(socnav_fw SOCNAV_WITH_OPENNI2 socnav::xtion SOCNAV_HAS_XTION)
 
@@ -67,7 +67,7 @@ target_link_libraries(socnav_ctl PRIVATE socnav::drivers socnav_cli socnav_loop_
 
 # The firmware on the simulated world.
 add_executable(socnav_sim app/socnav_sim.cpp)
-target_link_libraries(socnav_sim PRIVATE socnav::sim_session socnav_cli socnav_face_finder
+target_link_libraries(socnav_sim PRIVATE socnav::sim_session socnav_cli socnav_camera_finders
                                          socnav_loop_options)
 
 # The evaluation and diagnostic tools.

@@ -4,6 +4,7 @@
 # on every target.
 socnav_add_library(perception
   src/awareness.cpp
+  src/depth_median.cpp
   src/depth_person_finder.cpp
   src/blazeface_decoder.cpp
   src/eye_centre.cpp
@@ -11,11 +12,12 @@ socnav_add_library(perception
   src/face_gaze.cpp
   src/gaze_rule.cpp
   src/grey_image.cpp
-  src/gaze_worker.cpp
+  src/camera_worker.cpp
   src/head_gaze.cpp
   src/leg_classifier.cpp
   src/leg_classifier_model.cpp
   src/segment_features.cpp
+  src/sliced_person_search.cpp
   src/yolo_decoder.cpp
   src/free_space_grid.cpp
   src/laser_people.cpp

@@ -59,11 +59,12 @@ socnav_add_test(perception_tests
     unit/perception/eye_centre_test.cpp
     unit/perception/free_space_grid_test.cpp
     unit/perception/gaze_rule_test.cpp
-    unit/perception/gaze_worker_test.cpp
+    unit/perception/camera_worker_test.cpp
     unit/perception/head_gaze_test.cpp
     unit/perception/leg_detector_test.cpp
     unit/perception/measurement_fusion_test.cpp
     unit/perception/person_tracker_test.cpp
+    unit/perception/sliced_person_search_test.cpp
     unit/perception/yolo_decoder_test.cpp
   LIBS socnav::perception socnav::perception_eval socnav::hal_sim)
 
@@ -82,6 +83,7 @@ if(SOCNAV_WITH_OPENCV)
     SOURCES
       unit/vision/face_detector_test.cpp
       unit/vision/face_finder_test.cpp
+      unit/vision/person_finder_test.cpp
     LIBS socnav::perception_vision socnav::hal_sim)
 endif()
 

@@ -10,8 +10,8 @@
 #include <memory>
 #include <string_view>
 
+#include "camera_finders.hpp"
 #include "cli.hpp"
-#include "face_finder_setup.hpp"
 #include "socnav/drivers/hokuyo/hokuyo_lidar.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #if SOCNAV_HAS_XTION
@@ -58,8 +58,9 @@ fw::DryRunBase g_dry_run_base(g_clock);
 // no camera), the dry-run base. The command link is dropped at start-up when the configuration
 // turns it off; the camera is set at start-up when one is configured.
 fw::RobotIo g_io{&g_lidar, nullptr, nullptr, &g_dry_run_base, &g_clock, &g_clock, &g_command_link};
-// Made before the firmware, so that it outlives the gaze worker that uses it.
+// Made before the firmware, so that they outlive the camera worker that uses them.
 std::unique_ptr<socnav::perception::FaceFinder> g_face_finder;
+std::unique_ptr<socnav::perception::ImagePersonFinder> g_people_finder;
 fw::Firmware g_firmware(g_io);
 #if SOCNAV_HAS_XTION
 std::unique_ptr<drivers::xtion::XtionCamera> g_camera;  // opened once at start-up
@@ -242,8 +243,23 @@ int main(int argc, char** argv) {
     return kExitConfig;
   }
   g_face_finder = std::move(face_finder.value());
+  if (!perception.yolo_model.empty()) {
+    perception.yolo_model = beside_config(config_path, perception.yolo_model);
+  }
+  if (!perception.yolo_weights.empty()) {
+    perception.yolo_weights = beside_config(config_path, perception.yolo_weights);
+  }
+  auto people_finder = socnav::app::make_people_finder(perception);
+  if (!people_finder) {
+    std::fprintf(stderr, "socnav_fw: perception.people_search.finder: %s\n",
+                 people_finder.error().message.c_str());
+    return kExitConfig;
+  }
+  g_people_finder = std::move(people_finder.value());
   g_io.face_finder = g_face_finder.get();
-  g_io.face_finder_on_thread = true;  // cv::dnn allocates, and takes milliseconds a head
+  g_io.image_people = g_people_finder.get();
+  // cv::dnn and HOG allocate, and take milliseconds a head or tens a slice: off the loop's thread.
+  g_io.camera_work_on_thread = true;
   if (auto status = g_firmware.init(config); !status) {
     std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
     return kExitConfig;

@@ -12,8 +12,8 @@
 #include <cstring>
 #include <memory>
 
+#include "camera_finders.hpp"
 #include "cli.hpp"
-#include "face_finder_setup.hpp"
 #include "socnav/drivers/net/ipv4.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
 #include "socnav/firmware/config_file.hpp"
@@ -64,8 +64,9 @@ void request_stop(int) {
 socnav::drivers::udp::UdpCommandLink g_command_link;
 
 // Static storage: the session holds the world, the firmware and their buffers.
-// Made before the session, so that it outlives the gaze stage that uses it.
+// Made before the session, so that they outlive the camera worker that uses them.
 std::unique_ptr<socnav::perception::FaceFinder> g_face_finder;
+std::unique_ptr<socnav::perception::ImagePersonFinder> g_people_finder;
 fw::SimSession g_session;
 std::array<fw::SimRunResult, kMaxRuns> g_results;
 
@@ -209,8 +210,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   g_face_finder = std::move(face_finder.value());
+  if (config.perception.people_finder != fw::PeopleFinderKind::kCameraModel) {
+    auto people_finder = socnav::app::make_people_finder(config.perception);
+    if (!people_finder) {
+      std::fprintf(stderr, "socnav_sim: perception.people_search.finder: %s\n",
+                   people_finder.error().message.c_str());
+      return 2;
+    }
+    g_people_finder = std::move(people_finder.value());
+  }
   if (auto status = g_session.init(config, command != nullptr ? &g_command_link : nullptr,
-                                   g_face_finder.get());
+                                   g_face_finder.get(), g_people_finder.get());
       !status) {
     std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
     return 2;

@@ -26,7 +26,7 @@ devices:
     command_timeout_ms: 150
 
 # Eye contact judged from the Xtion's own frames (the persons and gaze stages), with BlazeFace
-# finding the face in each head on the gaze worker's thread (toolchain/install-deps.sh installs
+# finding the face in each head on the camera worker's thread (toolchain/install-deps.sh installs
 # the model).
 perception:
   camera_people: vision

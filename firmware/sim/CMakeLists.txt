@@ -1,4 +1,5 @@
 socnav_add_library(sim_session
+  src/camera_model_person_finder.cpp
   src/navigation_summary.cpp
   src/run_svg.cpp
   src/sim_lidar_link.cpp

@@ -170,6 +170,15 @@ void visit_config(Config& c, ConfigVisitor& v) {
          "a face detector in the head's box, on a thread of its own on the robot");
   v.text("perception.gaze.face_model", c.perception.face_model,
          "the face finder's model file (BlazeFace ONNX or Haar XML); empty: the installed one");
+  choice(v, "perception.people_search.finder", c.perception.people_finder,
+         "the camera's own search for people the laser does not see: none; hog or yolo (built "
+         "with OpenCV); camera_model (socnav_sim only: the camera model stands in for a detector)");
+  v.u32("perception.people_search.slices", c.perception.people_search_slices, 1, 16,
+        "one vertical slice of each frame is searched: the whole view every this many frames");
+  v.text("perception.people_search.yolo_model", c.perception.yolo_model,
+         "yolo: the network, a Darknet .cfg (with yolo_weights) or an .onnx");
+  v.text("perception.people_search.yolo_weights", c.perception.yolo_weights,
+         "yolo: the Darknet weights for a .cfg; empty for ONNX");
 
   v.u32("sim.physics_step_us", c.sim.physics_step_us, 1'000, 50'000,
         "integration step of the simulated world");
@@ -224,6 +233,17 @@ hal::FixedString<256> cross_check(const Config& c) {
         "perception.gaze.face_finder = %s is the vision stages' finder: set "
         "perception.camera_people to vision, or the face finder to head_box",
         name_of(c.perception.face_finder).data());
+  } else if (c.perception.people_finder != PeopleFinderKind::kNone &&
+             c.perception.camera_people != CameraPeopleSource::kVision) {
+    problem.format(
+        "perception.people_search.finder = %s is the vision stages' search: set "
+        "perception.camera_people to vision, or the finder to none",
+        name_of(c.perception.people_finder).data());
+  } else if (c.perception.people_finder == PeopleFinderKind::kYolo &&
+             c.perception.yolo_model.empty()) {
+    problem.assign(
+        "perception.people_search.finder = yolo needs perception.people_search.yolo_model (no "
+        "network ships with the firmware)");
   }
   return problem;
 }

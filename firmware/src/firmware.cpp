@@ -105,10 +105,14 @@ hal::Status Firmware::init(const Config& config) {
                    static_cast<float>(config.perception.gaze_centre_height)};
   vision.camera_timeout_ms = config.supervisor.camera_timeout_ms;
   persons_.configure(vision);
-  gaze_.configure(vision, io_.face_finder,
-                  io_.face_finder != nullptr && io_.face_finder_on_thread
-                      ? perception::GazeWorkerMode::kThread
-                      : perception::GazeWorkerMode::kInline);
+  perception::CameraWorkerSetup worker;
+  worker.face_finder = io_.face_finder;
+  worker.people = io_.image_people;
+  worker.search.slices = config.perception.people_search_slices;
+  const bool learned = io_.face_finder != nullptr || io_.image_people != nullptr;
+  worker.mode = learned && io_.camera_work_on_thread ? perception::CameraWorkerMode::kThread
+                                                     : perception::CameraWorkerMode::kInline;
+  gaze_.configure(vision, worker);
   const CameraPeople& camera_people = config.perception.camera_people == CameraPeopleSource::kVision
                                           ? gaze_.people()
                                           : snapshot_.camera_people;

@@ -23,13 +23,16 @@ void PersonsStage::run(const CycleContext&) {
   has_boxes_ = true;
 }
 
-void GazeStage::configure(const VisionConfig& config, perception::FaceFinder* finder,
-                          perception::GazeWorkerMode mode) {
+void GazeStage::configure(const VisionConfig& config, perception::CameraWorkerSetup worker) {
   config_ = config;
-  finder_name_ = finder != nullptr ? finder->name() : "head box";
-  worker_.start(mode, finder, config.centre);
+  worker.centre = config.centre;
+  worker.camera_height_m = config.camera_height_m;
+  face_finder_name_ = worker.face_finder != nullptr ? worker.face_finder->name() : "head box";
+  people_finder_name_ = worker.people != nullptr ? worker.people->name() : "none";
+  worker_.start(worker);
   reset();
   heads_judged_ = heads_seen_ = 0;
+  camera_only_people_ = slices_searched_ = search_failures_ = people_without_depth_ = 0;
   judgement_heap_max_ = 0;
   judgement_cpu_max_ns_ = 0;
 }
@@ -41,6 +44,7 @@ void GazeStage::reset() {
   submitted_any_ = false;
   // A judgement of the run before is not this run's: drop it.
   (void)worker_.take();
+  worker_.reset();
 }
 
 void GazeStage::run(const CycleContext& ctx) {
@@ -53,9 +57,13 @@ void GazeStage::run(const CycleContext& ctx) {
     submitted_frame_ = frame.sequence;
     worker_.submit(frame, persons_.boxes().span());
   }
-  if (const perception::GazeJudgement* j = worker_.take()) {
+  if (const perception::CameraJudgement* j = worker_.take()) {
     judgement_heap_max_ = std::max(judgement_heap_max_, j->heap_allocations);
     judgement_cpu_max_ns_ = std::max(judgement_cpu_max_ns_, j->cpu_ns);
+    camera_only_people_ += j->boxes.size() - j->laser_boxes;
+    slices_searched_ = j->slices_searched;
+    search_failures_ = j->search_failures;
+    people_without_depth_ = j->people_without_depth;
     detected_.stamp_ns = j->stamp_ns;
     detected_.people.clear();
     for (std::size_t i = 0; i < j->boxes.size(); ++i) {
@@ -82,8 +90,13 @@ void GazeStage::run(const CycleContext& ctx) {
 GazeReport GazeStage::report() const {
   GazeReport r;
   r.wired = true;
-  r.face_finder = finder_name_;
-  r.on_worker_thread = worker_.mode() == perception::GazeWorkerMode::kThread;
+  r.face_finder = face_finder_name_;
+  r.people_finder = people_finder_name_;
+  r.slices_searched = slices_searched_;
+  r.search_failures = search_failures_;
+  r.camera_only_people = camera_only_people_;
+  r.people_without_depth = people_without_depth_;
+  r.on_worker_thread = worker_.mode() == perception::CameraWorkerMode::kThread;
   r.frames_judged = worker_.judged();
   r.frames_superseded = worker_.superseded();
   r.heads_seen = heads_seen_;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "socnav/perception/depth_median.hpp"
+
 namespace socnav::perception {
 
 void DepthPersonFinder::find(const hal::RgbdFrame& frame, float camera_height_m,
@@ -68,25 +70,11 @@ bool DepthPersonFinder::find_one(const hal::RgbdFrame& frame, float camera_heigh
   if (top_height - (cut_below ? 0.0f : bottom_height) < config_.min_height_m) return false;
 
   box.body = {left, top, right - left + 1, bottom - top + 1};
-  // The median depth over the central third of the box, rows and columns subsampled to fit.
-  const int bx0 = left + (right - left + 1) / 3, bx1 = right - (right - left + 1) / 3;
-  const int by0 = top + (bottom - top + 1) / 3, by1 = bottom - (bottom - top + 1) / 3;
-  const int area = std::max(1, (bx1 - bx0 + 1) * (by1 - by0 + 1));
-  const int stride = std::max(
-      1, static_cast<int>(std::ceil(std::sqrt(static_cast<float>(area) / depth_samples_.size()))));
-  std::size_t n = 0;
-  for (int v = by0; v <= by1; v += stride) {
-    for (int u = bx0; u <= bx1 && n < depth_samples_.size(); u += stride) {
-      const std::int32_t d = frame.depth_mm[static_cast<std::size_t>(v * w + u)];
-      if (d != hal::RgbdFrame::kNoDepth && d >= near_mm && d <= far_mm) {
-        depth_samples_[n++] = static_cast<std::uint16_t>(d);
-      }
-    }
-  }
-  if (n == 0) return false;
-  std::nth_element(depth_samples_.begin(), depth_samples_.begin() + n / 2,
-                   depth_samples_.begin() + n);
-  const float depth_m = 1e-3f * depth_samples_[n / 2];
+  // The median depth over the central third of the box.
+  const std::uint16_t median_mm =
+      median_depth_mm(frame, central_third(box.body), near_mm, far_mm, depth_samples_);
+  if (median_mm == 0) return false;
+  const float depth_m = 1e-3f * median_mm;
   const float centre_u = 0.5f * static_cast<float>(left + right);
   const float lateral = (k.cx_px - centre_u) * depth_m / k.fx_px;
   box.bearing_rad = std::atan2(lateral, depth_m);

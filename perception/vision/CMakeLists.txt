@@ -5,7 +5,9 @@
 socnav_add_library(perception_vision
   src/blazeface_detector.cpp
   src/detector_face_finder.cpp
+  src/detector_person_finder.cpp
   src/face_detector.cpp
+  src/frame_image.cpp
   src/haar_face_detector.cpp
   src/hog_person_detector.cpp
   src/tiled_face_search.cpp
@@ -13,6 +15,7 @@ socnav_add_library(perception_vision
 target_link_libraries(socnav_perception_vision PUBLIC socnav::perception ${OpenCV_LIBS})
 target_include_directories(socnav_perception_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_source_files_properties(src/blazeface_detector.cpp src/detector_face_finder.cpp
+                            src/detector_person_finder.cpp src/frame_image.cpp
                             src/face_detector.cpp src/haar_face_detector.cpp
                             src/hog_person_detector.cpp src/yolo_person_detector.cpp
                             PROPERTIES COMPILE_OPTIONS "-fexceptions;-frtti")

@@ -4,7 +4,8 @@
 # track stages run every cycle, a goal sent over the channel is planned and its commands are
 # logged, and SIGTERM ends it with exit 0 and a report.
 # With CAMERA dummy, the camera is OpenNI2's Dummy device and the vision stages run on its frames,
-# with BlazeFace as the face finder on the gaze worker's thread.
+# with BlazeFace as the face finder and HOG searching the frames in slices, on the camera worker's
+# thread.
 #   check_socnav_fw_robot.sh SOCNAV_FW SOCNAV_CTL SCIP_EMULATOR LIDAR_PORT COMMAND_PORT MAP WORKDIR [CAMERA]
 set -u
 fw=$1 ctl=$2 emulator=$3 lidar_port=$4 port=$5 map=$6 work=$7 camera=${8:-none}
@@ -13,7 +14,7 @@ fail() { echo "FAIL: $*"; echo "--- socnav_fw:"; cat "$work/fw.log"; exit 1; }
 
 if [ "$camera" = dummy ]; then
   camera_yaml='{driver: openni2, uri: "Dummy"}'
-  vision_yaml='perception: {camera_people: vision, gaze: {face_finder: blazeface}}'
+  vision_yaml='perception: {camera_people: vision, gaze: {face_finder: blazeface}, people_search: {finder: hog}}'
 else
   camera_yaml='{driver: none}'
   vision_yaml=''
@@ -71,12 +72,14 @@ if sys.argv[2] == "dummy":  # a frame every cycle at 30 Hz: persons and gaze run
     for name in ("persons", "gaze"):
         assert stages[name]["count"] >= cycles // 2, (name, stages[name]["count"], cycles)
         assert stages[name]["heap_allocations"] == 0, (name, stages[name])
-    # OpenNI2 is read on the driver's own thread, and the face finder runs on the gaze worker's:
+    # OpenNI2 is read on the driver's own thread, and the face finder runs on the camera worker's:
     # the loop's thread stays off the heap.
     assert r["memory"]["heap_allocations_after_init"] == 0, r["memory"]
     gaze = r["timing"]["gaze"]
     assert gaze["face_finder"] == "blazeface" and gaze["on_worker_thread"], gaze
     assert gaze["frames_judged"] > 0, gaze
+    assert gaze["people_finder"] == "hog" and gaze["slices_searched"] > 0, gaze
+    assert gaze["search_failures"] == 0, gaze
 assert r["commands"]["executed"] >= 5 and r["commands"]["refused"] == 1, r["commands"]
 assert r["base"]["moving_commands"] > 0, r["base"]
 assert r["lidar"]["scans_used"] >= cycles - 2, r["lidar"]

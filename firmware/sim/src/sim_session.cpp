@@ -28,10 +28,15 @@ SimSession::SimSession()
       firmware_(io_) {}
 
 hal::Status SimSession::init(const Config& config, hal::CommandLink* operator_link,
-                             perception::FaceFinder* face_finder) {
+                             perception::FaceFinder* face_finder,
+                             perception::ImagePersonFinder* people_finder) {
   io_.command = operator_link != nullptr ? operator_link : &command_link_;
   io_.face_finder = face_finder;
-  io_.face_finder_on_thread = false;
+  camera_model_people_.set_camera_height_m(config.robot.camera_height_m);
+  io_.image_people = config.perception.people_finder == PeopleFinderKind::kCameraModel
+                         ? &camera_model_people_
+                         : people_finder;
+  io_.camera_work_on_thread = false;
   // With the vision stages the camera model's people list (and its truth of eye contact) stays
   // out of the loop: only the frames go in.
   io_.people = config.perception.camera_people == CameraPeopleSource::kVision

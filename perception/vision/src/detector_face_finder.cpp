@@ -4,19 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgproc.hpp>
+
+#include "socnav/perception/vision/frame_image.hpp"
 
 namespace socnav::perception::vision {
 
 DetectorFaceFinder::DetectorFaceFinder(std::unique_ptr<FaceDetector> detector, float margin)
-    : detector_(std::move(detector)), margin_(margin) {
-  bgr_.create(hal::RgbdFrame::kMaxHeightPx, hal::RgbdFrame::kMaxWidthPx, CV_8UC3);
-}
+    : detector_(std::move(detector)), margin_(margin), bgr_(make_frame_buffer()) {}
 
 bool DetectorFaceFinder::find(const hal::RgbdFrame& frame, const PixelRect& head,
                               FaceObservation& face) {
-  const int w = frame.intrinsics.width_px, h = frame.intrinsics.height_px;
-  if (head.empty() || w <= 0 || h <= 0 || w > bgr_.cols || h > bgr_.rows) return false;
+  if (head.empty()) return false;
   // The square searched: the head's larger side plus the margin all round, on the head's centre.
   const float cx = static_cast<float>(head.x) + 0.5f * static_cast<float>(head.width);
   const float cy = static_cast<float>(head.y) + 0.5f * static_cast<float>(head.height);
@@ -24,16 +22,11 @@ bool DetectorFaceFinder::find(const hal::RgbdFrame& frame, const PixelRect& head
       std::lround(static_cast<float>(std::max(head.width, head.height)) * (1.0f + 2.0f * margin_)));
   const PixelRect square{static_cast<int>(std::lround(cx - 0.5f * side)),
                          static_cast<int>(std::lround(cy - 0.5f * side)), side, side};
-  const cv::Rect inside =
-      cv::Rect(square.x, square.y, square.width, square.height) & cv::Rect(0, 0, w, h);
-  if (inside.empty()) return false;
   try {
-    // The frame's RGB, read in place (OpenCV's header is not const-correct; nothing writes it).
-    const cv::Mat rgb(h, w, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-    cv::Mat bgr = bgr_(cv::Rect(0, 0, w, h));
-    cv::Mat into = bgr(inside);
-    cv::cvtColor(rgb(inside), into, cv::COLOR_RGB2BGR);
     // Outside the frame the detector sees black, as it does past its own input's edge.
+    const cv::Mat bgr =
+        bgr_region(frame, cv::Rect(square.x, square.y, square.width, square.height), bgr_);
+    if (bgr.empty()) return false;
     if (!detector_->detect(bgr, square, faces_)) {
       ++failures_;
       return false;

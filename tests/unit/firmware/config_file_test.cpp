@@ -103,6 +103,22 @@ TEST(ConfigFile, AFaceFinderBelongsToTheVisionStages) {
   EXPECT_EQ(c.value().perception.face_finder, FaceFinderKind::kHaar);
 }
 
+TEST(ConfigFile, ThePeopleSearchBelongsToTheVisionStagesAndYoloNeedsItsNetwork) {
+  std::string m = message_of("perception:\n  people_search: {finder: hog}\n");
+  EXPECT_NE(m.find("set perception.camera_people to vision"), std::string::npos) << m;
+  m = message_of(
+      "perception: {camera_people: vision, people_search: {finder: yolo}}\n"
+      "devices: {camera: {driver: sim}}\n");
+  EXPECT_NE(m.find("needs perception.people_search.yolo_model"), std::string::npos) << m;
+  auto c = load_config_text(
+      "perception: {camera_people: vision, people_search: {finder: hog, slices: 6}}\n"
+      "devices: {camera: {driver: sim}}\n",
+      "robot.yaml");
+  ASSERT_TRUE(c) << c.error().message.c_str();
+  EXPECT_EQ(c.value().perception.people_finder, PeopleFinderKind::kHog);
+  EXPECT_EQ(c.value().perception.people_search_slices, 6u);
+}
+
 TEST(ConfigFile, AMissingFileIsAnError) {
   auto result = load_config_file("/nonexistent/socnav.yaml");
   ASSERT_FALSE(result);

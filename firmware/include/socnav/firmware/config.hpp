@@ -115,10 +115,18 @@ struct PerceptionConfig {
   double gaze_centre_width = 0.3;
   double gaze_centre_height = 0.6;
   // The face in each head's box. head_box needs no model and runs in the stage; blazeface and
-  // haar run on the gaze worker's thread on the robot (inline in simulation).
+  // haar run on the camera worker's thread on the robot (inline in simulation).
   FaceFinderKind face_finder = FaceFinderKind::kHeadBox;
   // The finder's model: BlazeFace's ONNX file or the cascade's XML; empty: the installed one.
   ConfigText face_model{""};
+  // The camera's own search for people the laser does not see: one vertical slice of each frame,
+  // the whole view every people_search_slices frames (on the camera worker's thread on the
+  // robot). A person it finds and depth confirms starts a track anywhere.
+  PeopleFinderKind people_finder = PeopleFinderKind::kNone;
+  std::uint32_t people_search_slices = 4;
+  // yolo: the network (Darknet .cfg with its .weights, or .onnx with no weights).
+  ConfigText yolo_model{""};
+  ConfigText yolo_weights{""};
 };
 
 struct DeviceConfig {

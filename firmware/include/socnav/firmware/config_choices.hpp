@@ -22,6 +22,10 @@ enum class CameraPeopleSource : std::uint8_t { kDetector, kVision };
 // How the gaze stage finds a face in a head's box: the box itself (its proportions place the
 // eyes), BlazeFace through cv::dnn, or OpenCV's Haar cascade. The learned two need OpenCV.
 enum class FaceFinderKind : std::uint8_t { kHeadBox, kBlazeFace, kHaar };
+// The camera's own search for people, by their look, over the frame in slices: none (the camera
+// confirms the laser's people only), OpenCV's HOG, a YOLO network the user gives, or (socnav_sim
+// only) the camera model standing in for a detector, which finds nobody on rendered pixels.
+enum class PeopleFinderKind : std::uint8_t { kNone, kHog, kYolo, kCameraModel };
 
 template <typename E>
 struct ChoiceNames;
@@ -52,6 +56,10 @@ struct ChoiceNames<CameraPeopleSource> {
 template <>
 struct ChoiceNames<FaceFinderKind> {
   static constexpr std::array<std::string_view, 3> names = {"head_box", "blazeface", "haar"};
+};
+template <>
+struct ChoiceNames<PeopleFinderKind> {
+  static constexpr std::array<std::string_view, 4> names = {"none", "hog", "yolo", "camera_model"};
 };
 template <>
 struct ChoiceNames<perception::AwarenessMode> {

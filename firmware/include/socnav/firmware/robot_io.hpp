@@ -8,6 +8,7 @@
 #include "socnav/hal/people_detector.hpp"
 #include "socnav/hal/rgbd_camera.hpp"
 #include "socnav/perception/head_gaze.hpp"
+#include "socnav/perception/image_person_finder.hpp"
 
 namespace socnav::firmware {
 
@@ -19,11 +20,14 @@ struct RobotIo {
   const hal::Clock* world_clock = nullptr;   // the robot's time: monotonic, or virtual in sim
   const hal::Clock* timing_clock = nullptr;  // always the real monotonic clock
   hal::CommandLink* command = nullptr;       // optional: the operator's channel
-  // Optional: the gaze stage's face finder (BlazeFace on the robot); without one the head box
-  // from depth stands for the face. A finder that allocates or takes milliseconds is run on the
-  // gaze worker's own thread; in virtual time (simulation) it runs inline, for repeatable runs.
+  // Optional: the camera path's learned finders. Faces (BlazeFace on the robot): without one the
+  // head box from depth stands for the face. People by their look (HOG or YOLO), searched over
+  // the frame in slices: without one the camera confirms the laser's people only. Finders that
+  // allocate or take milliseconds run on the camera worker's own thread; in virtual time
+  // (simulation) inline, for repeatable runs.
   perception::FaceFinder* face_finder = nullptr;
-  bool face_finder_on_thread = false;
+  perception::ImagePersonFinder* image_people = nullptr;
+  bool camera_work_on_thread = false;
 
   bool complete() const {
     return lidar != nullptr && base != nullptr && world_clock != nullptr && timing_clock != nullptr;

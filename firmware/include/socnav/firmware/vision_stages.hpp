@@ -5,17 +5,18 @@
 // C(R) rule. Their output is the cycle's CameraPeople, which `track` fuses with the laser's and
 // `awareness` integrates, exactly as it does the people a detector delivers.
 // Both run on a new frame only; the people stay valid while the frame is within the camera's
-// timeout. No heap on the loop's thread: fixed buffers throughout. With a learned face finder the
-// judging runs on the gaze worker's thread, and the people of a frame reach `track` when it is
-// judged, a cycle or so later (gaze_worker.hpp).
+// timeout. No heap on the loop's thread: fixed buffers throughout. `gaze` hands each frame to the
+// camera worker, which also runs the camera's own sliced search for people the laser missed;
+// with learned finders it runs on its own thread, and the people of a frame reach `track` when
+// it is judged, a cycle or so later (camera_worker.hpp).
 #include <array>
 
 #include "socnav/firmware/camera_people.hpp"
 #include "socnav/firmware/gaze_report.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stage_hook.hpp"
+#include "socnav/perception/camera_worker.hpp"
 #include "socnav/perception/depth_person_finder.hpp"
-#include "socnav/perception/gaze_worker.hpp"
 #include "socnav/perception/laser_people.hpp"
 
 namespace socnav::firmware {
@@ -58,9 +59,9 @@ class GazeStage final : public StageHook {
  public:
   GazeStage(const SensorSnapshot& snapshot, const PersonsStage& persons)
       : snapshot_(snapshot), persons_(persons) {}
-  // Judges with `finder` (nullptr: the head box is the face), on the worker's thread or inline.
-  void configure(const VisionConfig& config, perception::FaceFinder* finder = nullptr,
-                 perception::GazeWorkerMode mode = perception::GazeWorkerMode::kInline);
+  // The camera worker's finders and mode come in `worker` (its centre and camera height are
+  // taken from `config`).
+  void configure(const VisionConfig& config, perception::CameraWorkerSetup worker = {});
   // A new run: no people until a frame of it is judged.
   void reset();
   void run(const CycleContext& ctx) override;
@@ -69,15 +70,20 @@ class GazeStage final : public StageHook {
   // Heads judged (eyes found in view) and heads seen, since configure().
   std::uint64_t heads_judged() const { return heads_judged_; }
   std::uint64_t heads_seen() const { return heads_seen_; }
-  const perception::GazeWorker& worker() const { return worker_; }
+  const perception::CameraWorker& worker() const { return worker_; }
   GazeReport report() const;
 
  private:
   const SensorSnapshot& snapshot_;
   const PersonsStage& persons_;
   VisionConfig config_;
-  perception::GazeWorker worker_;
-  const char* finder_name_ = "head box";
+  perception::CameraWorker worker_;
+  const char* face_finder_name_ = "head box";
+  const char* people_finder_name_ = "none";
+  std::uint64_t camera_only_people_ = 0;
+  std::uint64_t slices_searched_ = 0;
+  std::uint64_t search_failures_ = 0;
+  std::uint64_t people_without_depth_ = 0;
   std::uint64_t judgement_heap_max_ = 0;
   hal::TimeNs judgement_cpu_max_ns_ = 0;
   hal::DetectedPeople detected_;

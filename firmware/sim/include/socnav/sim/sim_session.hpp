@@ -15,6 +15,7 @@
 #include "socnav/hal/sim/sim_world.hpp"
 #include "socnav/hal/static_vector.hpp"
 #include "socnav/perception/awareness.hpp"
+#include "socnav/sim/camera_model_person_finder.hpp"
 #include "socnav/sim/sim_lidar_link.hpp"
 #include "socnav/sim/wait_distance.hpp"
 
@@ -74,10 +75,12 @@ class SimSession {
   // `operator_link`: the command channel the operator uses (socnav_sim --realtime --command);
   // without one, each run's goal is posted on an in-memory link. Either way goals reach the
   // firmware through its command channel, as on the robot.
-  // `face_finder`: the gaze stage's, when perception.gaze.face_finder names a learned one; it is
-  // run inline (virtual time), so that a run repeats exactly.
+  // `face_finder` and `people_finder`: the learned ones the configuration names (the camera
+  // model's stand-in for a person detector is the session's own). They run inline (virtual
+  // time), so that a run repeats exactly.
   hal::Status init(const Config& config, hal::CommandLink* operator_link = nullptr,
-                   perception::FaceFinder* face_finder = nullptr);
+                   perception::FaceFinder* face_finder = nullptr,
+                   perception::ImagePersonFinder* people_finder = nullptr);
   // Loads a map_server map for the runs on it (initialisation).
   hal::Result<planner::LoadedMap> load_map_file(const char* yaml_path);
   // A scenario on the loaded map: the start and goal in the map's frame, nobody about.
@@ -115,6 +118,7 @@ class SimSession {
   hal::MonotonicClock timing_clock_;
   hal::sim::SimWorld world_;
   SimLidarLink lidar_link_{world_};
+  CameraModelPersonFinder camera_model_people_{world_.camera()};
   hal::sim::MemoryCommandLink command_link_;
   RobotIo io_;
   Firmware firmware_;

@@ -2,7 +2,7 @@
 // A face detector as the gaze stage's face finder: the face inside a head's box from depth. The
 // head is searched with a margin round it (BlazeFace learnt faces with some context), in a BGR
 // copy of that square alone, and the face nearest the head's centre is the head's face. It runs
-// on the gaze worker's thread: cv::dnn allocates on every call.
+// on the camera worker's thread: cv::dnn allocates on every call.
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>

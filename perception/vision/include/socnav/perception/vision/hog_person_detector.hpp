@@ -20,13 +20,23 @@ struct PersonDetection {
 inline constexpr std::size_t kMaxPersonDetections = 16;
 using PersonDetections = hal::StaticVector<PersonDetection, kMaxPersonDetections>;
 
-class HogPersonDetector {
+// The one interface of the person detectors (HOG here, YOLO beside it).
+class PersonDetector {
  public:
-  HogPersonDetector();
+  virtual ~PersonDetector() = default;
   // People inside `roi` of the BGR image (the whole image when roi covers it). False on an
   // OpenCV error (kept in last_error()).
-  bool detect(const cv::Mat& bgr, const PixelRect& roi, PersonDetections& out);
-  const char* last_error() const { return error_; }
+  virtual bool detect(const cv::Mat& bgr, const PixelRect& roi, PersonDetections& out) = 0;
+  virtual const char* name() const = 0;
+  virtual const char* last_error() const = 0;
+};
+
+class HogPersonDetector final : public PersonDetector {
+ public:
+  HogPersonDetector();
+  bool detect(const cv::Mat& bgr, const PixelRect& roi, PersonDetections& out) override;
+  const char* name() const override { return "hog"; }
+  const char* last_error() const override { return error_; }
 
  private:
   cv::HOGDescriptor hog_;

@@ -24,12 +24,13 @@ struct YoloConfig {
   float nms_iou = 0.45f;
 };
 
-class YoloPersonDetector {
+class YoloPersonDetector final : public PersonDetector {
  public:
   static hal::Result<std::unique_ptr<YoloPersonDetector>> load(const YoloConfig& config);
   // People inside `roi` of the BGR image, in its pixels. False on an OpenCV error.
-  bool detect(const cv::Mat& bgr, const PixelRect& roi, PersonDetections& out);
-  const char* last_error() const { return error_.c_str(); }
+  bool detect(const cv::Mat& bgr, const PixelRect& roi, PersonDetections& out) override;
+  const char* name() const override { return "yolo"; }
+  const char* last_error() const override { return error_.c_str(); }
 
  private:
   YoloPersonDetector() = default;
