@@ -248,6 +248,114 @@ TEST(YoloPersonDetector, DecodesAGeneratedDarknetNetwork) {
   EXPECT_TRUE(people.empty());
 }
 
+// The protobuf wire format, as much of it as an ONNX file needs: varints, length-delimited
+// fields (strings, bytes, nested messages), packed int64s.
+struct Proto {
+  std::string bytes;
+  Proto& varint(std::uint64_t v) {
+    for (; v >= 0x80; v >>= 7) bytes.push_back(static_cast<char>((v & 0x7f) | 0x80));
+    bytes.push_back(static_cast<char>(v));
+    return *this;
+  }
+  Proto& integer(int field, std::int64_t v) {
+    return varint(static_cast<std::uint64_t>(field) << 3).varint(static_cast<std::uint64_t>(v));
+  }
+  Proto& text(int field, const std::string& v) {
+    varint((static_cast<std::uint64_t>(field) << 3) | 2).varint(v.size());
+    bytes += v;
+    return *this;
+  }
+  Proto& message(int field, const Proto& m) { return text(field, m.bytes); }
+};
+
+// A tensor type of `dims` (elem_type 1: float).
+Proto tensor_value(const std::string& name, std::initializer_list<std::int64_t> dims) {
+  Proto shape;
+  for (std::int64_t d : dims) shape.message(1, Proto().integer(1, d));
+  const Proto tensor = Proto().integer(1, 1).message(2, shape);
+  return Proto().text(1, name).message(2, Proto().message(1, tensor));
+}
+
+Proto initializer(const std::string& name, std::initializer_list<std::int64_t> dims, int type,
+                  const void* data, std::size_t size) {
+  Proto t;
+  for (std::int64_t d : dims) t.integer(1, d);
+  t.integer(2, type).text(8, name).text(9, std::string(static_cast<const char*>(data), size));
+  return t;
+}
+
+Proto ints_attribute(const std::string& name, std::initializer_list<std::int64_t> values) {
+  Proto a;
+  a.text(1, name);
+  for (std::int64_t v : values) a.integer(8, v);
+  return a.integer(20, 7);  // INTS
+}
+
+// The same trick in ONNX, written out by the test: an 8 x 8 input, one 8 x 8 convolution to two
+// rows of (x, y, w, h, objectness, person, other) as an export gives them (input pixels, scores
+// already squashed), reshaped to [1, 2, 7]. Row 0: a 2 x 2 px box at (5.5, 2.5), objectness 0.9
+// times the red at column 5, row 2, person 0.8. Row 1: objectness 0.9, but the other class.
+std::string tiny_onnx_network() {
+  constexpr int kRows = 2, kValues = 7, kChannels = kRows * kValues;
+  std::array<float, kChannels * 3 * 8 * 8> weights{};
+  weights[((4 * 3 + 0) * 8 + 2) * 8 + 5] = 0.9f;  // row 0's objectness from red at (5, 2)
+  const std::array<float, kChannels> bias{5.5f, 2.5f, 2.0f, 2.0f, 0.0f, 0.8f, 0.0f,
+                                          5.5f, 2.5f, 2.0f, 2.0f, 0.9f, 0.0f, 0.9f};
+  const std::array<std::int64_t, 3> shape{1, kRows, kValues};
+  Proto graph;
+  graph
+      .message(1, Proto()
+                      .text(1, "images")
+                      .text(1, "W")
+                      .text(1, "B")
+                      .text(2, "conv")
+                      .text(3, "conv")
+                      .text(4, "Conv")
+                      .message(5, ints_attribute("kernel_shape", {8, 8}))
+                      .message(5, ints_attribute("strides", {8, 8})))
+      .message(1, Proto()
+                      .text(1, "conv")
+                      .text(1, "shape")
+                      .text(2, "output")
+                      .text(3, "reshape")
+                      .text(4, "Reshape"))
+      .text(2, "tiny_yolo")
+      .message(5, initializer("W", {kChannels, 3, 8, 8}, 1, weights.data(), sizeof weights))
+      .message(5, initializer("B", {kChannels}, 1, bias.data(), sizeof bias))
+      .message(5, initializer("shape", {3}, 7, shape.data(), sizeof shape))
+      .message(11, tensor_value("images", {1, 3, 8, 8}))
+      .message(12, tensor_value("output", {1, kRows, kValues}));
+  Proto model;
+  model.integer(1, 7).text(2, "socnav-test").message(7, graph).message(8, Proto().integer(2, 11));
+  const std::string path = testing::TempDir() + "tiny_yolo.onnx";
+  std::ofstream(path, std::ios::binary) << model.bytes;
+  return path;
+}
+
+TEST(YoloPersonDetector, DecodesAGeneratedOnnxNetwork) {
+  const std::string model = tiny_onnx_network();
+  YoloConfig config;
+  config.model = model.c_str();
+  config.input_px = 8;
+  config.classes = 2;
+  auto detector = YoloPersonDetector::load(config);
+  ASSERT_TRUE(detector.ok()) << detector.error().message.c_str();
+  cv::Mat image(8, 8, CV_8UC3, cv::Scalar::all(0));
+  image.at<cv::Vec3b>(2, 5) = cv::Vec3b(0, 0, 255);  // red, in BGR
+  PersonDetections people;
+  ASSERT_TRUE(detector.value()->detect(image, {0, 0, 8, 8}, people));
+  ASSERT_EQ(people.size(), 1u);  // the other class's row is no person
+  EXPECT_EQ(people[0].box.x, 5);
+  EXPECT_EQ(people[0].box.y, 2);
+  EXPECT_EQ(people[0].box.width, 2);
+  EXPECT_EQ(people[0].box.height, 2);
+  EXPECT_NEAR(people[0].score, 0.9 * 0.8, 1e-4);  // objectness times the person's score
+  // A blue pixel there: no objectness, no person.
+  image.at<cv::Vec3b>(2, 5) = cv::Vec3b(255, 0, 0);
+  ASSERT_TRUE(detector.value()->detect(image, {0, 0, 8, 8}, people));
+  EXPECT_TRUE(people.empty());
+}
+
 TEST(YoloPersonDetector, RefusesAMissingOrBrokenModel) {
   YoloConfig missing;
   missing.model = "/nonexistent/yolo.cfg";
