@@ -13,6 +13,8 @@ namespace socnav::app {
 using firmware::FaceFinderKind;
 using firmware::PeopleFinderKind;
 
+namespace {
+
 hal::Result<std::unique_ptr<perception::FaceFinder>> make_face_finder(
     const firmware::PerceptionConfig& p) {
   if (p.face_finder == FaceFinderKind::kHeadBox) {
@@ -37,8 +39,8 @@ hal::Result<std::unique_ptr<perception::FaceFinder>> make_face_finder(
       std::make_unique<vision::DetectorFaceFinder>(std::move(detector)));
 #else
   return hal::Error::make(hal::ErrorCode::kUnavailable,
-                          "perception.gaze.face_finder = %s needs a build with OpenCV "
-                          "(SOCNAV_WITH_OPENCV); set it to head_box",
+                          "%s needs a build with OpenCV (SOCNAV_WITH_OPENCV); set it to "
+                          "head_box",
                           firmware::name_of(p.face_finder).data());
 #endif
 }
@@ -50,8 +52,8 @@ hal::Result<std::unique_ptr<perception::ImagePersonFinder>> make_people_finder(
   }
   if (p.people_finder == PeopleFinderKind::kCameraModel) {
     return hal::Error::make(hal::ErrorCode::kUnavailable,
-                            "perception.people_search.finder = camera_model is the simulator's "
-                            "stand-in (socnav_sim); on the robot use hog or yolo");
+                            "camera_model is the simulator's stand-in (socnav_sim); on the "
+                            "robot use hog or yolo");
   }
 #if SOCNAV_HAS_OPENCV
   namespace vision = perception::vision;
@@ -70,10 +72,29 @@ hal::Result<std::unique_ptr<perception::ImagePersonFinder>> make_people_finder(
       std::make_unique<vision::DetectorPersonFinder>(std::move(detector)));
 #else
   return hal::Error::make(hal::ErrorCode::kUnavailable,
-                          "perception.people_search.finder = %s needs a build with OpenCV "
-                          "(SOCNAV_WITH_OPENCV); set it to none",
+                          "%s needs a build with OpenCV (SOCNAV_WITH_OPENCV); set it to "
+                          "none",
                           firmware::name_of(p.people_finder).data());
 #endif
+}
+
+}  // namespace
+
+hal::Result<CameraFinders> make_camera_finders(const firmware::PerceptionConfig& perception) {
+  CameraFinders finders;
+  auto faces = make_face_finder(perception);
+  if (!faces) {
+    return hal::Error::make(faces.error().code, "perception.gaze.face_finder: %s",
+                            faces.error().message.c_str());
+  }
+  auto people = make_people_finder(perception);
+  if (!people) {
+    return hal::Error::make(people.error().code, "perception.people_search.finder: %s",
+                            people.error().message.c_str());
+  }
+  finders.faces = std::move(faces.value());
+  finders.people = std::move(people.value());
+  return finders;
 }
 
 }  // namespace socnav::app

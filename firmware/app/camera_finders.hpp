@@ -12,10 +12,12 @@
 
 namespace socnav::app {
 
-hal::Result<std::unique_ptr<perception::FaceFinder>> make_face_finder(
-    const firmware::PerceptionConfig& perception);
+struct CameraFinders {
+  std::unique_ptr<perception::FaceFinder> faces;
+  std::unique_ptr<perception::ImagePersonFinder> people;
+};
 
-hal::Result<std::unique_ptr<perception::ImagePersonFinder>> make_people_finder(
-    const firmware::PerceptionConfig& perception);
+// Both finders, or an error that names the configuration key whose finder could not be had.
+hal::Result<CameraFinders> make_camera_finders(const firmware::PerceptionConfig& perception);
 
 }  // namespace socnav::app

@@ -59,8 +59,7 @@ fw::DryRunBase g_dry_run_base(g_clock);
 // turns it off; the camera is set at start-up when one is configured.
 fw::RobotIo g_io{&g_lidar, nullptr, nullptr, &g_dry_run_base, &g_clock, &g_clock, &g_command_link};
 // Made before the firmware, so that they outlive the camera worker that uses them.
-std::unique_ptr<socnav::perception::FaceFinder> g_face_finder;
-std::unique_ptr<socnav::perception::ImagePersonFinder> g_people_finder;
+socnav::app::CameraFinders g_finders;
 fw::Firmware g_firmware(g_io);
 #if SOCNAV_HAS_XTION
 std::unique_ptr<drivers::xtion::XtionCamera> g_camera;  // opened once at start-up
@@ -210,6 +209,23 @@ int main(int argc, char** argv) {
                  config_path);
     return kExitConfig;
   }
+  // The camera path's finders, before any device is touched: a model that will not load is a
+  // configuration error. Their files, like the map, may be given beside the configuration.
+  fw::PerceptionConfig perception = config.perception;
+  for (fw::ConfigText* file :
+       {&perception.face_model, &perception.yolo_model, &perception.yolo_weights}) {
+    if (!file->empty()) *file = beside_config(config_path, *file);
+  }
+  auto finders = socnav::app::make_camera_finders(perception);
+  if (!finders) {
+    std::fprintf(stderr, "socnav_fw: %s\n", finders.error().message.c_str());
+    return kExitConfig;
+  }
+  g_finders = std::move(finders.value());
+  g_io.face_finder = g_finders.faces.get();
+  g_io.image_people = g_finders.people.get();
+  // cv::dnn and HOG allocate, and take milliseconds a head or tens a slice: off the loop's thread.
+  g_io.camera_work_on_thread = true;
   int unavailable = report_unavailable(devices);
 #if SOCNAV_HAS_XTION
   if (devices.camera_driver == fw::CameraDriver::kOpenNi2 && !start_camera(devices)) {
@@ -231,35 +247,6 @@ int main(int argc, char** argv) {
     }
     g_io.command = &g_command_link;
   }
-  // The face finder's model, like the map, may be given relative to the configuration file.
-  fw::PerceptionConfig perception = config.perception;
-  if (!perception.face_model.empty()) {
-    perception.face_model = beside_config(config_path, perception.face_model);
-  }
-  auto face_finder = socnav::app::make_face_finder(perception);
-  if (!face_finder) {
-    std::fprintf(stderr, "socnav_fw: perception.gaze.face_finder: %s\n",
-                 face_finder.error().message.c_str());
-    return kExitConfig;
-  }
-  g_face_finder = std::move(face_finder.value());
-  if (!perception.yolo_model.empty()) {
-    perception.yolo_model = beside_config(config_path, perception.yolo_model);
-  }
-  if (!perception.yolo_weights.empty()) {
-    perception.yolo_weights = beside_config(config_path, perception.yolo_weights);
-  }
-  auto people_finder = socnav::app::make_people_finder(perception);
-  if (!people_finder) {
-    std::fprintf(stderr, "socnav_fw: perception.people_search.finder: %s\n",
-                 people_finder.error().message.c_str());
-    return kExitConfig;
-  }
-  g_people_finder = std::move(people_finder.value());
-  g_io.face_finder = g_face_finder.get();
-  g_io.image_people = g_people_finder.get();
-  // cv::dnn and HOG allocate, and take milliseconds a head or tens a slice: off the loop's thread.
-  g_io.camera_work_on_thread = true;
   if (auto status = g_firmware.init(config); !status) {
     std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
     return kExitConfig;

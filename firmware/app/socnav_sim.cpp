@@ -65,8 +65,7 @@ socnav::drivers::udp::UdpCommandLink g_command_link;
 
 // Static storage: the session holds the world, the firmware and their buffers.
 // Made before the session, so that they outlive the camera worker that uses them.
-std::unique_ptr<socnav::perception::FaceFinder> g_face_finder;
-std::unique_ptr<socnav::perception::ImagePersonFinder> g_people_finder;
+socnav::app::CameraFinders g_finders;
 fw::SimSession g_session;
 std::array<fw::SimRunResult, kMaxRuns> g_results;
 
@@ -203,24 +202,19 @@ int main(int argc, char** argv) {
       return 3;
     }
   }
-  auto face_finder = socnav::app::make_face_finder(config.perception);
-  if (!face_finder) {
-    std::fprintf(stderr, "socnav_sim: perception.gaze.face_finder: %s\n",
-                 face_finder.error().message.c_str());
+  // The camera model's stand-in for a person detector is the session's own.
+  fw::PerceptionConfig learned = config.perception;
+  if (learned.people_finder == fw::PeopleFinderKind::kCameraModel) {
+    learned.people_finder = fw::PeopleFinderKind::kNone;
+  }
+  auto finders = socnav::app::make_camera_finders(learned);
+  if (!finders) {
+    std::fprintf(stderr, "socnav_sim: %s\n", finders.error().message.c_str());
     return 2;
   }
-  g_face_finder = std::move(face_finder.value());
-  if (config.perception.people_finder != fw::PeopleFinderKind::kCameraModel) {
-    auto people_finder = socnav::app::make_people_finder(config.perception);
-    if (!people_finder) {
-      std::fprintf(stderr, "socnav_sim: perception.people_search.finder: %s\n",
-                   people_finder.error().message.c_str());
-      return 2;
-    }
-    g_people_finder = std::move(people_finder.value());
-  }
+  g_finders = std::move(finders.value());
   if (auto status = g_session.init(config, command != nullptr ? &g_command_link : nullptr,
-                                   g_face_finder.get(), g_people_finder.get());
+                                   g_finders.faces.get(), g_finders.people.get());
       !status) {
     std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
     return 2;

@@ -39,3 +39,15 @@ expect_refusal(open_channel_without_secret
   "command:\n  address: \"0.0.0.0\"\n"
   2 "command.secret")
 expect_refusal(bad_config "loop:\n  period_us: 99\n" 2 "bad_config.yaml:2: loop.period_us")
+# The camera path's finders are checked before any device is touched: a face model that is not
+# there, a YOLO search with no network, and the simulator's stand-in are configuration errors.
+set(vision_devices "devices:\n  lidar: {driver: hokuyo_scip, host: \"127.0.0.1\", port: 9}\n  camera: {driver: openni2}\n  base: {driver: none}\n${map}")
+expect_refusal(missing_face_model
+  "perception:\n  camera_people: vision\n  gaze: {face_finder: blazeface, face_model: /nonexistent/face.onnx}\n${vision_devices}"
+  2 "perception.gaze.face_finder")
+expect_refusal(yolo_without_network
+  "perception:\n  camera_people: vision\n  people_search: {finder: yolo}\n${vision_devices}"
+  2 "people_search.yolo_model")
+expect_refusal(camera_model_on_the_robot
+  "perception:\n  camera_people: vision\n  people_search: {finder: camera_model}\n${vision_devices}"
+  2 "perception.people_search.finder" "socnav_sim")
