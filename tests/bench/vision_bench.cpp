@@ -1,8 +1,9 @@
 // Person detection by HOG on a real video (opencv-doc's vtest.avi, 768 x 576, pedestrians), per
-// frame: over the whole frame, against over regions of interest round the people (what the loop
-// does round the laser's people; here the regions come from a whole-frame pass on the same
-// frame, each box grown by half). Also BlazeFace on one head-sized crop. OpenCV on one thread, as
-// a stage of the loop runs it.
+// frame: over the whole frame, against over regions of interest round the people (here the
+// regions come from a whole-frame pass on the same frame, each box grown by half), against one
+// slice of the camera's sliced search (SlicedPersonSearch's four, taken in turn: what the camera
+// worker spends a frame). Also BlazeFace on one head-sized crop. OpenCV on one thread, as the
+// camera worker runs it.
 //   build/host-release/tests/bench/vision_bench
 #include <benchmark/benchmark.h>
 
@@ -13,6 +14,7 @@
 #include <opencv2/videoio.hpp>
 #include <vector>
 
+#include "socnav/perception/sliced_person_search.hpp"
 #include "socnav/perception/vision/blazeface_detector.hpp"
 #include "socnav/perception/vision/hog_person_detector.hpp"
 
@@ -88,6 +90,30 @@ void BM_HogRegions(benchmark::State& state) {
   state.counters["people_per_frame"] = static_cast<double>(people) / static_cast<double>(runs);
 }
 BENCHMARK(BM_HogRegions)->Unit(benchmark::kMillisecond);
+
+void BM_HogOneSlice(benchmark::State& state) {
+  if (frames().empty()) {
+    state.SkipWithError("vtest.avi not found: install opencv-doc (toolchain/install-deps.sh)");
+    return;
+  }
+  pv::HogPersonDetector hog;
+  pv::PersonDetections found;
+  const pc::SlicedPersonSearch search;  // its slices of the frame, at the Xtion's focal length
+  std::size_t i = 0, people = 0, runs = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = frames()[(i / 4) % frames().size()];
+    const pc::PixelRect slice =
+        search.slice(static_cast<std::uint32_t>(i % 4), f.cols, f.rows, 525.0f);
+    hog.detect(f, slice, found);
+    people += found.size();
+    ++runs;
+    ++i;
+  }
+  // Over four slices, a whole frame's people.
+  state.counters["people_per_4_slices"] =
+      4.0 * static_cast<double>(people) / static_cast<double>(runs);
+}
+BENCHMARK(BM_HogOneSlice)->Unit(benchmark::kMillisecond);
 
 void BM_BlazeFaceCrop(benchmark::State& state) {
   cv::setNumThreads(1);
