@@ -267,6 +267,8 @@ int main(int argc, char** argv) {
     return kExitDevice;
   }
   // Last of the set-up: from here on nothing else may take the loop's CPU or page its memory.
+  // Only this thread becomes real-time: the Xtion's reader and the camera worker, started above,
+  // keep the ordinary priority beneath it.
   if (!fw::enter_realtime_if_asked("socnav_fw", config)) {
     g_lidar.shutdown();
     return kExitConfig;
