@@ -150,7 +150,7 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "(0: track them all)");
   v.u32("perception.birth_free_beams", c.perception.birth_free_beams, 0, 255,
         "a laser-only track starts only where this many beams saw through before (Leigh et "
-        "al.: 7); camera-seen people start anywhere; 0 (the default): anywhere");
+        "al.'s test, the default: 7); camera-seen people start anywhere; 0: anywhere");
   v.f64("perception.awareness.epsilon_s", c.perception.awareness_epsilon_s, 0.1, 60.0,
         "eye contact (integral of p_gaze) after which a person counts as aware");
   choice(v, "perception.awareness.mode", c.perception.awareness_mode,

@@ -35,8 +35,8 @@ constexpr CliOption kOptions[] = {
      "odom.csv beside the scans (default: found there; none: track in the scan frame)"},
     {"threshold", "M", "CLEAR MOT match threshold in metres (default 0.75)"},
     {"free-births", "N",
-     "start tracks only where N beams saw through before (7: Leigh et al.'s test; default the "
-     "loop's, perception.birth_free_beams: 0, anywhere)"},
+     "start tracks only where N beams saw through before (default the loop's, "
+     "perception.birth_free_beams: 7, Leigh et al.'s test; 0: anywhere)"},
     {"confirm-travel", "M",
      "confirm a track once it has moved M metres (default the loop's, 0; Leigh et al.: 0.5)"},
     {"tentative-s", "S",

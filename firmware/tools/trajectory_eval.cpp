@@ -24,8 +24,8 @@ constexpr CliOption kOptions[] = {
     {"duration", "S", "seconds of the file to replay (default 120)"},
     {"seed", "N", "seed of the sensor noise and the clutter (default 1)"},
     {"free-births", "N",
-     "start tracks only where N beams saw through before (7: Leigh et al.'s test; default 0: "
-     "anywhere)"},
+     "start tracks only where N beams saw through before (default the loop's, "
+     "perception.birth_free_beams: 7, Leigh et al.'s test; 0: anywhere)"},
     {"json", "FILE", "write the table to FILE"},
 };
 
@@ -41,10 +41,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::uint64_t seed = 1, free_births = 0;
+  const std::uint64_t loop_free_births = fw::TrajectoryEvalOptions{}.birth_min_free_beams;
   const bool obsmat = cli.has("obsmat");
   double period = 0.0, duration = 0.0;
   if (!cli.number("seed", 1, 0, UINT32_MAX, seed) ||
-      !cli.number("free-births", 0, 0, 255, free_births) ||
+      !cli.number("free-births", loop_free_births, 0, 255, free_births) ||
       !cli.real("frame-period", obsmat ? 0.0666667 : 0.04, 1e-4, 10.0, period) ||
       !cli.real("duration", 120.0, 0.1, 1e6, duration)) {
     return 2;

@@ -16,10 +16,17 @@ TEST(TrajectoryEval, TracksRealPedestriansTheLidarSees) {
   ASSERT_TRUE(points) << points.error().message.c_str();
   TrajectoryEvalOptions options;
   options.duration_s = 40.0;
+  EXPECT_EQ(options.birth_min_free_beams, 7u);  // the loop's: Leigh et al.'s free-space test
   const TrajectoryEvalResult clean = evaluate_laser_path(points.value(), options);
   EXPECT_GT(clean.people, 10u);
   EXPECT_GT(clean.visible, 300u);
-  EXPECT_GT(clean.visible_recall(), 0.8);
+  EXPECT_GT(clean.visible_recall(), 0.7);
+  // The test's cost: people already in the scene when the replay starts wait for a track until
+  // they walk into space the lidar saw through. Born anywhere, more of them are held.
+  TrajectoryEvalOptions anywhere = options;
+  anywhere.birth_min_free_beams = 0;
+  EXPECT_GT(evaluate_laser_path(points.value(), anywhere).visible_recall(),
+            clean.visible_recall() + 0.02);
   EXPECT_GT(clean.counts.mota(), 0.2);
   EXPECT_LT(clean.counts.motp_m(), 0.2);
   options.clutter = 0.20;

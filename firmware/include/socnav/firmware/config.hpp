@@ -95,12 +95,12 @@ struct PerceptionConfig {
   // not a person's: 0.15 m is a leg's radius and the map's usual misalignment; 0 keeps them all.
   double static_map_tolerance_m = 0.15;
   // A track the laser alone starts only where this many beams saw through before (Leigh et al.'s
-  // free-space test: 7); a person the camera saw starts one anywhere. 0, the default: anywhere.
-  // On general_tracking_moving_1 the test lifts MOTA from -9.8 % to 14.3 % (58 false positives
-  // to 1), but in the paper's simulation it costs contacts: people it does not track (standing
-  // since the robot arrived, or where the lidar never saw through) walk into the robot (25 runs,
-  // seed 1: 3 contacts with it against 0 without, with the detector; 4 against 1 with vision).
-  std::uint32_t birth_free_beams = 0;
+  // free-space test: 7); a person the camera saw starts one anywhere; 0: anywhere. On
+  // general_tracking_moving_1 the test lifts MOTA from -9.8 % to 14.3 % (58 false positives to
+  // 1). In the paper's simulation 100 runs end with more contacts (6 against 3 with the detector,
+  // 8 against 3 with vision), each one looked at a walker tracked to within 0.25 m passing a
+  // robot that stood beside its line: not a lost track (README).
+  std::uint32_t birth_free_beams = 7;
   // G(t) turns +1 once the integral of p_gaze exceeds this (the paper's epsilon).
   double awareness_epsilon_s = 5.0;
   // latched: aware for the rest of the track once reached (the paper's experiment); decaying:

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "socnav/firmware/config.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/perception/clear_mot.hpp"
 
@@ -36,7 +37,7 @@ struct TrajectoryEvalOptions {
   double sensor_range_m = 8.0;  // people farther than this are not scored
   double cycle_s = 0.1;         // the loop's period: one scan per cycle
   std::uint64_t seed = 1;
-  std::uint32_t birth_min_free_beams = 0;  // perception::TrackerConfig's
+  std::uint32_t birth_min_free_beams = PerceptionConfig{}.birth_free_beams;  // the loop's
 };
 
 struct TrajectoryEvalResult {
