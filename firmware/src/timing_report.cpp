@@ -84,17 +84,17 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
   }
   if (gaze != nullptr && gaze->wired) {
     const GazeReport& g = *gaze;
-    std::fprintf(out,
-                 "gaze face_finder=\"%s\" people_finder=\"%s\" on=%s frames_judged=%" PRIu64
-                 " frames_superseded=%" PRIu64 " heads_seen=%" PRIu64 " heads_judged=%" PRIu64
-                 " slices_searched=%" PRIu64 " search_failures=%" PRIu64
-                 " camera_only_people=%" PRIu64 " people_without_depth=%" PRIu64
-                 " heap_per_frame_max=%" PRIu64 " cpu_per_frame_max_ms=%.2f\n",
-                 g.face_finder, g.people_finder,
-                 g.on_worker_thread ? "worker-thread" : "loop-thread", g.frames_judged,
-                 g.frames_superseded, g.heads_seen, g.heads_judged, g.slices_searched,
-                 g.search_failures, g.camera_only_people, g.people_without_depth,
-                 g.heap_per_frame_max, g.cpu_per_frame_max_ms);
+    std::fprintf(
+        out,
+        "gaze face_finder=\"%s\" people_finder=\"%s\" on=%s frames_judged=%" PRIu64
+        " frames_superseded=%" PRIu64 " heads_seen=%" PRIu64 " heads_judged=%" PRIu64
+        " slices_searched=%" PRIu64 " search_failures=%" PRIu64 " camera_only_people=%" PRIu64
+        " people_without_depth=%" PRIu64 " people_over_capacity=%" PRIu64
+        " heap_per_frame_max=%" PRIu64 " cpu_per_frame_max_ms=%.2f\n",
+        g.face_finder, g.people_finder, g.on_worker_thread ? "worker-thread" : "loop-thread",
+        g.frames_judged, g.frames_superseded, g.heads_seen, g.heads_judged, g.slices_searched,
+        g.search_failures, g.camera_only_people, g.people_without_depth, g.people_over_capacity,
+        g.heap_per_frame_max, g.cpu_per_frame_max_ms);
   }
   std::fputs("cycle/period", out);
   for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
@@ -202,6 +202,7 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
     json.value("search_failures", g.search_failures);
     json.value("camera_only_people", g.camera_only_people);
     json.value("people_without_depth", g.people_without_depth);
+    json.value("people_over_capacity", g.people_over_capacity);
     json.value("heap_per_frame_max", g.heap_per_frame_max);
     json.value("cpu_per_frame_max_ms", g.cpu_per_frame_max_ms);
     json.end_object();

@@ -33,6 +33,7 @@ void GazeStage::configure(const VisionConfig& config, perception::CameraWorkerSe
   reset();
   heads_judged_ = heads_seen_ = 0;
   camera_only_people_ = slices_searched_ = search_failures_ = people_without_depth_ = 0;
+  people_over_capacity_ = 0;
   judgement_heap_max_ = 0;
   judgement_cpu_max_ns_ = 0;
 }
@@ -64,6 +65,7 @@ void GazeStage::run(const CycleContext& ctx) {
     slices_searched_ = j->slices_searched;
     search_failures_ = j->search_failures;
     people_without_depth_ = j->people_without_depth;
+    people_over_capacity_ = j->people_over_capacity;
     detected_.stamp_ns = j->stamp_ns;
     detected_.people.clear();
     for (std::size_t i = 0; i < j->boxes.size(); ++i) {
@@ -96,6 +98,7 @@ GazeReport GazeStage::report() const {
   r.search_failures = search_failures_;
   r.camera_only_people = camera_only_people_;
   r.people_without_depth = people_without_depth_;
+  r.people_over_capacity = people_over_capacity_;
   r.on_worker_thread = worker_.mode() == perception::CameraWorkerMode::kThread;
   r.frames_judged = worker_.judged();
   r.frames_superseded = worker_.superseded();

@@ -74,7 +74,7 @@ void CameraWorker::add_camera_people(const hal::RgbdFrame& frame, CameraJudgemen
   for (const PersonBox& box : found_) {
     const auto held = std::find_if(j.boxes.begin(), j.boxes.end(),
                                    [&](const PersonBox& b) { return same_person(b, box); });
-    if (held == j.boxes.end() && !j.boxes.try_push_back(box)) break;
+    if (held == j.boxes.end() && !j.boxes.try_push_back(box)) ++over_capacity_;
   }
 }
 
@@ -96,6 +96,7 @@ void CameraWorker::work(const hal::RgbdFrame& frame, std::span<const PersonBox> 
   j.slices_searched = search_.slices_searched();
   j.search_failures = search_.failures();
   j.people_without_depth = search_.without_depth();
+  j.people_over_capacity = over_capacity_;
   judgements_.publish();
   judged_.fetch_add(1, std::memory_order_relaxed);
 }

@@ -168,6 +168,16 @@ TEST(CameraWorker, TheSearchAddsThePeopleTheLaserMissedOnce) {
   ASSERT_NE(j, nullptr);
   EXPECT_EQ(j->boxes.size(), 2u);
   EXPECT_EQ(j->laser_boxes, 2u);
+  EXPECT_EQ(j->people_over_capacity, 0u);
+  // A frame's list already full from the laser: the person the search adds is counted, not held.
+  DepthPersonFinder::Boxes full;
+  while (full.try_push_back(frame.boxes[0])) {
+  }
+  worker->submit(frame.rgbd(), full.span());
+  j = worker->take();
+  ASSERT_NE(j, nullptr);
+  EXPECT_EQ(j->boxes.size(), full.capacity());
+  EXPECT_EQ(j->people_over_capacity, 1u);
 }
 
 }  // namespace

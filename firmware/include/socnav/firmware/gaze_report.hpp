@@ -21,6 +21,7 @@ struct GazeReport {
   std::uint64_t search_failures = 0;
   std::uint64_t camera_only_people = 0;    // found by the search, not where the laser pointed
   std::uint64_t people_without_depth = 0;  // found by the search, with no depth to place them
+  std::uint64_t people_over_capacity = 0;  // found by the search, the frame's list full
   std::uint64_t heap_per_frame_max = 0;
   double cpu_per_frame_max_ms = 0.0;
 };

@@ -84,6 +84,7 @@ class GazeStage final : public StageHook {
   std::uint64_t slices_searched_ = 0;
   std::uint64_t search_failures_ = 0;
   std::uint64_t people_without_depth_ = 0;
+  std::uint64_t people_over_capacity_ = 0;
   std::uint64_t judgement_heap_max_ = 0;
   hal::TimeNs judgement_cpu_max_ns_ = 0;
   hal::DetectedPeople detected_;

@@ -41,6 +41,7 @@ struct CameraJudgement {
   std::uint64_t slices_searched = 0;
   std::uint64_t search_failures = 0;
   std::uint64_t people_without_depth = 0;
+  std::uint64_t people_over_capacity = 0;  // found, not held: the frame's list was full
 };
 
 enum class CameraWorkerMode : std::uint8_t { kInline, kThread };
@@ -108,6 +109,7 @@ class CameraWorker {
   std::atomic<bool> stop_{false};
   std::uint64_t submitted_ = 0;
   std::atomic<std::uint64_t> judged_{0};
+  std::uint64_t over_capacity_ = 0;  // the worker's
 };
 
 }  // namespace socnav::perception
