@@ -161,7 +161,7 @@ if(NOT CMAKE_CROSSCOMPILING)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_devices.cmake)
   add_test(NAME laser_eval_scores_as_the_benchmark
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:laser_eval>
-            -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data/laser_eval
+            -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data/laser_eval -DOUT=${CMAKE_CURRENT_BINARY_DIR}/laser_eval
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_laser_eval.cmake)
   if(SOCNAV_WITH_OPENCV)
     file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/gaze_eval)

@@ -153,6 +153,14 @@ int main(int argc, char** argv) {
   }
   double start_x = 0, start_y = 0, goal_x = 0, goal_y = 0;
   if (map_path != nullptr) {
+    // A map run has nobody about: a scenario given with it would be ignored, and the run would
+    // look like one with its people.
+    if (cli.has("scenario")) {
+      std::fprintf(stderr,
+                   "socnav_sim: --scenario and --map do not go together: a map run has no people "
+                   "(run the scenario on its own built-in map, or the map alone)\n");
+      return 2;
+    }
     if (!cli.has("start") || !cli.has("goal")) {
       std::fprintf(stderr, "socnav_sim: --map needs --start X,Y and --goal X,Y\n");
       return 2;

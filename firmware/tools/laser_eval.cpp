@@ -295,8 +295,27 @@ int main(int argc, char** argv) {
     previous_t = last_scan_t = t;
     ++scan_count;
   }
-  score_until(1e300);
   malformed += scans.malformed();
+  // A damaged file (a line cut short, a scan out of order) cannot be scored: the annotations
+  // after the damage would be matched against tracks that saw no scan there.
+  if (malformed > 0) {
+    std::fprintf(stderr,
+                 "laser_eval: %s: %llu malformed or out-of-order scans of %llu: a damaged or cut "
+                 "file; not scoring it\n",
+                 scans_path, static_cast<unsigned long long>(malformed),
+                 static_cast<unsigned long long>(scan_count + malformed));
+    return 1;
+  }
+  // Annotations long after the last scan are of a recording the file no longer holds.
+  constexpr double kScanGapS = 0.5;
+  if (scan_count == 0 || span_last > last_scan_t + kScanGapS) {
+    std::fprintf(stderr,
+                 "laser_eval: %s: the annotations run to t = %.3f s but the scans end at %.3f s: "
+                 "not scoring the rest against stale tracks\n",
+                 scans_path, span_last, last_scan_t);
+    return 1;
+  }
+  score_until(1e300);
 
   const pc::MotCounts& c = mot.counts();
   std::printf(

@@ -4,6 +4,7 @@
 // (../shared/data/trajectories/).
 #include "socnav/sim/trajectory_eval.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -21,7 +22,7 @@ constexpr CliOption kOptions[] = {
      "frame person x y rows (e.g. ../shared/data/trajectories/crowds_zara01.txt)"},
     {"frame-period", "S", "seconds per frame (default 0.04: 10 frames = 0.4 s; obsmat: 0.0667)"},
     {"obsmat", nullptr, "rows are BIWI/EWAP obsmat.txt: frame person x z y vx vz vy"},
-    {"duration", "S", "seconds of the file to replay (default 120)"},
+    {"duration", "S", "seconds of the file to replay (default: all of it)"},
     {"seed", "N", "seed of the sensor noise and the clutter (default 1)"},
     {"free-births", "N",
      "start tracks only where N beams saw through before (default the loop's, "
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
   if (!cli.number("seed", 1, 0, UINT32_MAX, seed) ||
       !cli.number("free-births", loop_free_births, 0, 255, free_births) ||
       !cli.real("frame-period", obsmat ? 0.0666667 : 0.04, 1e-4, 10.0, period) ||
-      !cli.real("duration", 120.0, 0.1, 1e6, duration)) {
+      !cli.real("duration", 0.0, 0.1, 1e6, duration)) {
     return 2;
   }
   auto points = fw::load_trajectories(
@@ -56,6 +57,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "trajectory_eval: %s\n", points.error().message.c_str());
     return 2;
   }
+  // The whole file unless told: past its last row nobody is annotated.
+  const double span_s = points.value().back().time_s - points.value().front().time_s;
+  const double replayed_s = duration > 0.0 ? std::min(duration, span_s) : span_s;
   std::FILE* json_file = nullptr;
   if (const char* json_path = cli.text("json", nullptr)) {
     json_file = std::fopen(json_path, "w");
@@ -68,9 +72,10 @@ int main(int argc, char** argv) {
   if (json_file != nullptr) {
     json.begin_object();
     json.value("trajectories", path);
-    json.value("duration_s", duration);
+    json.value("duration_s", replayed_s);
     json.begin_array("clutter");
   }
+  std::printf("%s: %.1f s replayed (the file holds %.1f s)\n", path, replayed_s, span_s);
   std::printf(
       "clutter  people  gt-instants   MOTA    MOTP    recall  misses  false-pos  id-switches  "
       "recall-of-visible\n");

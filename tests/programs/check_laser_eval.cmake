@@ -30,3 +30,24 @@ if(rc EQUAL 0)
   message(FATAL_ERROR "laser_eval accepted --min-angle abc")
 endif()
 expect("${err}" "--min-angle 'abc'")
+
+# A scan file cut off mid-line is damaged: laser_eval says so and scores nothing, rather than
+# scoring the annotations after the cut against tracks that saw no scan there.
+file(READ ${DATA}/scans.txt scans)
+string(LENGTH "${scans}" length)
+math(EXPR cut "${length} * 2 / 3")
+string(SUBSTRING "${scans}" 0 ${cut} cut_scans)
+get_filename_component(work ${OUT} ABSOLUTE)
+file(MAKE_DIRECTORY ${work})
+file(WRITE ${work}/scans.txt "${cut_scans}")
+execute_process(COMMAND ${PROGRAM} --scans ${work}/scans.txt --truth ${DATA}/ground_truth_people.csv
+                        --odom none --leg-probability 0
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "laser_eval scored a cut scan file:\n${out}")
+endif()
+expect("${err}" "not scoring")
+string(FIND "${out}" "MOTA" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "laser_eval printed a MOTA for a cut file:\n${out}")
+endif()

@@ -19,3 +19,5 @@ expect_refusal("goal in a wall" "obstacle" --map ${maps}/depot.yaml --start 2,2 
 expect_refusal("goal off the map" "outside the map" --map ${maps}/depot.yaml --start 2,2 --goal 80,13)
 expect_refusal("missing map" "cannot read" --map ${maps}/nothing.yaml --start 2,2 --goal 3,3)
 expect_refusal("no goal" "--goal" --map ${maps}/depot.yaml --start 2,2)
+expect_refusal("a scenario with a map" "--scenario and --map"
+               --map ${maps}/depot.yaml --start 2,2 --goal 28,13 --scenario paper)

@@ -14,6 +14,22 @@
 
 namespace socnav::firmware {
 
+namespace {
+
+// Whitespace-separated fields in a line.
+int count_columns(const char* line) {
+  int n = 0;
+  bool in_field = false;
+  for (const char* c = line; *c != '\0'; ++c) {
+    const bool space = *c == ' ' || *c == '\t' || *c == '\n' || *c == '\r';
+    if (!space && !in_field) ++n;
+    in_field = !space;
+  }
+  return n;
+}
+
+}  // namespace
+
 hal::Result<std::vector<TrajectoryPoint>> load_trajectories(const char* path, double frame_period_s,
                                                             TrajectoryLayout layout) {
   std::FILE* in = std::fopen(path, "r");
@@ -21,19 +37,28 @@ hal::Result<std::vector<TrajectoryPoint>> load_trajectories(const char* path, do
   std::vector<TrajectoryPoint> points;
   char line[256];
   int row = 0;
+  const bool obsmat = layout == TrajectoryLayout::kObsmat;
+  const int columns_wanted = obsmat ? 8 : 4;
   while (std::fgets(line, sizeof line, in)) {
     ++row;
     double frame = 0.0, person = 0.0, x = 0.0, y = 0.0, z = 0.0;
     if (line[0] == '#' || line[0] == '\n') continue;
+    // The layouts differ in their column count: reading one as the other gives numbers, not an
+    // error (an obsmat row read as frame-person-x-y takes z for y), so the count is checked.
+    const int columns = count_columns(line);
     const bool parsed =
-        layout == TrajectoryLayout::kObsmat
-            ? std::sscanf(line, "%lf %lf %lf %lf %lf", &frame, &person, &x, &z, &y) == 5
-            : std::sscanf(line, "%lf %lf %lf %lf", &frame, &person, &x, &y) == 4;
-    if (!parsed || person < 0) {
+        obsmat ? std::sscanf(line, "%lf %lf %lf %lf %lf", &frame, &person, &x, &z, &y) == 5
+               : std::sscanf(line, "%lf %lf %lf %lf", &frame, &person, &x, &y) == 4;
+    if (columns != columns_wanted || !parsed || person < 0) {
       std::fclose(in);
-      return hal::Error::make(
-          hal::ErrorCode::kParseError, "%s:%d: not '%s'", path, row,
-          layout == TrajectoryLayout::kObsmat ? "frame person x z y ..." : "frame person x y");
+      if (columns != columns_wanted) {
+        return hal::Error::make(hal::ErrorCode::kParseError,
+                                "%s:%d: %d columns, not the %d of %s%s", path, row, columns,
+                                columns_wanted, obsmat ? "an obsmat file" : "frame person x y",
+                                !obsmat && columns == 8 ? " (an obsmat file? give --obsmat)" : "");
+      }
+      return hal::Error::make(hal::ErrorCode::kParseError, "%s:%d: not '%s'", path, row,
+                              obsmat ? "frame person x z y ..." : "frame person x y");
     }
     points.push_back({frame * frame_period_s, static_cast<std::uint32_t>(person), x, y});
   }
@@ -72,7 +97,10 @@ TrajectoryEvalResult evaluate_laser_path(const std::vector<TrajectoryPoint>& poi
   TrajectoryEvalResult result;
   if (points.empty()) return result;
   const double t0 = points.front().time_s;
-  const double t1 = t0 + options.duration_s;
+  // Up to the file's last row: past it nobody is annotated, and every track would count as false.
+  const double t1 = options.duration_s > 0.0
+                        ? std::min(t0 + options.duration_s, points.back().time_s)
+                        : points.back().time_s;
   std::map<std::uint32_t, Recorded> people;
   double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
   for (const TrajectoryPoint& p : points) {

@@ -72,6 +72,36 @@ TEST(TrajectoryEval, ReadsTheObsmatLayout) {
   ASSERT_EQ(loaded.value().size(), 2u);
   EXPECT_DOUBLE_EQ(loaded.value()[1].y_m, 3.6585832);  // the fifth column, not the (zero) z
   EXPECT_NEAR(loaded.value()[1].time_s - loaded.value()[0].time_s, 0.4, 1e-9);
+  // Read without the obsmat layout, the same rows would give z for y: refused, with the hint.
+  const auto as_xy = load_trajectories(path, 1.0 / 15.0);
+  ASSERT_FALSE(as_xy);
+  EXPECT_NE(as_xy.error().message.view().find("give --obsmat"), std::string_view::npos)
+      << as_xy.error().message.c_str();
+  // And four columns are not an obsmat file.
+  const auto as_obsmat =
+      load_trajectories(SOCNAV_SOURCE_DIR "/tests/data/trajectories/zara01_first40s.txt", 0.04,
+                        TrajectoryLayout::kObsmat);
+  ASSERT_FALSE(as_obsmat);
+  EXPECT_NE(as_obsmat.error().message.view().find("4 columns, not the 8"), std::string_view::npos)
+      << as_obsmat.error().message.c_str();
+}
+
+// The replay ends with the file: past its last row nobody is annotated, and simulating on would
+// only add false positives. By default the whole file is replayed.
+TEST(TrajectoryEval, ReplaysTheWholeFileAndNoFurther) {
+  auto points =
+      load_trajectories(SOCNAV_SOURCE_DIR "/tests/data/trajectories/zara01_first40s.txt", 0.04);
+  ASSERT_TRUE(points) << points.error().message.c_str();
+  TrajectoryEvalOptions whole;
+  EXPECT_EQ(whole.duration_s, 0.0);
+  TrajectoryEvalOptions longer;
+  longer.duration_s = 1000.0;
+  const TrajectoryEvalResult a = evaluate_laser_path(points.value(), whole);
+  const TrajectoryEvalResult b = evaluate_laser_path(points.value(), longer);
+  EXPECT_EQ(a.counts.frames, b.counts.frames);
+  EXPECT_EQ(a.counts.false_positives, b.counts.false_positives);
+  const double span = points.value().back().time_s - points.value().front().time_s;
+  EXPECT_LE(static_cast<double>(a.counts.frames), span / whole.cycle_s + 2.0);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ hal::Result<std::vector<TrajectoryPoint>> load_trajectories(
 
 struct TrajectoryEvalOptions {
   double clutter = 0.0;         // share of beams replaced by a false return
-  double duration_s = 120.0;    // from the first row
+  double duration_s = 0.0;      // from the first row; 0: to the file's last row
   double sensor_range_m = 8.0;  // people farther than this are not scored
   double cycle_s = 0.1;         // the loop's period: one scan per cycle
   std::uint64_t seed = 1;
