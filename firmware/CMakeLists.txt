@@ -34,7 +34,7 @@ set_source_files_properties(src/config_file.cpp PROPERTIES COMPILE_OPTIONS "-fex
 # trajectory replay). socnav_sim and the tools link it; socnav_fw does not.
 add_subdirectory(sim)
 
-add_library(socnav_cli STATIC app/cli.cpp)
+add_library(socnav_cli STATIC app/cli.cpp app/batch_progress.cpp)
 target_link_libraries(socnav_cli PUBLIC socnav::hal PRIVATE socnav_loop_options)
 target_include_directories(socnav_cli PUBLIC app)
 

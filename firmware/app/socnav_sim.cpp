@@ -12,6 +12,7 @@
 #include <cstring>
 #include <memory>
 
+#include "batch_progress.hpp"
 #include "camera_finders.hpp"
 #include "cli.hpp"
 #include "socnav/drivers/net/ipv4.hpp"
@@ -245,6 +246,7 @@ int main(int argc, char** argv) {
   std::printf("%5s %9s %-4s %7s %10s %6s %7s %8s %9s\n", "seed", "aware", "goal", "cycles",
               "collisions", "walls", "held", "path_m", "closest_m");
   fw::PlannerReport planner;  // summed over the runs
+  socnav::app::BatchProgress progress("socnav_sim", realtime ? 1 : runs);
   for (std::uint64_t k = 0; k < runs; ++k) {
     auto scenario = map_path != nullptr ? g_session.map_scenario(start_x, start_y, goal_x, goal_y)
                                         : sim::make_scenario(scenario_name, seed + k);
@@ -264,7 +266,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "socnav_sim: run %" PRIu64 ": %s\n", k, status.error().message.c_str());
       return 2;
     }
+    progress.finish();  // the row goes where the progress line was
     print_run_row(result);
+    std::fflush(stdout);
+    progress.update(k + 1);
     planner.add(g_session.firmware().planner_report());
     if (svg_dir != nullptr) {
       char path[512];
@@ -277,6 +282,7 @@ int main(int argc, char** argv) {
     }
   }
 
+  progress.finish();
   const fw::NavigationSummary nav =
       fw::summarise({g_results.data(), static_cast<std::size_t>(runs)});
   std::printf("\nnavigation: reached goal %" PRIu64 "/%" PRIu64 ", person collisions %" PRIu64

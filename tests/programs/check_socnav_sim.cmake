@@ -37,3 +37,19 @@ string(JSON heap GET "${json}" memory heap_allocations_after_init)
 if(NOT runs EQUAL 2 OR cycles LESS 2 OR NOT heap EQUAL 0)
   message(FATAL_ERROR "unexpected report: runs=${runs} cycles=${cycles} heap=${heap}")
 endif()
+
+# The batch's progress line goes to a terminal only: none in the captured output above, and one
+# under a pseudo-terminal (util-linux's script), where it counts the runs.
+string(FIND "${err}${out}" "run 1 of 2" at)
+if(NOT at EQUAL -1)
+  message(FATAL_ERROR "socnav_sim printed progress into a pipe:\n${err}")
+endif()
+find_program(SCRIPT script)
+if(SCRIPT)
+  execute_process(COMMAND ${SCRIPT} -qec "${PROGRAM} --scenario empty --runs 3 --seed 1" /dev/null
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE tty_out ERROR_VARIABLE tty_err TIMEOUT 120)
+  string(FIND "${tty_out}" "run 3 of 3" at)
+  if(NOT rc EQUAL 0 OR at EQUAL -1)
+    message(FATAL_ERROR "no progress line on a terminal (${rc}):\n${tty_out}\n${tty_err}")
+  endif()
+endif()
