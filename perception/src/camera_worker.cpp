@@ -97,8 +97,9 @@ void CameraWorker::work(const hal::RgbdFrame& frame, std::span<const PersonBox> 
   j.search_failures = search_.failures();
   j.people_without_depth = search_.without_depth();
   j.people_over_capacity = over_capacity_;
-  judgements_.publish();
+  // Counted before it is published: whoever takes it then sees it counted.
   judged_.fetch_add(1, std::memory_order_relaxed);
+  judgements_.publish();
 }
 
 void CameraWorker::serve() {
