@@ -27,15 +27,13 @@ void GazeStage::configure(const VisionConfig& config, perception::CameraWorkerSe
   config_ = config;
   worker.centre = config.centre;
   worker.camera_height_m = config.camera_height_m;
-  face_finder_name_ = worker.face_finder != nullptr ? worker.face_finder->name() : "head box";
-  people_finder_name_ = worker.people != nullptr ? worker.people->name() : "none";
+  figures_ = GazeReport{};
+  figures_.wired = true;
+  if (worker.face_finder != nullptr) figures_.face_finder = worker.face_finder->name();
+  if (worker.people != nullptr) figures_.people_finder = worker.people->name();
+  figures_.on_worker_thread = worker.mode == perception::CameraWorkerMode::kThread;
   worker_.start(worker);
   reset();
-  heads_judged_ = heads_seen_ = 0;
-  camera_only_people_ = slices_searched_ = search_failures_ = people_without_depth_ = 0;
-  people_over_capacity_ = 0;
-  judgement_heap_max_ = 0;
-  judgement_cpu_max_ns_ = 0;
 }
 
 void GazeStage::reset() {
@@ -59,13 +57,14 @@ void GazeStage::run(const CycleContext& ctx) {
     worker_.submit(frame, persons_.boxes().span());
   }
   if (const perception::CameraJudgement* j = worker_.take()) {
-    judgement_heap_max_ = std::max(judgement_heap_max_, j->heap_allocations);
-    judgement_cpu_max_ns_ = std::max(judgement_cpu_max_ns_, j->cpu_ns);
-    camera_only_people_ += j->boxes.size() - j->laser_boxes;
-    slices_searched_ = j->slices_searched;
-    search_failures_ = j->search_failures;
-    people_without_depth_ = j->people_without_depth;
-    people_over_capacity_ = j->people_over_capacity;
+    GazeReport& f = figures_;
+    f.heap_per_frame_max = std::max(f.heap_per_frame_max, j->heap_allocations);
+    f.cpu_per_frame_max_ms = std::max(f.cpu_per_frame_max_ms, hal::ns_to_ms(j->cpu_ns));
+    f.camera_only_people += j->boxes.size() - j->laser_boxes;
+    f.slices_searched = j->slices_searched;
+    f.search_failures = j->search_failures;
+    f.people_without_depth = j->people_without_depth;
+    f.people_over_capacity = j->people_over_capacity;
     detected_.stamp_ns = j->stamp_ns;
     detected_.people.clear();
     for (std::size_t i = 0; i < j->boxes.size(); ++i) {
@@ -76,8 +75,8 @@ void GazeStage::run(const CycleContext& ctx) {
       // A head the image cuts is not judged (negative): out of view is not looking away.
       p.p_gaze = box.head.empty() ? -1.0 : j->faces[i].p_gaze;
       if (!box.head.empty()) {
-        ++heads_seen_;
-        if (j->faces[i].eyes_found) ++heads_judged_;
+        ++figures_.heads_seen;
+        if (j->faces[i].eyes_found) ++figures_.heads_judged;
       }
       if (!detected_.people.try_push_back(p)) break;
     }
@@ -90,22 +89,9 @@ void GazeStage::run(const CycleContext& ctx) {
 }
 
 GazeReport GazeStage::report() const {
-  GazeReport r;
-  r.wired = true;
-  r.face_finder = face_finder_name_;
-  r.people_finder = people_finder_name_;
-  r.slices_searched = slices_searched_;
-  r.search_failures = search_failures_;
-  r.camera_only_people = camera_only_people_;
-  r.people_without_depth = people_without_depth_;
-  r.people_over_capacity = people_over_capacity_;
-  r.on_worker_thread = worker_.mode() == perception::CameraWorkerMode::kThread;
+  GazeReport r = figures_;
   r.frames_judged = worker_.judged();
   r.frames_superseded = worker_.superseded();
-  r.heads_seen = heads_seen_;
-  r.heads_judged = heads_judged_;
-  r.heap_per_frame_max = judgement_heap_max_;
-  r.cpu_per_frame_max_ms = static_cast<double>(judgement_cpu_max_ns_) * 1e-6;
   return r;
 }
 

@@ -68,8 +68,8 @@ class GazeStage final : public StageHook {
   // The people the camera saw in the lidar's frame, with their p_gaze: what `track` fuses.
   const CameraPeople& people() const { return people_; }
   // Heads judged (eyes found in view) and heads seen, since configure().
-  std::uint64_t heads_judged() const { return heads_judged_; }
-  std::uint64_t heads_seen() const { return heads_seen_; }
+  std::uint64_t heads_judged() const { return figures_.heads_judged; }
+  std::uint64_t heads_seen() const { return figures_.heads_seen; }
   const perception::CameraWorker& worker() const { return worker_; }
   GazeReport report() const;
 
@@ -78,19 +78,10 @@ class GazeStage final : public StageHook {
   const PersonsStage& persons_;
   VisionConfig config_;
   perception::CameraWorker worker_;
-  const char* face_finder_name_ = "head box";
-  const char* people_finder_name_ = "none";
-  std::uint64_t camera_only_people_ = 0;
-  std::uint64_t slices_searched_ = 0;
-  std::uint64_t search_failures_ = 0;
-  std::uint64_t people_without_depth_ = 0;
-  std::uint64_t people_over_capacity_ = 0;
-  std::uint64_t judgement_heap_max_ = 0;
-  hal::TimeNs judgement_cpu_max_ns_ = 0;
+  // Since configure(), as the report gives them; the worker's own counts are read in report().
+  GazeReport figures_;
   hal::DetectedPeople detected_;
   CameraPeople people_;
-  std::uint64_t heads_judged_ = 0;
-  std::uint64_t heads_seen_ = 0;
   std::uint32_t submitted_frame_ = 0;
   bool submitted_any_ = false;
 };
