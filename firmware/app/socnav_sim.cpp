@@ -31,6 +31,7 @@
 #include "socnav/sim/run_svg.hpp"
 #include "socnav/sim/scenario_file.hpp"
 #include "socnav/sim/sim_session.hpp"
+#include "socnav/sim/time_strip.hpp"
 #include "socnav/sim/trace_file.hpp"
 
 namespace {
@@ -55,7 +56,9 @@ constexpr CliOption kOptions[] = {
     {"cycles", "N", "cycles per run at most (default: the scenario's time limit)"},
     {"config", "FILE", "configuration file (default: the built-in defaults)"},
     {"json", "FILE", "write the machine-readable report to FILE"},
-    {"svg", "DIR", "write a picture of each run into DIR (created if missing)"},
+    {"svg", "DIR",
+     "write pictures into DIR (created if missing): each run, its steps' local windows, the "
+     "batch"},
     {"trace", "FILE", "write every cycle of every run to FILE as JSON lines"},
     {"events", nullptr, "print the supervisor's events of the last run"},
     {"compare", nullptr,
@@ -83,6 +86,7 @@ fw::SimSession g_session;
 std::array<std::array<fw::SimRunResult, kMaxRuns>, fw::kComparedPlanners.size()> g_results;
 sim::ScenarioTemplate g_scenario;
 fw::TraceFile g_trace;
+fw::TimeStrip g_strip;  // --svg: each run's Fig. 7
 
 // "X,Y" in metres.
 bool parse_point(const char* text, const char* option, double& x, double& y) {
@@ -197,7 +201,14 @@ int run_batch(const fw::Config& config, const Batch& batch, fw::PlannerReport& p
                    k, g_session.crowd_left_out(), sim::Scenario::kMaxPeople);
     }
     fw::SimRunResult& result = batch.results[k];
-    g_session.set_trace_sink(batch.trace, static_cast<std::uint32_t>(k), batch.planner);
+    if (batch.svg_dir != nullptr) {
+      // A panel a planning step: one cell at the robot's speed.
+      g_strip.begin(g_session, config.planner.resolution_m / config.robot.max_speed_mps,
+                    batch.trace);
+      g_session.set_trace_sink(&g_strip, static_cast<std::uint32_t>(k), batch.planner);
+    } else {
+      g_session.set_trace_sink(batch.trace, static_cast<std::uint32_t>(k), batch.planner);
+    }
     if (batch.realtime) {
       if (auto status =
               run_realtime(scenario.value(), seed, batch.max_cycles, config, batch.command, result);
@@ -219,10 +230,17 @@ int run_batch(const fw::Config& config, const Batch& batch, fw::PlannerReport& p
       char path[512];
       // The design's pictures as without --compare; a baseline's named after it.
       const bool design = batch.planner == fw::kComparedPlanners[0];
-      std::snprintf(path, sizeof path, "%s/%.*s%srun_%03" PRIu64 "_seed_%" PRIu64 ".svg",
-                    batch.svg_dir, design ? 0 : static_cast<int>(batch.planner.size()),
-                    batch.planner.data(), design ? "" : "_", k, seed);
-      if (auto status = fw::write_run_svg(path, g_session, result); !status) {
+      const auto picture = [&](const char* suffix) {
+        std::snprintf(path, sizeof path, "%s/%.*s%srun_%03" PRIu64 "_seed_%" PRIu64 "%s.svg",
+                      batch.svg_dir, design ? 0 : static_cast<int>(batch.planner.size()),
+                      batch.planner.data(), design ? "" : "_", k, seed, suffix);
+        return path;
+      };
+      if (auto status = fw::write_run_svg(picture(""), g_session, result); !status) {
+        std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
+        return 1;
+      }
+      if (auto status = g_strip.write_svg(picture("_steps"), result); !status) {
         std::fprintf(stderr, "socnav_sim: %s\n", status.error().message.c_str());
         return 1;
       }

@@ -7,6 +7,7 @@ socnav_add_library(sim_session
   src/run_metrics.cpp
   src/run_svg.cpp
   src/run_trace.cpp
+  src/time_strip.cpp
   src/scenario_file.cpp
   src/sim_lidar_link.cpp
   src/sim_session.cpp

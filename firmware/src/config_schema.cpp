@@ -106,6 +106,11 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("planner.social.walker_guard_clearance_m", c.planner.walker_guard_clearance_m, 0.3, 3.0,
         "the least distance between the base's centre and a walker's that the guard lets the base "
         "close to");
+  v.boolean("planner.social.give_way", c.planner.give_way,
+            "a base that is to wait (or go on) where a walker not known to be aware would still "
+            "come within the walker guard's clearance steps off their way");
+  v.f64("planner.social.give_way_step_m", c.planner.give_way_step_m, 0.1, 2.0,
+        "the longest give-way step, in metres, through space the map leaves free");
   v.u32("planner.replan_window_cells", c.planner.replan_window_cells, 3, 32,
         "side of the local window the Avoid replan searches");
   v.f64("controller.lookahead_m", c.controller.lookahead_m, 0.1, 3.0,

@@ -159,6 +159,12 @@ hal::Status Firmware::init(const Config& config) {
     sp.walker_guard.enabled = config.planner.walker_guard;
     sp.walker_guard.horizon_s = config.planner.walker_guard_horizon_s;
     sp.walker_guard.clearance_m = config.planner.walker_guard_clearance_m;
+    // The give-way step looks as far and keeps as far as the walker guard, at the base's speed.
+    sp.give_way.enabled = config.planner.give_way;
+    sp.give_way.horizon_s = sp.walker_guard.horizon_s;
+    sp.give_way.clearance_m = sp.walker_guard.clearance_m;
+    sp.give_way.speed_mps = config.robot.max_speed_mps;
+    sp.give_way.max_step_m = config.planner.give_way_step_m;
     const hal::alloc::Scope social_heap;
     if (auto s = social_.init(sp); !s) return s;
     init_heap_.social_planner_bytes = social_heap.bytes();
@@ -219,6 +225,7 @@ PlannerReport Firmware::planner_report() const {
   r.slow = plan_.decisions(planner::SocialAction::kSlow);
   r.side_step = plan_.decisions(planner::SocialAction::kSideLeft) +
                 plan_.decisions(planner::SocialAction::kSideRight);
+  r.give_way = plan_.decisions(planner::SocialAction::kGiveWay);
   r.trials_total = plan_.trials_total();
   r.trials_min = r.decisions() > 0 ? plan_.trials_min() : 0;
   r.trials_max = plan_.trials_max();

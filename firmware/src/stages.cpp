@@ -106,6 +106,7 @@ void PlanStage::run(const CycleContext& ctx) {
     }
   }
   bool go = navigation_.state() == planner::NavigationState::kFollowing;
+  bool give_way = false;
   if (go && social_enabled_) {
     const hal::TimeNs deadline =
         std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
@@ -125,11 +126,14 @@ void PlanStage::run(const CycleContext& ctx) {
     target_.speed_scale = a == planner::SocialAction::kAvoid ? 1.0 : decision_.speed_scale;
     target_.lateral_offset_m =
         a == planner::SocialAction::kAvoid ? 0.0 : decision_.lateral_offset_m;
+    give_way = a == planner::SocialAction::kGiveWay;
+    target_.step_vx_mps = decision_.give_way_vx_mps;
+    target_.step_vy_mps = decision_.give_way_vy_mps;
   } else {
     target_.speed_scale = 1.0;
     target_.lateral_offset_m = 0.0;
   }
-  target_.mode = go ? MotionMode::kFollowPath : MotionMode::kHold;
+  target_.mode = give_way ? MotionMode::kGiveWay : go ? MotionMode::kFollowPath : MotionMode::kHold;
   target_.cycle = ctx.cycle;
   target_.written = true;
   // A path new since the last cycle (planned here, replanned by Avoid, or set before the loop
@@ -168,10 +172,12 @@ void ControlStage::run(const CycleContext& ctx) {
   const bool allowed = supervisor_.evaluate(snapshot_.status, ctx.world_now_ns);
   hal::VelocityCommand cmd = hal::VelocityCommand::stop(ctx.world_now_ns);
   // Only this cycle's target counts: a planner that did not run this cycle gets no motion.
-  const bool go =
-      target_.written && target_.cycle == ctx.cycle && target_.mode == MotionMode::kFollowPath;
+  const bool current = target_.written && target_.cycle == ctx.cycle;
+  const bool go = current && target_.mode == MotionMode::kFollowPath;
   status_.held_by_field = false;
-  if (allowed && go) {
+  if (allowed && current && target_.mode == MotionMode::kGiveWay) {
+    cmd = give_way_command(ctx.world_now_ns);
+  } else if (allowed && go) {
     const hal::Odometry& pose = snapshot_.odometry;
     const planner::FollowerCommand follow = navigation_.follow(
         pose.x_m, pose.y_m, pose.yaw_rad, {target_.speed_scale, target_.lateral_offset_m});
@@ -179,7 +185,7 @@ void ControlStage::run(const CycleContext& ctx) {
         std::clamp(static_cast<float>(follow.v_mps), -limits_.max_speed_mps, limits_.max_speed_mps);
     if (cmd.vx_mps > 0.0f &&
         protective_field_blocked(snapshot_.scan, lidar_mount_, {pose.x_m, pose.y_m, pose.yaw_rad},
-                                 cmd.vx_mps, navigation_.map(), field_)) {
+                                 cmd.vx_mps, 0.0, navigation_.map(), field_)) {
       cmd.vx_mps = 0.0f;
       status_.held_by_field = true;
       ++protective_stops_;
@@ -192,6 +198,30 @@ void ControlStage::run(const CycleContext& ctx) {
   status_.command = cmd;
   status_.motion_allowed = supervisor_.motion_allowed();
   status_.cycle = ctx.cycle;
+}
+
+hal::VelocityCommand ControlStage::give_way_command(hal::TimeNs now_ns) {
+  hal::VelocityCommand cmd = hal::VelocityCommand::stop(now_ns);
+  const hal::Odometry& pose = snapshot_.odometry;
+  // The step in the base's own frame; it does not turn.
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  double vx = c * target_.step_vx_mps + s * target_.step_vy_mps;
+  double vy = -s * target_.step_vx_mps + c * target_.step_vy_mps;
+  const double speed = std::hypot(vx, vy);
+  if (speed <= 0.0) return cmd;
+  if (speed > limits_.max_speed_mps) {
+    vx *= limits_.max_speed_mps / speed;
+    vy *= limits_.max_speed_mps / speed;
+  }
+  if (protective_field_blocked(snapshot_.scan, lidar_mount_, {pose.x_m, pose.y_m, pose.yaw_rad},
+                               std::hypot(vx, vy), std::atan2(vy, vx), navigation_.map(), field_)) {
+    status_.held_by_field = true;
+    ++protective_stops_;
+    return cmd;
+  }
+  cmd.vx_mps = static_cast<float>(vx);
+  cmd.vy_mps = static_cast<float>(vy);
+  return cmd;
 }
 
 void ReportStage::run(const CycleContext& ctx) {

@@ -74,13 +74,13 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
     const PlannerReport& p = *planner;
     std::fprintf(out,
                  "planner decisions=%" PRIu64 " go=%" PRIu64 " wait=%" PRIu64 " avoid=%" PRIu64
-                 " slow=%" PRIu64 " side_step=%" PRIu64
+                 " slow=%" PRIu64 " side_step=%" PRIu64 " give_way=%" PRIu64
                  " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
                  " belief_particles=%u belief_redraws=%" PRIu64 " walker_guard_holds=%" PRIu64
                  " protective_stops=%" PRIu64 "\n",
-                 p.decisions(), p.go, p.wait, p.avoid, p.slow, p.side_step, p.trials_mean(),
-                 p.trials_min, p.trials_max, p.deadline_cut, p.belief_particles, p.belief_redraws,
-                 p.walker_guard_holds, p.protective_stops);
+                 p.decisions(), p.go, p.wait, p.avoid, p.slow, p.side_step, p.give_way,
+                 p.trials_mean(), p.trials_min, p.trials_max, p.deadline_cut, p.belief_particles,
+                 p.belief_redraws, p.walker_guard_holds, p.protective_stops);
   }
   if (gaze != nullptr && gaze->wired) {
     const GazeReport& g = *gaze;
@@ -178,6 +178,7 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
     json.value("avoid", p.avoid);
     json.value("slow", p.slow);
     json.value("side_step", p.side_step);
+    json.value("give_way", p.give_way);
     json.value("trials_mean", p.trials_mean());
     json.value("trials_min", p.trials_min);
     json.value("trials_max", p.trials_max);

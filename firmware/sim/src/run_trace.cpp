@@ -18,6 +18,8 @@ const char* to_string(TraceAction action) {
       return "side-left";
     case TraceAction::kSideRight:
       return "side-right";
+    case TraceAction::kGiveWay:
+      return "give-way";
   }
   return "?";
 }

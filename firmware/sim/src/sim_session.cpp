@@ -260,6 +260,8 @@ TraceAction SimSession::planned_action() const {
       return TraceAction::kSideLeft;
     case planner::SocialAction::kSideRight:
       return TraceAction::kSideRight;
+    case planner::SocialAction::kGiveWay:
+      return TraceAction::kGiveWay;
   }
   return TraceAction::kIdle;
 }
@@ -274,7 +276,7 @@ void SimSession::record_trace(TraceAction action, const hal::sim::WorldStats& be
   trace_.robot_x_m = robot.pose().x_m;
   trace_.robot_y_m = robot.pose().y_m;
   trace_.robot_yaw_rad = robot.pose().yaw_rad;
-  trace_.robot_speed_mps = robot.v_mps();
+  trace_.robot_speed_mps = robot.speed_mps();
   trace_.action = action;
   trace_.motion_allowed = firmware_.control_status().motion_allowed;
   trace_.held_by_field = firmware_.control_status().held_by_field;

@@ -19,12 +19,11 @@ void SimBase::apply(TimeNs now_ns) {
     // The drive's own watchdog: no (valid) command, no motion.
     if (has_command_ && !watchdog_tripped_) ++watchdog_stops_;
     watchdog_tripped_ = has_command_;
-    robot_.set_target(0.0, 0.0);
+    robot_.set_target(0.0, 0.0, 0.0);
     return;
   }
   watchdog_tripped_ = false;
-  // Unicycle: the simulated robot ignores the lateral component.
-  robot_.set_target(last_command_.vx_mps, last_command_.wz_radps);
+  robot_.set_target(last_command_.vx_mps, last_command_.vy_mps, last_command_.wz_radps);
 }
 
 CommandResult SimBase::command(const VelocityCommand& cmd) {
@@ -38,7 +37,7 @@ CommandResult SimBase::command(const VelocityCommand& cmd) {
 
 CommandResult SimBase::stop(TimeNs now_ns) {
   const CommandResult result = command(VelocityCommand::stop(now_ns));
-  if (result == CommandResult::kSent) robot_.set_target(0.0, 0.0);  // effective at once
+  if (result == CommandResult::kSent) robot_.set_target(0.0, 0.0, 0.0);  // effective at once
   return result;
 }
 
@@ -51,7 +50,7 @@ ReadResult SimBase::read_odometry(Odometry& out) {
   out.y_m = pose.y_m;
   out.yaw_rad = pose.yaw_rad;
   out.vx_mps = static_cast<float>(robot_.v_mps());
-  out.vy_mps = 0.0f;
+  out.vy_mps = static_cast<float>(robot_.vy_mps());
   out.wz_radps = static_cast<float>(robot_.w_radps());
   return ReadResult::kNew;
 }

@@ -114,9 +114,8 @@ void SimWorld::step_physics(TimeNs dt_ns) {
   Surroundings around;
   around.map = &map_;
   around.robot_clearance = &clearance;
-  const double heading_v = robot_.v_mps();
   around.robot = {{robot.x_m, robot.y_m},
-                  {heading_v * std::cos(robot.yaw_rad), heading_v * std::sin(robot.yaw_rad)},
+                  {robot_.world_vx_mps(), robot_.world_vy_mps()},
                   settings_.robot.radius_m};
   for (SimPerson& person : people_) {
     others_.clear();
@@ -137,7 +136,7 @@ void SimWorld::step_physics(TimeNs dt_ns) {
     // A robot that stands still is not going to pass: they walk round it instead, sideways to
     // it on the side their way leads, as people do round anything standing in a corridor (a
     // social-force walker's own forces take it round).
-    if (std::abs(robot_.v_mps()) < kStandingRobotMps && person.mode() != WalkMode::kSocialForce)
+    if (robot_.speed_mps() < kStandingRobotMps && person.mode() != WalkMode::kSocialForce)
       step_round(person, before, wanted, robot, dt_ns);
   }
   move_robot(dt_ns);
@@ -188,8 +187,8 @@ void SimWorld::move_robot(TimeNs dt_ns) {
     // A collision is the start of a contact, not every step of it.
     if ((touching_mask_ & (1u << k)) != 0) continue;
     ++stats_.person_collisions;
-    const double towards = robot_.v_mps() * (std::cos(pose.yaw_rad) * (p.x_m - pose.x_m) +
-                                             std::sin(pose.yaw_rad) * (p.y_m - pose.y_m));
+    const double towards =
+        robot_.world_vx_mps() * (p.x_m - pose.x_m) + robot_.world_vy_mps() * (p.y_m - pose.y_m);
     if (towards > kDrivenSpeedMps * d) ++stats_.person_collisions_driven;
   }
   if (touching != 0) robot_.halt();

@@ -19,6 +19,8 @@ const char* to_string(SocialAction action) {
       return "side-left";
     case SocialAction::kSideRight:
       return "side-right";
+    case SocialAction::kGiveWay:
+      return "give-way";
   }
   return "?";
 }
@@ -47,6 +49,7 @@ hal::Status SocialPlanner::init(const SocialPlannerConfig& config) {
 }
 
 void SocialPlanner::reset() {
+  map_ = nullptr;
   have_path_ = false;
   waiting_since_ns_ = -1;
   scenario_count_ = 0;
@@ -107,6 +110,7 @@ void SocialPlanner::build_belief(const PlanningGrid& grid, std::span<const GridC
 void SocialPlanner::prepare_path(const SmoothPath& smooth, const ObstacleMap& map,
                                  std::uint32_t path_version) {
   prepared_version_ = path_version;
+  map_ = &map;
   if (strategy_ != nullptr) strategy_->prepare_path(smooth, map, path_version);
 }
 
@@ -140,6 +144,21 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
     }
   } else {
     waiting_since_ns_ = -1;
+  }
+  // Standing, or going on, where an unaware walker would still come too near: step off their way.
+  const bool plain = d.action == SocialAction::kWait || d.action == SocialAction::kGo ||
+                     d.action == SocialAction::kSlow;
+  if (plain && map_ != nullptr) {
+    BaseMotion planned = base_;
+    planned.speed_mps =
+        d.action == SocialAction::kWait || held ? 0.0 : base_.speed_mps * d.speed_scale;
+    const GiveWayStep step = plan_give_way(
+        planned, std::span<const PersonReport>(reports_.data(), people_), *map_, config_.give_way);
+    if (step.taken) {
+      d.action = SocialAction::kGiveWay;
+      d.give_way_vx_mps = step.vx_mps;
+      d.give_way_vy_mps = step.vy_mps;
+    }
   }
   return d;
 }

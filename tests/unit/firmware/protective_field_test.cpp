@@ -34,7 +34,7 @@ class ProtectiveFieldTest : public ::testing::Test {
     scan_->ranges_m[beam] = static_cast<float>(range);
   }
   bool blocked(double v_mps, double* nearest = nullptr) {
-    return protective_field_blocked(*scan_, {}, pose_, v_mps, *map_, config_, nearest);
+    return protective_field_blocked(*scan_, {}, pose_, v_mps, 0.0, *map_, config_, nearest);
   }
 
   std::unique_ptr<planner::ObstacleMap> map_ = std::make_unique<planner::ObstacleMap>();
@@ -79,9 +79,19 @@ TEST_F(ProtectiveFieldTest, TheFieldFollowsTheRobotsHeadingAndTheLidarMount) {
   pose_.yaw_rad = M_PI / 2.0;  // facing +y: "ahead" is up in the world
   const perception::Pose2 mount{0.2, 0.0, 0.0};
   echo(0.0, 0.1);  // 0.3 m ahead of the base's centre
-  EXPECT_TRUE(protective_field_blocked(*scan_, mount, pose_, 0.22, *map_, config_));
+  EXPECT_TRUE(protective_field_blocked(*scan_, mount, pose_, 0.22, 0.0, *map_, config_));
   config_.enabled = false;
-  EXPECT_FALSE(protective_field_blocked(*scan_, mount, pose_, 0.22, *map_, config_));
+  EXPECT_FALSE(protective_field_blocked(*scan_, mount, pose_, 0.22, 0.0, *map_, config_));
+}
+
+TEST_F(ProtectiveFieldTest, ASideStepTurnsTheFieldToItsWay) {
+  echo(M_PI / 2.0, 0.3);  // beside: no matter going ahead, in the way stepping left
+  const auto stepping = [&](double travel_rad) {
+    return protective_field_blocked(*scan_, {}, pose_, 0.22, travel_rad, *map_, config_);
+  };
+  EXPECT_FALSE(stepping(0.0));
+  EXPECT_TRUE(stepping(M_PI / 2.0));
+  EXPECT_FALSE(stepping(-M_PI / 2.0));
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +16,7 @@
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/sim/navigation_summary.hpp"
 #include "socnav/sim/scenario_file.hpp"
+#include "socnav/sim/time_strip.hpp"
 
 namespace socnav::firmware {
 namespace {
@@ -406,6 +410,7 @@ SimRunResult slanting_walker_run(bool guard, std::uint64_t& holds) {
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
   config.planner.walker_guard = guard;
+  config.planner.give_way = false;  // the guard alone: the give-way step has its own test
   config.sim.lidar_link = SimLidarLinkKind::kDirect;
   SimRunResult result;
   if (!session->init(config)) return result;
@@ -434,6 +439,79 @@ TEST(SimSession, TheWalkerGuardHoldsTheRobotOutOfASlantingWalkersWay) {
   const SimRunResult unguarded = slanting_walker_run(false, holds);
   EXPECT_EQ(holds, 0u);
   EXPECT_LT(unguarded.metrics.min_person_distance_m, guarded.metrics.min_person_distance_m);
+}
+
+// An unaware walker coming head-on down the robot's own line: the robot waits for them (they
+// have not seen it), and a robot that only waits is walked into. Giving way, it steps off their
+// line and lets them by.
+SimRunResult head_on_walker_run(bool give_way, std::uint64_t& steps) {
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.planner.give_way = give_way;
+  config.sim.lidar_link = SimLidarLinkKind::kDirect;
+  SimRunResult result;
+  if (!session->init(config)) return result;
+  hal::sim::Scenario hall = empty_hall();
+  hal::sim::PersonSpec walker;
+  walker.start = {8.5, hall.robot_start.y_m};
+  walker.mode = hal::sim::WalkMode::kWaypoints;
+  walker.speed_mps = 0.7;
+  walker.looks_at_robot = false;
+  (void)walker.waypoints.try_push_back({0.6, hall.robot_start.y_m});
+  (void)hall.people.try_push_back(walker);
+  if (!session->begin_run(hall, 1)) return result;
+  session->run_cycles(1500, result);
+  steps = session->firmware().plan_stage().decisions(planner::SocialAction::kGiveWay);
+  return result;
+}
+
+TEST(SimSession, GivingWayKeepsAHeadOnUnawareWalkerOff) {
+  std::uint64_t steps = 0;
+  const SimRunResult giving = head_on_walker_run(true, steps);
+  EXPECT_GT(steps, 0u);
+  EXPECT_EQ(giving.metrics.collisions_robot + giving.metrics.collisions_walker, 0u);
+  EXPECT_GT(giving.metrics.min_person_distance_m, 0.45);  // touching is 0.435
+  EXPECT_TRUE(giving.metrics.reached_goal);
+  const SimRunResult waiting = head_on_walker_run(false, steps);
+  EXPECT_EQ(steps, 0u);
+  EXPECT_GT(waiting.metrics.collisions_walker, 0u);
+}
+
+// The run's Fig. 7: a panel at the start of each planning step, every cycle passed on to the
+// trace sink behind, and one drawn window per panel.
+TEST(SimSession, TheTimeStripHasAPanelForEachStep) {
+  struct Counting final : TraceSink {
+    std::uint64_t cycles = 0;
+    void write(const TraceCycle&) override { ++cycles; }
+  } behind;
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.sim.lidar_link = SimLidarLinkKind::kDirect;
+  ASSERT_TRUE(session->init(config));
+  auto strip = std::make_unique<TimeStrip>();
+  strip->begin(*session, 3.0, &behind);
+  session->set_trace_sink(strip.get(), 0);
+  auto scenario = test::shipped_scenario("paper", 1);
+  ASSERT_TRUE(scenario);
+  ASSERT_TRUE(session->begin_run(scenario.value(), 1));
+  SimRunResult result;
+  session->run_cycles(200, result, false);  // 20 s: steps from 0, 3, ... 18 s
+  EXPECT_EQ(behind.cycles, 200u);
+  EXPECT_EQ(strip->panels(), 7u);
+  EXPECT_EQ(strip->steps_left_out(), 0u);
+  const std::string path = ::testing::TempDir() + "strip.svg";
+  ASSERT_TRUE(strip->write_svg(path.c_str(), result));
+  std::ifstream in(path);
+  const std::string svg{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::size_t panels = 0;
+  for (std::size_t at = svg.find("<g>"); at != std::string::npos; at = svg.find("<g>", at + 1))
+    ++panels;
+  EXPECT_EQ(panels, 7u);
+  EXPECT_NE(svg.find("7: t 18."), std::string::npos);
+  std::remove(path.c_str());
+  // A run with no cycle yet has nothing to draw, and says so.
+  strip->begin(*session, 3.0, nullptr);
+  EXPECT_FALSE(strip->write_svg(path.c_str(), result));
 }
 
 // The continuous variant samples each new path (with the room beside it, a cost that grows with
@@ -617,11 +695,11 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   const NavigationSummary s = summarise(runs);
   EXPECT_EQ(s.reached_goal, 3u);
   EXPECT_EQ(s.collisions, 0u);
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.066666666666666);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.1432476158344382);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8123085804208499);
-  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6992336144809728);
-  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1965126649832474);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.056888888888889);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.1263134225986569);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8179032225009639);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.7218108582812852);
+  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1992873299079285);
   EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.46623176190475651);
 }
 

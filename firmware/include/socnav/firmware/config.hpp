@@ -81,6 +81,10 @@ struct PlannerConfig {
   bool walker_guard = true;
   double walker_guard_horizon_s = 3.0;
   double walker_guard_clearance_m = 0.65;
+  // Under both models: a base that is to stand (or go on) where such a walker would still come
+  // within that clearance steps off their way instead, up to give_way_step_m through free map.
+  bool give_way = true;
+  double give_way_step_m = 0.6;
 };
 
 struct ControllerConfig {

@@ -8,6 +8,7 @@ namespace socnav::firmware {
 enum class MotionMode : std::uint8_t {
   kHold,        // stay (the paper's Wait)
   kFollowPath,  // go along the smoothed global path (the paper's Go)
+  kGiveWay,     // step off an unaware walker's way, without turning (planner/give_way.hpp)
 };
 
 struct MotionTarget {
@@ -18,6 +19,8 @@ struct MotionTarget {
   double lateral_offset_m = 0.0;
   std::uint64_t cycle = 0;  // the cycle that wrote it
   bool written = false;
+  // kGiveWay: the step's velocity in the map's frame.
+  double step_vx_mps = 0.0, step_vy_mps = 0.0;
 };
 
 }  // namespace socnav::firmware

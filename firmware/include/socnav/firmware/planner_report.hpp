@@ -11,6 +11,7 @@ struct PlannerReport {
   bool wired = false;
   std::uint64_t go = 0, wait = 0, avoid = 0;
   std::uint64_t slow = 0, side_step = 0;  // the continuous variant's
+  std::uint64_t give_way = 0;             // steps off an unaware walker's way
   std::uint64_t trials_total = 0;
   std::uint32_t trials_max = 0;
   std::uint32_t trials_min = 0;
@@ -21,7 +22,7 @@ struct PlannerReport {
       0;  // the model's Go made Wait: a walker's way (in the wait count)
   std::uint64_t protective_stops = 0;  // cycles the protective field held a Go
 
-  std::uint64_t decisions() const { return go + wait + avoid + slow + side_step; }
+  std::uint64_t decisions() const { return go + wait + avoid + slow + side_step + give_way; }
   // Adds another run's figures (a simulation's runs, summed).
   void add(const PlannerReport& o) {
     const bool had = decisions() > 0;
@@ -31,6 +32,7 @@ struct PlannerReport {
     avoid += o.avoid;
     slow += o.slow;
     side_step += o.side_step;
+    give_way += o.give_way;
     trials_total += o.trials_total;
     if (o.decisions() > 0)
       trials_min = had ? (o.trials_min < trials_min ? o.trials_min : trials_min) : o.trials_min;

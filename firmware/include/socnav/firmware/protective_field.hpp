@@ -1,12 +1,13 @@
 #pragma once
 // The base's protective field, as a safety laser scanner has one: a rectangle ahead of the
-// robot, as wide as the base plus a side margin and as long as the stopping distance at the
-// commanded speed plus a margin. A lidar return inside it stops forward motion for this cycle,
-// whatever the planners decided: the social planner reasons on 0.75 m cells and tracks that lag
-// the people by a cycle or two, and neither may drive the base into a leg. Returns that fall
-// within `map_tolerance_m` of an obstacle of the map are its walls, which the global path already
-// keeps clear of; only what the map does not know (people, things left about) stops the base.
-// Turning on the spot stays allowed, so a robot that waits can still turn onto an Avoid path.
+// robot (ahead in the way it travels: a give-way step sideways turns the field with it), as wide as
+// the base plus a side margin and as long as the stopping distance at the commanded speed plus a
+// margin. A lidar return inside it stops forward motion for this cycle, whatever the planners
+// decided: the social planner reasons on 0.75 m cells and tracks that lag the people by a cycle or
+// two, and neither may drive the base into a leg. Returns that fall within `map_tolerance_m` of an
+// obstacle of the map are its walls, which the global path already keeps clear of; only what the
+// map does not know (people, things left about) stops the base. Turning on the spot stays allowed,
+// so a robot that waits can still turn onto an Avoid path.
 #include "socnav/hal/hsr.hpp"
 #include "socnav/hal/lidar_scan.hpp"
 #include "socnav/perception/laser_people.hpp"
@@ -24,10 +25,11 @@ struct ProtectiveFieldConfig {
 };
 
 // Whether a return of `scan` (taken by a lidar at `mount` on the base) lies in the field for a
-// base at `pose` driving forward at `v_mps`. `nearest_m`, when given, gets the closest such
-// return's distance ahead of the base's centre.
+// base at `pose` travelling at `v_mps` in the direction `travel_rad` of its own frame (0 ahead,
+// pi/2 to its left). `nearest_m`, when given, gets the closest such return's distance ahead of
+// the base's centre, along that direction.
 bool protective_field_blocked(const hal::LidarScan& scan, const perception::Pose2& mount,
-                              const perception::Pose2& pose, double v_mps,
+                              const perception::Pose2& pose, double v_mps, double travel_rad,
                               const planner::ObstacleMap& map, const ProtectiveFieldConfig& config,
                               double* nearest_m = nullptr);
 

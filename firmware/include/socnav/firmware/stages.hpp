@@ -165,11 +165,15 @@ class ControlStage final : public StageHook {
   }
   void run(const CycleContext& ctx) override;
 
-  // Cycles in which the protective field held the base against the planner's Go.
+  // Cycles in which the protective field held the base against the planner's Go (or give-way).
   std::uint64_t protective_stops() const { return protective_stops_; }
   void reset() { protective_stops_ = 0; }
 
  private:
+  // The give-way step as the base's body-frame command, stopped by the protective field laid
+  // along it.
+  hal::VelocityCommand give_way_command(hal::TimeNs now_ns);
+
   const RobotIo& io_;
   const SensorSnapshot& snapshot_;
   const MotionTarget& target_;

@@ -17,7 +17,16 @@ namespace socnav::firmware {
 
 // The planner's action in a cycle: the social planner's, Go when following the path without it,
 // idle with no path to follow (no goal yet, the goal reached, or no way to it).
-enum class TraceAction : std::uint8_t { kIdle, kGo, kWait, kAvoid, kSlow, kSideLeft, kSideRight };
+enum class TraceAction : std::uint8_t {
+  kIdle,
+  kGo,
+  kWait,
+  kAvoid,
+  kSlow,
+  kSideLeft,
+  kSideRight,
+  kGiveWay
+};
 const char* to_string(TraceAction action);
 
 struct TracePerson {

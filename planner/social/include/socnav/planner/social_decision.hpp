@@ -4,8 +4,18 @@
 
 namespace socnav::planner {
 
-enum class SocialAction : std::uint8_t { kGo, kWait, kAvoid, kSlow, kSideLeft, kSideRight };
-inline constexpr int kSocialActionCount = 6;
+// kGiveWay is no choice of the model's: it replaces a Wait or a Go that would leave the base in an
+// unaware walker's way (planner/give_way.hpp).
+enum class SocialAction : std::uint8_t {
+  kGo,
+  kWait,
+  kAvoid,
+  kSlow,
+  kSideLeft,
+  kSideRight,
+  kGiveWay
+};
+inline constexpr int kSocialActionCount = 7;
 const char* to_string(SocialAction action);
 
 struct SocialDecision {
@@ -18,6 +28,8 @@ struct SocialDecision {
   // For the control stage (continuous variant): share of full speed, offset to the path's left.
   double speed_scale = 1.0;
   double lateral_offset_m = 0.0;
+  // Give-way: the step's velocity, in the map's frame.
+  double give_way_vx_mps = 0.0, give_way_vy_mps = 0.0;
 };
 
 }  // namespace socnav::planner

@@ -19,6 +19,7 @@
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/planner/continuous_social_strategy.hpp"
+#include "socnav/planner/give_way.hpp"
 #include "socnav/planner/grid_path.hpp"
 #include "socnav/planner/grid_social_strategy.hpp"
 #include "socnav/planner/obstacle_map.hpp"
@@ -45,8 +46,9 @@ class SocialPlanner {
                     std::uint32_t path_version, const hal::Odometry& pose,
                     std::span<const PersonReport> people, hal::TimeNs world_now_ns);
   // A new smoothed path (`path_version`), for the continuous variant: sampled every 0.1 m with the
-  // room `map` leaves beside it. Called by the plan stage (its budget pays for the map checks,
-  // which grow with the path's length); until then the variant has no path and waits.
+  // room `map` leaves beside it (the map is kept, for the give-way step's check of its way; it
+  // must outlive the planner's use of it). Called by the plan stage (its budget pays for the map
+  // checks, which grow with the path's length); until then the variant has no path and waits.
   void prepare_path(const SmoothPath& smooth, const ObstacleMap& map, std::uint32_t path_version);
   std::uint32_t prepared_path_version() const { return prepared_version_; }
   // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
@@ -81,6 +83,7 @@ class SocialPlanner {
   std::uint32_t people_ = 0;
   std::array<PersonReport, PeopleBelief::kMaxPeople> reports_{};  // this cycle's, nearest first
   BaseMotion base_;
+  const ObstacleMap* map_ = nullptr;  // from prepare_path
 };
 
 }  // namespace socnav::planner

@@ -4,6 +4,7 @@
 
 #include "socnav/hal/hsr.hpp"
 #include "socnav/planner/continuous_social_model.hpp"
+#include "socnav/planner/give_way.hpp"
 #include "socnav/planner/people_belief.hpp"
 #include "socnav/planner/social_model.hpp"
 #include "socnav/planner/walker_guard.hpp"
@@ -24,6 +25,7 @@ struct SocialPlannerConfig {
   std::uint32_t max_tree_particles = 400'000;
   PeopleBeliefConfig belief;
   WalkerGuardConfig walker_guard;
+  GiveWayConfig give_way;
   // The continuous-position variant (metres; Go, Slow, Wait, side-steps) instead of the grid.
   bool continuous = false;
   ContinuousModelConfig continuous_model;

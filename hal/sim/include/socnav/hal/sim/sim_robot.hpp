@@ -1,5 +1,7 @@
 #pragma once
-// The simulated robot: unicycle kinematics with the HSR's speed and acceleration limits.
+// The simulated robot: an omnidirectional base, as the HSR's twin-caster base is, with its speed
+// and acceleration limits. The path follower drives it as a unicycle (vy = 0); a give-way step
+// moves it sideways.
 #include <cstdint>
 
 #include "socnav/hal/hsr.hpp"
@@ -24,8 +26,9 @@ struct RobotPose {
 class SimRobot {
  public:
   void reset(const RobotPose& pose, const RobotLimits& limits);
-  // The velocity the drives try to reach; clamped to the limits.
-  void set_target(double v_mps, double w_radps);
+  // The body-frame velocity the drives try to reach: forward, to the left, and the turn rate;
+  // the translation is clamped to the speed limit as a whole, keeping its direction.
+  void set_target(double vx_mps, double vy_mps, double w_radps);
   // Advances the kinematics by dt; returns the pose it would reach (the world decides whether
   // that pose is free before accepting it with `accept`).
   RobotPose predict(TimeNs dt_ns);
@@ -34,8 +37,13 @@ class SimRobot {
   void halt();
 
   const RobotPose& pose() const { return pose_; }
-  double v_mps() const { return v_mps_; }
+  double v_mps() const { return v_mps_; }    // forward
+  double vy_mps() const { return vy_mps_; }  // to the left
   double w_radps() const { return w_radps_; }
+  double speed_mps() const;
+  // The velocity in the world frame.
+  double world_vx_mps() const;
+  double world_vy_mps() const;
   const RobotLimits& limits() const { return limits_; }
   double distance_travelled_m() const { return distance_m_; }
 
@@ -43,8 +51,10 @@ class SimRobot {
   RobotLimits limits_;
   RobotPose pose_;
   double v_mps_ = 0.0;
+  double vy_mps_ = 0.0;
   double w_radps_ = 0.0;
   double target_v_mps_ = 0.0;
+  double target_vy_mps_ = 0.0;
   double target_w_radps_ = 0.0;
   double distance_m_ = 0.0;
 };

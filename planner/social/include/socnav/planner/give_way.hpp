@@ -1,0 +1,47 @@
+#pragma once
+// Stepping out of a walker's way. The paper's robot Waits for a person it does not know to have
+// seen it, and a person who has seen it stops short (the model's premise). One who has not walks
+// on, and a robot that stands in their line is walked into: in 100 runs of the paper scenario four
+// of the five contacts were an unaware walker coming head-on down a corridor at a robot that
+// waited there. People standing aside for someone who has not seen them do not stand in the
+// line: they step off it. So when the base is to stand, or to go on as the plan says, and a
+// walker not known to be aware would still come within `clearance_m` of it within the horizon,
+// it steps, holonomic as the HSR's base is, at `speed_mps` along whichever of `kHeadings` keeps
+// everyone farthest away, at most `max_step_m` and only through space the map leaves free. It
+// turns no further: the control stage's protective field, laid along the step, guards what the
+// map does not know.
+#include <span>
+
+#include "socnav/hal/hsr.hpp"
+#include "socnav/planner/obstacle_map.hpp"
+#include "socnav/planner/people_belief.hpp"
+#include "socnav/planner/walker_guard.hpp"
+
+namespace socnav::planner {
+
+struct GiveWayConfig {
+  bool enabled = true;
+  double horizon_s = 3.0;     // as the walker guard looks ahead
+  double clearance_m = 0.65;  // the walker guard's: the base, a person's half-width, a margin
+  double walking_mps = 0.3;   // slower is a person standing
+  double speed_mps = hal::hsr::kMaxSpeedMps;
+  double max_step_m = 0.6;   // then it stands again, off the walker's line
+  double min_gain_m = 0.05;  // what a step must win over the planned motion to be taken
+};
+
+struct GiveWayStep {
+  bool taken = false;
+  double vx_mps = 0.0, vy_mps = 0.0;  // in the map's frame
+  double planned_gap_m = 0.0;         // the least distance to anyone if the base did as planned
+  double stepping_gap_m = 0.0;        // and stepping (taken only)
+};
+
+inline constexpr int kGiveWayHeadings = 16;
+
+// The step for a base about to do `planned` (speed 0: stand) among `people`, on `map` (its
+// inflation is the base's own clearance from walls); not taken when no unaware walker comes
+// within the clearance, or no step gains on the plan.
+GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonReport> people,
+                          const ObstacleMap& map, const GiveWayConfig& config);
+
+}  // namespace socnav::planner

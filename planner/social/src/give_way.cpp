@@ -1,0 +1,78 @@
+#include "socnav/planner/give_way.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace socnav::planner {
+namespace {
+
+// Samples of the time looked at: a walker at 1.3 m/s moves 0.26 m between samples.
+constexpr int kSamplesPerHorizon = 15;
+// Steps are judged over twice the horizon: a step back only puts the meeting off, and within the
+// horizon alone it would look as good as a step aside.
+constexpr int kJudgedHorizons = 2;
+
+struct Motion {
+  double x_m, y_m;
+  double vx_mps, vy_mps;
+  double stop_s;  // it stands from then on
+};
+
+bool walking(const PersonReport& p, const GiveWayConfig& config) {
+  return p.vx_mps * p.vx_mps + p.vy_mps * p.vy_mps >= config.walking_mps * config.walking_mps;
+}
+
+// The least distance over `horizons` times the horizon from the base moving as `base` says to
+// any of `people` going on at their tracked velocities; `unaware_walkers_only` counts only those
+// who threaten.
+double least_gap(const Motion& base, std::span<const PersonReport> people,
+                 const GiveWayConfig& config, int horizons, bool unaware_walkers_only) {
+  double least = std::numeric_limits<double>::infinity();
+  const int samples = horizons * kSamplesPerHorizon;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = config.horizon_s * k / kSamplesPerHorizon;
+    const double moved = std::min(t, base.stop_s);
+    const double bx = base.x_m + moved * base.vx_mps, by = base.y_m + moved * base.vy_mps;
+    for (const PersonReport& p : people) {
+      if (unaware_walkers_only && (p.aware || !walking(p, config))) continue;
+      least = std::min(least, std::hypot(p.x_m + t * p.vx_mps - bx, p.y_m + t * p.vy_mps - by));
+    }
+  }
+  return least;
+}
+
+}  // namespace
+
+GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonReport> people,
+                          const ObstacleMap& map, const GiveWayConfig& config) {
+  GiveWayStep step;
+  if (!config.enabled || config.speed_mps <= 0.0) return step;
+  const Motion as_planned{
+      planned.x_m, planned.y_m, planned.speed_mps * std::cos(planned.heading_rad),
+      planned.speed_mps * std::sin(planned.heading_rad), kJudgedHorizons * config.horizon_s};
+  if (least_gap(as_planned, people, config, 1, true) >= config.clearance_m) return step;
+  const double planned_gap = least_gap(as_planned, people, config, kJudgedHorizons, false);
+  step.planned_gap_m = planned_gap;
+  double best = planned_gap + config.min_gain_m;
+  const double stop_s = config.max_step_m / config.speed_mps;
+  for (int h = 0; h < kGiveWayHeadings; ++h) {
+    const double a = 2.0 * std::numbers::pi * h / kGiveWayHeadings;
+    const Motion stepping{planned.x_m, planned.y_m, config.speed_mps * std::cos(a),
+                          config.speed_mps * std::sin(a), stop_s};
+    const double gap = least_gap(stepping, people, config, kJudgedHorizons, false);
+    if (gap <= best) continue;
+    const double reach =
+        std::min(config.max_step_m, config.speed_mps * kJudgedHorizons * config.horizon_s);
+    if (!map.segment_clear(planned.x_m, planned.y_m, planned.x_m + reach * std::cos(a),
+                           planned.y_m + reach * std::sin(a))) {
+      continue;
+    }
+    best = gap;
+    step = {true, stepping.vx_mps, stepping.vy_mps, planned_gap, gap};
+  }
+  return step;
+}
+
+}  // namespace socnav::planner
