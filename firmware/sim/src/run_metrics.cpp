@@ -87,7 +87,7 @@ void RunMeter::add(const TraceCycle& c) {
     m_.zone_any.add(nearest_m, dt_s);
     if (std::isfinite(nearest_aware_m)) m_.zone_aware.add(nearest_aware_m, dt_s);
     if (std::isfinite(nearest_unaware_m)) m_.zone_unaware.add(nearest_unaware_m, dt_s);
-    if (c.action == TraceAction::kWait) {
+    if (c.action == planner::SocialAction::kWait) {
       if (nearest->aware_true) {
         m_.wait_aware.add(nearest_m);
         if (nearest->aware_est) m_.wait_aware_known.add(nearest_m);

@@ -242,28 +242,11 @@ void SimSession::finish_result(SimRunResult& result) const {
 }
 
 TraceAction SimSession::planned_action() const {
-  if (firmware_.navigation().state() != planner::NavigationState::kFollowing)
-    return TraceAction::kIdle;
-  if (!firmware_.config().planner.social) return TraceAction::kGo;
+  if (firmware_.navigation().state() != planner::NavigationState::kFollowing) return std::nullopt;
+  if (!firmware_.config().planner.social) return planner::SocialAction::kGo;
   const planner::SocialDecision& d = firmware_.plan_stage().last_decision();
-  if (d.no_path) return TraceAction::kIdle;
-  switch (d.action) {
-    case planner::SocialAction::kGo:
-      return TraceAction::kGo;
-    case planner::SocialAction::kWait:
-      return TraceAction::kWait;
-    case planner::SocialAction::kAvoid:
-      return TraceAction::kAvoid;
-    case planner::SocialAction::kSlow:
-      return TraceAction::kSlow;
-    case planner::SocialAction::kSideLeft:
-      return TraceAction::kSideLeft;
-    case planner::SocialAction::kSideRight:
-      return TraceAction::kSideRight;
-    case planner::SocialAction::kGiveWay:
-      return TraceAction::kGiveWay;
-  }
-  return TraceAction::kIdle;
+  if (d.no_path) return std::nullopt;
+  return d.action;
 }
 
 void SimSession::record_trace(TraceAction action, const hal::sim::WorldStats& before) {

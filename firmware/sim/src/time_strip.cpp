@@ -19,7 +19,8 @@ constexpr double kLegendRowPx = 18.0;
 constexpr const char* kAwareColour = "#28a03c";
 constexpr const char* kUnawareColour = "#c82828";
 
-TraceAction most_cycles(const std::array<std::uint32_t, 8>& counts, std::uint32_t& cycles,
+template <std::size_t N>
+TraceAction most_cycles(const std::array<std::uint32_t, N>& counts, std::uint32_t& cycles,
                         std::uint32_t& total) {
   std::size_t best = 0;
   total = 0;
@@ -28,7 +29,8 @@ TraceAction most_cycles(const std::array<std::uint32_t, 8>& counts, std::uint32_
     if (counts[a] > counts[best]) best = a;
   }
   cycles = counts[best];
-  return static_cast<TraceAction>(best);
+  if (best == 0) return std::nullopt;
+  return static_cast<planner::SocialAction>(best - 1);
 }
 
 }  // namespace
@@ -55,8 +57,7 @@ void TimeStrip::write(const TraceCycle& cycle) {
   }
   if (left_out_ > 0 || panels_.size() == 0) return;  // the step is not drawn
   Panel& p = panels_[panels_.size() - 1];
-  const auto a = static_cast<std::size_t>(cycle.action);
-  if (a < p.action_cycles.size()) ++p.action_cycles[a];
+  ++p.action_cycles[cycle.action ? 1 + static_cast<std::size_t>(*cycle.action) : 0];
   p.contacts += cycle.contacts_robot + cycle.contacts_walker;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace socnav::firmware {
@@ -30,9 +31,10 @@ MetricsSettings one_second_steps() {
 
 TEST(RunMetrics, ANobodyRunCountsTimePathAndTheGoal) {
   std::vector<TraceCycle> trace;
-  for (int k = 1; k <= 10; ++k) trace.push_back(at(0.5 * k, 0.1 * k, 0.2, TraceAction::kGo));
+  for (int k = 1; k <= 10; ++k)
+    trace.push_back(at(0.5 * k, 0.1 * k, 0.2, planner::SocialAction::kGo));
   trace.back().reached_goal = true;
-  trace.push_back(at(5.5, 5.0, 0.0, TraceAction::kIdle));  // after the goal: not counted
+  trace.push_back(at(5.5, 5.0, 0.0, std::nullopt));  // after the goal: not counted
   const RunMetrics m = measure_run(trace, one_second_steps());
   EXPECT_TRUE(m.reached_goal);
   EXPECT_EQ(m.cycles, 10u);
@@ -49,24 +51,24 @@ TEST(RunMetrics, ANobodyRunCountsTimePathAndTheGoal) {
 TEST(RunMetrics, WaitsZonesAndTheClosestApproachWhileUnaware) {
   std::vector<TraceCycle> trace;
   // 0-1 s: driving, person 0 unaware 3 m ahead, person 1 aware 5 m off (public).
-  TraceCycle c = at(1.0, 0.0, 0.2, TraceAction::kGo);
+  TraceCycle c = at(1.0, 0.0, 0.2, planner::SocialAction::kGo);
   ASSERT_TRUE(c.people.try_push_back(person(0, 3.0, 0.0, false)));
   ASSERT_TRUE(c.people.try_push_back(person(1, 0.0, 5.0, true, true)));
   trace.push_back(c);
   // 1-2 s: waiting, person 0 now 1.0 m off and unaware: personal zone, a non-aware wait.
-  c = at(2.0, 0.0, 0.0, TraceAction::kWait);
+  c = at(2.0, 0.0, 0.0, planner::SocialAction::kWait);
   ASSERT_TRUE(c.people.try_push_back(person(0, 1.0, 0.0, false)));
   ASSERT_TRUE(c.people.try_push_back(person(1, 0.0, 5.0, true, true)));
   trace.push_back(c);
   // 2-3 s: person 0 has become aware (the robot not yet) and stands 0.4 m off: intimate; a wait
   // near an aware person the robot did not know was aware. They walk into the robot.
-  c = at(3.0, 0.0, 0.0, TraceAction::kWait);
+  c = at(3.0, 0.0, 0.0, planner::SocialAction::kWait);
   ASSERT_TRUE(c.people.try_push_back(person(0, 0.4, 0.0, true, false)));
   ASSERT_TRUE(c.people.try_push_back(person(1, 0.0, 5.0, true, true)));
   c.contacts_walker = 1;
   trace.push_back(c);
   // 3-4 s: the robot learns it; person 0 steps back to 2 m: social.
-  c = at(4.0, 0.0, 0.0, TraceAction::kWait);
+  c = at(4.0, 0.0, 0.0, planner::SocialAction::kWait);
   ASSERT_TRUE(c.people.try_push_back(person(0, 2.0, 0.0, true, true)));
   ASSERT_TRUE(c.people.try_push_back(person(1, 0.0, 5.0, true, true)));
   trace.push_back(c);
@@ -106,7 +108,7 @@ TEST(RunMetrics, TheMeterFoldsCycleByCycleAsTheWholeTraceDoes) {
   std::vector<TraceCycle> trace;
   for (int k = 1; k <= 30; ++k) {
     TraceCycle c = at(0.1 * k, 0.02 * k, k % 7 == 0 ? 0.0 : 0.2,
-                      k % 5 == 0 ? TraceAction::kWait : TraceAction::kGo);
+                      k % 5 == 0 ? planner::SocialAction::kWait : planner::SocialAction::kGo);
     ASSERT_TRUE(c.people.try_push_back(person(3, 1.0 - 0.03 * k, 0.2, k > 20, k > 24)));
     trace.push_back(c);
   }

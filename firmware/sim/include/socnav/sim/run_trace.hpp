@@ -6,28 +6,21 @@
 // --trace writes it as JSON lines, so that anyone can recompute them.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 #include "socnav/firmware/stage_table.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/hal/static_vector.hpp"
 #include "socnav/perception/person_tracker.hpp"
+#include "socnav/planner/social_decision.hpp"
 
 namespace socnav::firmware {
 
 // The planner's action in a cycle: the social planner's, Go when following the path without it,
-// idle with no path to follow (no goal yet, the goal reached, or no way to it).
-enum class TraceAction : std::uint8_t {
-  kIdle,
-  kGo,
-  kWait,
-  kAvoid,
-  kSlow,
-  kSideLeft,
-  kSideRight,
-  kGiveWay
-};
-const char* to_string(TraceAction action);
+// none (idle) with no path to follow (no goal yet, the goal reached, or no way to it).
+using TraceAction = std::optional<planner::SocialAction>;
+const char* to_string(const TraceAction& action);
 
 struct TracePerson {
   // The scenario's index, or for a replayed person kRecordedIdBase + their id in the recording.
@@ -59,10 +52,10 @@ struct TraceCycle {
   double robot_y_m = 0.0;
   double robot_yaw_rad = 0.0;
   double robot_speed_mps = 0.0;
-  TraceAction action = TraceAction::kIdle;  // chosen at the cycle's start, acted on in the step
-  bool motion_allowed = true;               // the supervisor's word this cycle
-  bool held_by_field = false;               // the protective field held a Go
-  bool fault_active = false;                // a fault the scenario injects is on
+  TraceAction action;          // chosen at the cycle's start, acted on in the step
+  bool motion_allowed = true;  // the supervisor's word this cycle
+  bool held_by_field = false;  // the protective field held a Go
+  bool fault_active = false;   // a fault the scenario injects is on
   // In the world step after the cycle: contacts begun (the robot moving into the person, or the
   // person walking into the robot), wall contacts, and whether the goal has been reached by t_s.
   std::uint32_t contacts_robot = 0;

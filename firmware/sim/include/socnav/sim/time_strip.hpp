@@ -40,8 +40,9 @@ class TimeStrip final : public TraceSink {
     std::array<bool, kWindowSide * kWindowSide> blocked{};
     std::array<bool, kWindowSide * kWindowSide> on_path{};
     hal::StaticVector<TracePerson, hal::sim::Scenario::kMaxPeople> people;
-    std::array<std::uint32_t, 8> action_cycles{};  // by TraceAction, over the step
-    std::uint32_t contacts = 0;                    // begun in the step
+    // Over the step, by action: idle first, then the social planner's.
+    std::array<std::uint32_t, 1 + planner::kSocialActionCount> action_cycles{};
+    std::uint32_t contacts = 0;  // begun in the step
   };
   void capture(const TraceCycle& cycle);
 
