@@ -165,6 +165,7 @@ hal::Status Firmware::init(const Config& config) {
     sp.give_way.clearance_m = sp.walker_guard.clearance_m;
     sp.give_way.speed_mps = config.robot.max_speed_mps;
     sp.give_way.max_step_m = config.planner.give_way_step_m;
+    sp.give_way.wall_clearance_m = config.robot.radius_m + 0.05;
     const hal::alloc::Scope social_heap;
     if (auto s = social_.init(sp); !s) return s;
     init_heap_.social_planner_bytes = social_heap.bytes();

@@ -14,6 +14,9 @@ constexpr int kSamplesPerHorizon = 15;
 // horizon alone it would look as good as a step aside.
 constexpr int kJudgedHorizons = 2;
 
+// The first part of a step, not checked against the walls.
+constexpr double kLeaveM = 0.1;
+
 struct Motion {
   double x_m, y_m;
   double vx_mps, vy_mps;
@@ -65,8 +68,11 @@ GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonRepor
     if (gap <= best) continue;
     const double reach =
         std::min(config.max_step_m, config.speed_mps * kJudgedHorizons * config.horizon_s);
-    if (!map.segment_clear(planned.x_m, planned.y_m, planned.x_m + reach * std::cos(a),
-                           planned.y_m + reach * std::sin(a))) {
+    // From a little way out: a base already near a wall may step away from it, not along it.
+    const double c = std::cos(a), s = std::sin(a);
+    if (!map.segment_keeps_clear(planned.x_m + kLeaveM * c, planned.y_m + kLeaveM * s,
+                                 planned.x_m + reach * c, planned.y_m + reach * s,
+                                 config.wall_clearance_m)) {
       continue;
     }
     best = gap;

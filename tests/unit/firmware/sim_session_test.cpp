@@ -695,9 +695,9 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   const NavigationSummary s = summarise(runs);
   EXPECT_EQ(s.reached_goal, 3u);
   EXPECT_EQ(s.collisions, 0u);
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.056888888888889);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.1263134225986569);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8179032225009639);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.076444444444444);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.1601818503691241);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8082363476204049);
   EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.7218108582812852);
   EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1992873299079285);
   EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.46623176190475651);

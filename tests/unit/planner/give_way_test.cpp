@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "person_reports.hpp"
@@ -70,6 +71,31 @@ TEST_F(GiveWayTest, TheStepKeepsOffTheWallsAndOthers) {
   EXPECT_GT(std::hypot(5.0 + step_s * t.vx_mps - 5.0, 0.45 + step_s * t.vy_mps - 1.1),
             0.435);  // touching
   EXPECT_GT(t.stepping_gap_m, t.planned_gap_m);
+}
+
+TEST_F(GiveWayTest, OnACoarseGridTheWallsAreCheckedInMetres) {
+  // The paper's maps: 0.75 m pixels, a wall along the bottom row (y below 0.75 m). A base 0.3 m
+  // above it sits in a free pixel whose inflation cannot see the wall so near: a step that ends
+  // in the same pixel may still put the base's edge into the wall.
+  std::vector<std::uint8_t> states(12 * 4, 0);
+  for (std::uint32_t i = 0; i < 12; ++i) states[i] = 1;
+  auto grid = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(grid->assign(12, 4, 0.75, 0.0, 0.0, states));
+  grid->inflate(0.215);
+  const double step_s = config_.max_step_m / config_.speed_mps;
+  int taken = 0;
+  // Walkers onto the base's line from every side above the wall.
+  for (int k = 0; k < 8; ++k) {
+    const double a = std::numbers::pi * (k + 0.5) / 8.0;  // where they come from
+    const std::array<PersonReport, 1> people{report(1, 4.5 + 2.0 * std::cos(a),
+                                                    1.05 + 2.0 * std::sin(a), -0.8 * std::cos(a),
+                                                    -0.8 * std::sin(a), false)};
+    const GiveWayStep s = plan_give_way({4.5, 1.05, 0.0, 0.0}, people, *grid, config_);
+    if (!s.taken) continue;
+    ++taken;
+    EXPECT_GT(1.05 + step_s * s.vy_mps - 0.75, 0.215) << "walker from " << a << " rad";
+  }
+  EXPECT_GT(taken, 4);
 }
 
 TEST_F(GiveWayTest, AGoThatLeavesTheBaseInTheWayIsReplacedToo) {

@@ -6,8 +6,10 @@
 // waited there. People standing aside for someone who has not seen them do not stand in the
 // line: they step off it. So when the base is to stand, or to go on as the plan says, and a
 // walker not known to be aware would still come within `clearance_m` of it within the horizon,
-// it steps, holonomic as the HSR's base is, at `speed_mps` along whichever of `kHeadings` keeps
-// everyone farthest away, at most `max_step_m` and only through space the map leaves free. It
+// it steps, holonomic as the HSR's base is, at `speed_mps` along whichever of 16 headings keeps
+// everyone farthest away, at most `max_step_m`, and only where the map leaves `wall_clearance_m`
+// round the base's centre (checked in metres: a grid map's 0.75 m pixels and their inflation are
+// too coarse to tell a base 0.2 m from a wall from one 0.5 m away). It
 // turns no further: the control stage's protective field, laid along the step, guards what the
 // map does not know.
 #include <span>
@@ -27,6 +29,7 @@ struct GiveWayConfig {
   double speed_mps = hal::hsr::kMaxSpeedMps;
   double max_step_m = 0.6;   // then it stands again, off the walker's line
   double min_gain_m = 0.05;  // what a step must win over the planned motion to be taken
+  double wall_clearance_m = hal::hsr::kBaseRadiusM + 0.05;
 };
 
 struct GiveWayStep {
@@ -38,9 +41,8 @@ struct GiveWayStep {
 
 inline constexpr int kGiveWayHeadings = 16;
 
-// The step for a base about to do `planned` (speed 0: stand) among `people`, on `map` (its
-// inflation is the base's own clearance from walls); not taken when no unaware walker comes
-// within the clearance, or no step gains on the plan.
+// The step for a base about to do `planned` (speed 0: stand) among `people`, on `map`; not taken
+// when no unaware walker comes within the clearance, or no step gains on the plan.
 GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonReport> people,
                           const ObstacleMap& map, const GiveWayConfig& config);
 
