@@ -11,9 +11,10 @@ bool protective_field_blocked(const hal::LidarScan& scan, const perception::Pose
                               double* nearest_m) {
   if (!config.enabled) return false;
   const double speed = std::max(0.0, v_mps);
-  const double length =
-      config.robot_radius_m + speed * speed / (2.0 * config.decel_mps2) + config.front_margin_m;
+  const double stopping = speed * speed / (2.0 * config.decel_mps2);
+  const double length = config.robot_radius_m + stopping + config.front_margin_m;
   const double half_width = config.robot_radius_m + config.side_margin_m;
+  const double wall_length = config.robot_radius_m + stopping + config.wall_margin_m;
   const perception::Pose2 sensor = pose * mount;
   // The field's own frame: x along the travel, y to its left.
   const perception::Pose2 field{pose.x_m, pose.y_m, pose.yaw_rad + travel_rad};
@@ -27,7 +28,10 @@ bool protective_field_blocked(const hal::LidarScan& scan, const perception::Pose
     sensor.to_world(r * std::cos(a), r * std::sin(a), wx, wy);
     field.to_local(wx, wy, ax, ay);  // ahead (x) and to the left (y) of the base's centre
     if (ax <= 0.0 || ax >= length || std::abs(ay) >= half_width) continue;
-    if (map.obstacle_near(wx, wy, config.map_tolerance_m)) continue;
+    if (map.obstacle_near(wx, wy, config.map_tolerance_m) &&
+        (ax >= wall_length || std::abs(ay) >= config.robot_radius_m)) {
+      continue;
+    }
     blocked = true;
     nearest = std::min(nearest, ax);
   }

@@ -71,6 +71,12 @@ TEST_F(ProtectiveFieldTest, TheMapsOwnWallDoesNotStopIt) {
   pose_.x_m = 4.7;  // 0.3 m from the wall
   echo(0.0, 0.3);
   EXPECT_FALSE(blocked(0.22));
+  // Unless the base is about to touch it: 0.215 m radius, 0.024 m to stop, 0.03 m margin.
+  pose_.x_m = 4.76;
+  echo(0.0, 0.24);
+  EXPECT_TRUE(blocked(0.22));
+  pose_.x_m = 4.7;
+  echo(0.0, 0.3);
   echo(0.05, 0.2);  // something the map does not know, in front of the wall
   EXPECT_TRUE(blocked(0.22));
 }

@@ -472,6 +472,7 @@ TEST(SimSession, GivingWayKeepsAHeadOnUnawareWalkerOff) {
   EXPECT_EQ(giving.metrics.collisions_robot + giving.metrics.collisions_walker, 0u);
   EXPECT_GT(giving.metrics.min_person_distance_m, 0.45);  // touching is 0.435
   EXPECT_TRUE(giving.metrics.reached_goal);
+  EXPECT_EQ(giving.metrics.wall_contacts, 0u);
   const SimRunResult waiting = head_on_walker_run(false, steps);
   EXPECT_EQ(steps, 0u);
   EXPECT_GT(waiting.metrics.collisions_walker, 0u);

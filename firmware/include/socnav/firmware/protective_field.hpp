@@ -5,9 +5,12 @@
 // margin. A lidar return inside it stops forward motion for this cycle, whatever the planners
 // decided: the social planner reasons on 0.75 m cells and tracks that lag the people by a cycle or
 // two, and neither may drive the base into a leg. Returns that fall within `map_tolerance_m` of an
-// obstacle of the map are its walls, which the global path already keeps clear of; only what the
-// map does not know (people, things left about) stops the base. Turning on the spot stays allowed,
-// so a robot that waits can still turn onto an Avoid path.
+// obstacle of the map are its walls, which the global path already keeps clear of: they stop the
+// base only within a field cut to its own width and stopping distance plus `wall_margin_m`. A
+// path through cell centres (0.375 m from the walls) never meets that short field, but a base off
+// its path (after a give-way step, or an Avoid) that the path follower steers back across a corner
+// stops short of the wall instead of pushing into it. Turning on the spot stays allowed, so a
+// robot that waits can still turn onto an Avoid path.
 #include "socnav/hal/hsr.hpp"
 #include "socnav/hal/lidar_scan.hpp"
 #include "socnav/perception/laser_people.hpp"
@@ -22,6 +25,7 @@ struct ProtectiveFieldConfig {
   double side_margin_m = 0.05;
   double decel_mps2 = 1.0;        // the base's braking, for the stopping distance
   double map_tolerance_m = 0.10;  // lidar noise and localisation error round the map's walls
+  double wall_margin_m = 0.03;    // the walls' field: beyond the base and its stopping distance
 };
 
 // Whether a return of `scan` (taken by a lidar at `mount` on the base) lies in the field for a
