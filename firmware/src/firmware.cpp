@@ -159,10 +159,8 @@ hal::Status Firmware::init(const Config& config) {
     sp.walker_guard.enabled = config.planner.walker_guard;
     sp.walker_guard.horizon_s = config.planner.walker_guard_horizon_s;
     sp.walker_guard.clearance_m = config.planner.walker_guard_clearance_m;
-    // The give-way step looks as far and keeps as far as the walker guard, at the base's speed.
+    // The give-way step judges walkers by the walker guard's settings, and moves at the base's.
     sp.give_way.enabled = config.planner.give_way;
-    sp.give_way.horizon_s = sp.walker_guard.horizon_s;
-    sp.give_way.clearance_m = sp.walker_guard.clearance_m;
     sp.give_way.speed_mps = config.robot.max_speed_mps;
     sp.give_way.max_step_m = config.planner.give_way_step_m;
     sp.give_way.wall_clearance_m = config.robot.radius_m + 0.05;

@@ -23,23 +23,23 @@ struct Motion {
   double stop_s;  // it stands from then on
 };
 
-bool walking(const PersonReport& p, const GiveWayConfig& config) {
-  return p.vx_mps * p.vx_mps + p.vy_mps * p.vy_mps >= config.walking_mps * config.walking_mps;
+bool walking(const PersonReport& p, const WalkerGuardConfig& guard) {
+  return p.vx_mps * p.vx_mps + p.vy_mps * p.vy_mps >= guard.walking_mps * guard.walking_mps;
 }
 
 // The least distance over `horizons` times the horizon from the base moving as `base` says to
 // any of `people` going on at their tracked velocities; `unaware_walkers_only` counts only those
 // who threaten.
 double least_gap(const Motion& base, std::span<const PersonReport> people,
-                 const GiveWayConfig& config, int horizons, bool unaware_walkers_only) {
+                 const WalkerGuardConfig& guard, int horizons, bool unaware_walkers_only) {
   double least = std::numeric_limits<double>::infinity();
   const int samples = horizons * kSamplesPerHorizon;
   for (int k = 0; k <= samples; ++k) {
-    const double t = config.horizon_s * k / kSamplesPerHorizon;
+    const double t = guard.horizon_s * k / kSamplesPerHorizon;
     const double moved = std::min(t, base.stop_s);
     const double bx = base.x_m + moved * base.vx_mps, by = base.y_m + moved * base.vy_mps;
     for (const PersonReport& p : people) {
-      if (unaware_walkers_only && (p.aware || !walking(p, config))) continue;
+      if (unaware_walkers_only && (p.aware || !walking(p, guard))) continue;
       least = std::min(least, std::hypot(p.x_m + t * p.vx_mps - bx, p.y_m + t * p.vy_mps - by));
     }
   }
@@ -49,14 +49,15 @@ double least_gap(const Motion& base, std::span<const PersonReport> people,
 }  // namespace
 
 GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonReport> people,
-                          const ObstacleMap& map, const GiveWayConfig& config) {
+                          const ObstacleMap& map, const WalkerGuardConfig& guard,
+                          const GiveWayConfig& config) {
   GiveWayStep step;
   if (!config.enabled || config.speed_mps <= 0.0) return step;
   const Motion as_planned{
       planned.x_m, planned.y_m, planned.speed_mps * std::cos(planned.heading_rad),
-      planned.speed_mps * std::sin(planned.heading_rad), kJudgedHorizons * config.horizon_s};
-  if (least_gap(as_planned, people, config, 1, true) >= config.clearance_m) return step;
-  const double planned_gap = least_gap(as_planned, people, config, kJudgedHorizons, false);
+      planned.speed_mps * std::sin(planned.heading_rad), kJudgedHorizons * guard.horizon_s};
+  if (least_gap(as_planned, people, guard, 1, true) >= guard.clearance_m) return step;
+  const double planned_gap = least_gap(as_planned, people, guard, kJudgedHorizons, false);
   step.planned_gap_m = planned_gap;
   double best = planned_gap + config.min_gain_m;
   const double stop_s = config.max_step_m / config.speed_mps;
@@ -64,10 +65,10 @@ GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonRepor
     const double a = 2.0 * std::numbers::pi * h / kGiveWayHeadings;
     const Motion stepping{planned.x_m, planned.y_m, config.speed_mps * std::cos(a),
                           config.speed_mps * std::sin(a), stop_s};
-    const double gap = least_gap(stepping, people, config, kJudgedHorizons, false);
+    const double gap = least_gap(stepping, people, guard, kJudgedHorizons, false);
     if (gap <= best) continue;
     const double reach =
-        std::min(config.max_step_m, config.speed_mps * kJudgedHorizons * config.horizon_s);
+        std::min(config.max_step_m, config.speed_mps * kJudgedHorizons * guard.horizon_s);
     // From a little way out: a base already near a wall may step away from it, not along it.
     const double c = std::cos(a), s = std::sin(a);
     if (!map.segment_keeps_clear(planned.x_m + kLeaveM * c, planned.y_m + kLeaveM * s,

@@ -152,8 +152,9 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
     BaseMotion planned = base_;
     planned.speed_mps =
         d.action == SocialAction::kWait || held ? 0.0 : base_.speed_mps * d.speed_scale;
-    const GiveWayStep step = plan_give_way(
-        planned, std::span<const PersonReport>(reports_.data(), people_), *map_, config_.give_way);
+    const GiveWayStep step =
+        plan_give_way(planned, std::span<const PersonReport>(reports_.data(), people_), *map_,
+                      config_.walker_guard, config_.give_way);
     if (step.taken) {
       d.action = SocialAction::kGiveWay;
       d.give_way_vx_mps = step.vx_mps;

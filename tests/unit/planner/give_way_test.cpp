@@ -25,10 +25,11 @@ class GiveWayTest : public ::testing::Test {
     map_->inflate(0.215);
   }
   GiveWayStep step(std::span<const PersonReport> people, double speed_mps = 0.0) {
-    return plan_give_way({5.0, 1.0, 0.0, speed_mps}, people, *map_, config_);
+    return plan_give_way({5.0, 1.0, 0.0, speed_mps}, people, *map_, guard_, config_);
   }
 
   std::unique_ptr<ObstacleMap> map_ = std::make_unique<ObstacleMap>();
+  WalkerGuardConfig guard_;
   GiveWayConfig config_;
 };
 
@@ -58,13 +59,13 @@ TEST_F(GiveWayTest, AnAwareWalkerOrOneWhoPassesClearChangesNothing) {
 TEST_F(GiveWayTest, TheStepKeepsOffTheWallsAndOthers) {
   // Against the corridor's lower wall, the way off the line is up, towards the other wall.
   const std::array<PersonReport, 1> low{report(1, 7.5, 0.5, -0.8, 0.0, false)};
-  const GiveWayStep s = plan_give_way({5.0, 0.45, 0.0, 0.0}, low, *map_, config_);
+  const GiveWayStep s = plan_give_way({5.0, 0.45, 0.0, 0.0}, low, *map_, guard_, config_);
   ASSERT_TRUE(s.taken);
   EXPECT_GT(s.vy_mps, 0.1);
   // Someone standing where that step would lead: the base steps aslant, and stops short of them.
   const std::array<PersonReport, 2> boxed{report(1, 7.5, 0.5, -0.8, 0.0, false),
                                           report(2, 5.0, 1.1, 0.0, 0.0, true)};
-  const GiveWayStep t = plan_give_way({5.0, 0.45, 0.0, 0.0}, boxed, *map_, config_);
+  const GiveWayStep t = plan_give_way({5.0, 0.45, 0.0, 0.0}, boxed, *map_, guard_, config_);
   ASSERT_TRUE(t.taken);
   EXPECT_GT(std::abs(t.vx_mps), 0.1);
   const double step_s = config_.max_step_m / config_.speed_mps;
@@ -90,7 +91,7 @@ TEST_F(GiveWayTest, OnACoarseGridTheWallsAreCheckedInMetres) {
     const std::array<PersonReport, 1> people{report(1, 4.5 + 2.0 * std::cos(a),
                                                     1.05 + 2.0 * std::sin(a), -0.8 * std::cos(a),
                                                     -0.8 * std::sin(a), false)};
-    const GiveWayStep s = plan_give_way({4.5, 1.05, 0.0, 0.0}, people, *grid, config_);
+    const GiveWayStep s = plan_give_way({4.5, 1.05, 0.0, 0.0}, people, *grid, guard_, config_);
     if (!s.taken) continue;
     ++taken;
     EXPECT_GT(1.05 + step_s * s.vy_mps - 0.75, 0.215) << "walker from " << a << " rad";

@@ -5,7 +5,8 @@
 // of the five contacts were an unaware walker coming head-on down a corridor at a robot that
 // waited there. People standing aside for someone who has not seen them do not stand in the
 // line: they step off it. So when the base is to stand, or to go on as the plan says, and a
-// walker not known to be aware would still come within `clearance_m` of it within the horizon,
+// walker not known to be aware would still come within the walker guard's clearance of it within
+// its horizon (the guard's own settings: one notion of a walker's way),
 // it steps, holonomic as the HSR's base is, at `speed_mps` along whichever of 16 headings keeps
 // everyone farthest away, at most `max_step_m`, and only where the map leaves `wall_clearance_m`
 // round the base's centre (checked in metres: a grid map's 0.75 m pixels and their inflation are
@@ -23,9 +24,6 @@ namespace socnav::planner {
 
 struct GiveWayConfig {
   bool enabled = true;
-  double horizon_s = 3.0;     // as the walker guard looks ahead
-  double clearance_m = 0.65;  // the walker guard's: the base, a person's half-width, a margin
-  double walking_mps = 0.3;   // slower is a person standing
   double speed_mps = hal::hsr::kMaxSpeedMps;
   double max_step_m = 0.6;   // then it stands again, off the walker's line
   double min_gain_m = 0.05;  // what a step must win over the planned motion to be taken
@@ -43,7 +41,9 @@ inline constexpr int kGiveWayHeadings = 16;
 
 // The step for a base about to do `planned` (speed 0: stand) among `people`, on `map`; not taken
 // when no unaware walker comes within the clearance, or no step gains on the plan.
+// Who is a walker, how far ahead they are followed and how near is too near are `guard`'s.
 GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonReport> people,
-                          const ObstacleMap& map, const GiveWayConfig& config);
+                          const ObstacleMap& map, const WalkerGuardConfig& guard,
+                          const GiveWayConfig& config);
 
 }  // namespace socnav::planner
