@@ -114,6 +114,7 @@ socnav_add_test(planner_tests
     unit/planner/people_belief_test.cpp
     unit/planner/social_model_test.cpp
     unit/planner/give_way_test.cpp
+    unit/planner/passage_test.cpp
     unit/planner/walker_guard_test.cpp
   LIBS socnav::planner socnav::despot_benchmarks)
 

@@ -111,6 +111,11 @@ void visit_config(Config& c, ConfigVisitor& v) {
             "come within the walker guard's clearance steps off their way");
   v.f64("planner.social.give_way_step_m", c.planner.give_way_step_m, 0.1, 2.0,
         "the longest give-way step, in metres, through space the map leaves free");
+  v.f64("planner.social.passage_width_m", c.planner.passage_width_m, 0.0, 5.0,
+        "a base the model would have wait within passage_reach_m of a passage (door, gap) "
+        "narrower than this goes on through instead (0: it waits there)");
+  v.f64("planner.social.passage_reach_m", c.planner.passage_reach_m, 0.0, 3.0,
+        "how far before or after a passage the base counts as in it");
   v.u32("planner.replan_window_cells", c.planner.replan_window_cells, 3, 32,
         "side of the local window the Avoid replan searches");
   v.f64("controller.lookahead_m", c.controller.lookahead_m, 0.1, 3.0,

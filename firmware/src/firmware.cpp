@@ -163,6 +163,8 @@ hal::Status Firmware::init(const Config& config) {
     sp.give_way.enabled = config.planner.give_way;
     sp.give_way.speed_mps = config.robot.max_speed_mps;
     sp.give_way.max_step_m = config.planner.give_way_step_m;
+    sp.passage_width_m = config.planner.passage_width_m;
+    sp.passage_reach_m = config.planner.passage_reach_m;
     sp.give_way.wall_clearance_m = config.robot.radius_m + 0.05;
     const hal::alloc::Scope social_heap;
     if (auto s = social_.init(sp); !s) return s;
@@ -232,6 +234,7 @@ PlannerReport Firmware::planner_report() const {
   r.belief_particles = config_.planner.belief_particles;
   r.belief_redraws = social_.belief_redraws();
   r.walker_guard_holds = plan_.walker_guard_holds();
+  r.passage_goes = plan_.passage_goes();
   r.protective_stops = control_.protective_stops();
   return r;
 }

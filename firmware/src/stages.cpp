@@ -118,6 +118,7 @@ void PlanStage::run(const CycleContext& ctx) {
     trials_max_ = std::max(trials_max_, decision_.trials);
     if (decision_.deadline_reached) ++deadline_cuts_;
     if (decision_.walker_guard_held) ++walker_guard_holds_;
+    if (decision_.passage_go) ++passage_goes_;
     // Avoid goes on along the new path; with no way round the robot goes on waiting.
     const planner::SocialAction a = decision_.action;
     go = a == planner::SocialAction::kGo || a == planner::SocialAction::kSlow ||

@@ -77,10 +77,10 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
                  " slow=%" PRIu64 " side_step=%" PRIu64 " give_way=%" PRIu64
                  " trials_mean=%.1f trials_min=%u trials_max=%u deadline_cut=%" PRIu64
                  " belief_particles=%u belief_redraws=%" PRIu64 " walker_guard_holds=%" PRIu64
-                 " protective_stops=%" PRIu64 "\n",
+                 " protective_stops=%" PRIu64 " passage_goes=%" PRIu64 "\n",
                  p.decisions(), p.go, p.wait, p.avoid, p.slow, p.side_step, p.give_way,
                  p.trials_mean(), p.trials_min, p.trials_max, p.deadline_cut, p.belief_particles,
-                 p.belief_redraws, p.walker_guard_holds, p.protective_stops);
+                 p.belief_redraws, p.walker_guard_holds, p.protective_stops, p.passage_goes);
   }
   if (gaze != nullptr && gaze->wired) {
     const GazeReport& g = *gaze;
@@ -186,6 +186,7 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
     json.value("belief_particles", p.belief_particles);
     json.value("belief_redraws", p.belief_redraws);
     json.value("walker_guard_holds", p.walker_guard_holds);
+    json.value("passage_goes", p.passage_goes);
     json.value("protective_stops", p.protective_stops);
     json.end_object();
   }

@@ -4,6 +4,7 @@
 socnav_add_library(planner_social
   src/continuous_social_model.cpp
   src/give_way.cpp
+  src/passage.cpp
   src/people_belief.cpp
   src/social_model.cpp
   src/continuous_social_strategy.cpp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "socnav/planner/passage.hpp"
+
 namespace socnav::planner {
 
 const char* to_string(SocialAction action) {
@@ -124,6 +126,13 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
   }
   if (!strategy_->decide({&clock, deadline_ns, config_.max_trials}, rng_, d)) {
     return d;  // no time: Wait
+  }
+  // A passage is no place to stand (passage.hpp): the model's Wait there is Go on through.
+  if (d.action == SocialAction::kWait && config_.passage_width_m > 0.0 && map_ != nullptr &&
+      in_passage(*map_, base_.x_m, base_.y_m, base_.heading_rad, config_.passage_width_m,
+                 config_.passage_reach_m)) {
+    d.action = SocialAction::kGo;
+    d.passage_go = true;
   }
   // Going on, whatever the model chose, may not walk the base into a walker's way.
   if (d.action != SocialAction::kWait) {

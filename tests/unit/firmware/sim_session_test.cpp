@@ -478,6 +478,61 @@ TEST(SimSession, GivingWayKeepsAHeadOnUnawareWalkerOff) {
   EXPECT_GT(waiting.metrics.collisions_walker, 0u);
 }
 
+// A base that stops in a doorway is in the way of everyone who comes through it. The hall is cut
+// by a wall with a door 1.5 m wide, and someone who has not seen the robot stands 2 m past it,
+// 0.75 m beside its way: the model has the robot wait for them. With passages left alone it
+// waits in the door; with the rule it goes on through and out of it, and waits there.
+struct DoorwayRun {
+  SimRunResult result;
+  std::uint64_t standing_at_the_door = 0;  // cycles standing within half a metre of the door
+  std::uint64_t passage_goes = 0;
+};
+DoorwayRun doorway_run(double passage_width_m) {
+  struct AtTheDoor final : TraceSink {
+    std::uint64_t standing = 0;
+    void write(const TraceCycle& c) override {
+      if (std::abs(c.robot_speed_mps) < 0.02 && c.robot_x_m > 5.5 && c.robot_x_m < 7.25) ++standing;
+    }
+  } door;
+  DoorwayRun run;
+  auto session = std::make_unique<SimSession>();
+  Config config = repeatable_config();
+  config.planner.social_max_trials = 100;
+  config.planner.passage_width_m = passage_width_m;
+  config.sim.lidar_link = SimLidarLinkKind::kDirect;
+  if (!session->init(config)) return run;
+  session->set_trace_sink(&door, 0);
+  static constexpr std::string_view kDoorway[] = {"####################", "#.......#..........#",
+                                                  "#..................#", "#..................#",
+                                                  "#.......#..........#", "#.......#..........#",
+                                                  "#.......#..........#", "####################"};
+  hal::sim::Scenario hall = empty_hall();
+  hall.map_rows.clear();
+  for (std::string_view row : kDoorway) (void)hall.map_rows.try_push_back(row);
+  hall.goal = {17.5 * 0.75, hall.robot_start.y_m};
+  hal::sim::PersonSpec standing;
+  standing.start = {11.5 * 0.75, 5.5 * 0.75};  // the door is x 6 to 6.75, y 3 to 4.5
+  standing.mode = hal::sim::WalkMode::kStand;
+  standing.looks_at_robot = false;
+  (void)hall.people.try_push_back(standing);
+  if (!session->begin_run(hall, 1)) return run;
+  session->run_cycles(1500, run.result);
+  run.standing_at_the_door = door.standing;
+  run.passage_goes = session->firmware().plan_stage().passage_goes();
+  return run;
+}
+
+TEST(SimSession, ADoorwayIsNoPlaceToWait) {
+  const DoorwayRun through = doorway_run(1.8);
+  const DoorwayRun waiting = doorway_run(0.0);
+  EXPECT_GT(waiting.standing_at_the_door, 100u);
+  EXPECT_EQ(waiting.passage_goes, 0u);
+  EXPECT_GT(through.passage_goes, 0u);
+  EXPECT_LT(through.standing_at_the_door, waiting.standing_at_the_door / 4);
+  for (const DoorwayRun* r : {&through, &waiting})
+    EXPECT_EQ(r->result.metrics.collisions_robot + r->result.metrics.collisions_walker, 0u);
+}
+
 // The run's Fig. 7: a panel at the start of each planning step, every cycle passed on to the
 // trace sink behind, and one drawn window per panel.
 TEST(SimSession, TheTimeStripHasAPanelForEachStep) {
@@ -697,11 +752,11 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   EXPECT_EQ(s.reached_goal, 3u);
   EXPECT_EQ(s.collisions, 0u);
   EXPECT_DOUBLE_EQ(s.steps_mean, 19.076444444444444);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.1601818503691241);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8082363476204049);
-  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.7218108582812852);
-  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1992873299079285);
-  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.46623176190475651);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.1609232596579118);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8101054649033206);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.712852952686033);
+  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1982125636003369);
+  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.467914205758031);
 }
 
 }  // namespace

@@ -85,6 +85,8 @@ struct PlannerConfig {
   // within that clearance steps off their way instead, up to give_way_step_m through free map.
   bool give_way = true;
   double give_way_step_m = 0.6;
+  double passage_width_m = 1.8;
+  double passage_reach_m = 0.5;
 };
 
 struct ControllerConfig {

@@ -19,7 +19,8 @@ struct PlannerReport {
   std::uint32_t belief_particles = 0;
   std::uint64_t belief_redraws = 0;  // people no particle explained, drawn anew
   std::uint64_t walker_guard_holds =
-      0;  // the model's Go made Wait: a walker's way (in the wait count)
+      0;                           // the model's Go made Wait: a walker's way (in the wait count)
+  std::uint64_t passage_goes = 0;  // the model's Wait made Go: the base stood in a passage
   std::uint64_t protective_stops = 0;  // cycles the protective field held a Go
 
   std::uint64_t decisions() const { return go + wait + avoid + slow + side_step + give_way; }
@@ -41,6 +42,7 @@ struct PlannerReport {
     belief_particles = o.belief_particles;
     belief_redraws += o.belief_redraws;
     walker_guard_holds += o.walker_guard_holds;
+    passage_goes += o.passage_goes;
     protective_stops += o.protective_stops;
   }
   double trials_mean() const {

@@ -108,10 +108,11 @@ class PlanStage final : public StageHook {
   std::uint32_t trials_max() const { return trials_max_; }
   std::uint64_t deadline_cuts() const { return deadline_cuts_; }
   std::uint64_t walker_guard_holds() const { return walker_guard_holds_; }
+  std::uint64_t passage_goes() const { return passage_goes_; }
   void reset() {
     decision_ = planner::SocialDecision{};
     counts_ = {};
-    trials_total_ = deadline_cuts_ = walker_guard_holds_ = 0;
+    trials_total_ = deadline_cuts_ = walker_guard_holds_ = passage_goes_ = 0;
     trials_min_ = UINT32_MAX;
     trials_max_ = 0;
   }
@@ -137,6 +138,7 @@ class PlanStage final : public StageHook {
   std::uint32_t trials_max_ = 0;
   std::uint64_t deadline_cuts_ = 0;
   std::uint64_t walker_guard_holds_ = 0;
+  std::uint64_t passage_goes_ = 0;
 };
 
 // control: asks the supervisor whether motion is allowed, runs the path follower when the plan

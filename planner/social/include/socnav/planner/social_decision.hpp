@@ -24,6 +24,7 @@ struct SocialDecision {
   std::uint32_t people = 0;  // in the window, planned for
   bool deadline_reached = false;
   bool no_path = false;
+  bool passage_go = false;         // the model's Wait made Go: the base stood in a passage
   bool walker_guard_held = false;  // the model's Go (or Slow, or a side-step) held: a walker's way
   // For the control stage (continuous variant): share of full speed, offset to the path's left.
   double speed_scale = 1.0;

@@ -18,6 +18,10 @@ struct SocialPlannerConfig {
   double robot_speed_mps = hal::hsr::kMaxSpeedMps;  // one step = one cell at this speed
   double robot_radius_m = hal::hsr::kBaseRadiusM;
   double block_time_s = 5.0;  // waiting this long leads to Avoid
+  // The model's Wait within passage_reach_m of a passage narrower than this is Go on through
+  // (0: never); the walker guard and give-way still judge it.
+  double passage_width_m = 1.8;
+  double passage_reach_m = 0.5;
   std::uint32_t max_trials =
       0;  // N: exactly N trials per decision, no clock; 0: the deadline decides
   bool split_rollouts = false;  // the default policy's rollouts split by observation
