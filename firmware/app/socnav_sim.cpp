@@ -26,6 +26,7 @@
 #include "socnav/firmware/timing_report.hpp"
 #include "socnav/hal/sim/scenario_template.hpp"
 #include "socnav/sim/batch_svg.hpp"
+#include "socnav/sim/figure_text.hpp"
 #include "socnav/sim/navigation_summary.hpp"
 #include "socnav/sim/planner_comparison.hpp"
 #include "socnav/sim/run_svg.hpp"
@@ -107,13 +108,10 @@ bool parse_point(const char* text, const char* option, double& x, double& y) {
 
 void print_run_row(const fw::SimRunResult& r) {
   const fw::RunMetrics& m = r.metrics;
-  char closest[16] = "-";
-  if (!std::isnan(m.min_person_distance_m))
-    std::snprintf(closest, sizeof closest, "%.2f", m.min_person_distance_m);
   std::printf("%5" PRIu64 " %4u/%-4u %-4s %7" PRIu64 " %10u %6u %7" PRIu64 " %8.2f %9s\n", r.seed,
               r.people_looking, r.people, m.reached_goal ? "yes" : "no", r.cycles,
               m.collisions_robot + m.collisions_walker, m.wall_contacts, r.stopped_cycles,
-              m.path_length_m, closest);
+              m.path_length_m, fw::FigureText("%.2f", m.min_person_distance_m).text);
 }
 
 // One run paced in real time on the monotonic clock, the world stepped between cycles, goals
@@ -416,25 +414,30 @@ int main(int argc, char** argv) {
               nav.collisions_walker, nav.wall_contacts);
   if (nav.reached_goal > 0) {
     std::printf(
-        ", waiting %.2f m from aware people (%.2f when the robot knew it, %.2f before) and "
-        "%.2f m from non-aware",
-        nav.wait_distance_aware_mean_m, nav.wait_distance_aware_known_mean_m,
-        nav.wait_distance_aware_unknown_mean_m, nav.wait_distance_non_aware_mean_m);
+        ", waiting %s m from aware people (%s when the robot knew it, %s before) and "
+        "%s m from non-aware",
+        fw::FigureText("%.2f", nav.wait_distance_aware_mean_m).text,
+        fw::FigureText("%.2f", nav.wait_distance_aware_known_mean_m).text,
+        fw::FigureText("%.2f", nav.wait_distance_aware_unknown_mean_m).text,
+        fw::FigureText("%.2f", nav.wait_distance_non_aware_mean_m).text);
     std::printf(", steps %.2f +/- %.2f (%.1f s)\n", nav.steps_mean, nav.steps_std,
                 nav.time_to_goal_mean_s);
   } else {
     std::printf(", steps n/a\n");
   }
   std::printf(
-      "proximity: closest %.2f m (runs' mean %.2f), closest to each person while unaware "
-      "%.2f m; time with the nearest person intimate %.1f %%, personal %.1f %%, social "
+      "proximity: closest %s m (runs' mean %s), closest to each person while unaware "
+      "%s m; time with the nearest person intimate %.1f %%, personal %.1f %%, social "
       "%.1f %%; standing %.1f s a run\n",
-      nav.min_person_distance_m, nav.min_person_distance_mean_m,
-      nav.closest_unaware_approach_mean_m, 100.0 * nav.proxemic_share[0],
-      100.0 * nav.proxemic_share[1], 100.0 * nav.proxemic_share[2], nav.wait_time_mean_s);
-  std::printf("awareness: the robot's G equals the true G in %.1f %% of person-cycles; %" PRIu64
+      fw::FigureText("%.2f", nav.min_person_distance_m).text,
+      fw::FigureText("%.2f", nav.min_person_distance_mean_m).text,
+      fw::FigureText("%.2f", nav.closest_unaware_approach_mean_m).text,
+      100.0 * nav.proxemic_share[0], 100.0 * nav.proxemic_share[1], 100.0 * nav.proxemic_share[2],
+      nav.wait_time_mean_s);
+  std::printf("awareness: the robot's G equals the true G in %s %% of person-cycles; %" PRIu64
               " people became aware, the robot learnt it of %" PRIu64,
-              100.0 * nav.awareness_agreement, nav.people_aware, nav.people_aware_learnt);
+              fw::FigureText("%.1f", 100.0 * nav.awareness_agreement).text, nav.people_aware,
+              nav.people_aware_learnt);
   if (nav.people_aware_learnt > 0) {
     std::printf(", %.1f s after their true G turned +1 on average\n", nav.awareness_delay_mean_s);
   } else {

@@ -1,4 +1,4 @@
-# socnav_sim on a map_server map: drives to a reachable goal; refuses an unreachable goal, a goal
+# socnav_sim on a map_server map: drives to a reachable goal (printing no "nan"); refuses an unreachable goal, a goal
 # in a wall and a broken map with exit status 2 and a message that says why.
 set(maps ${SOURCE_DIR}/tests/data/maps)
 execute_process(COMMAND ${PROGRAM} --map ${maps}/depot.yaml --start 2,2 --goal 28,13
@@ -6,6 +6,11 @@ execute_process(COMMAND ${PROGRAM} --map ${maps}/depot.yaml --start 2,2 --goal 2
 string(FIND "${out}" "reached goal 1/1" reached)
 if(NOT rc EQUAL 0 OR reached EQUAL -1)
   message(FATAL_ERROR "depot run failed (${rc}):\n${out}\n${err}")
+endif()
+# Nobody about: the figures about people have nothing to measure, and say so ("-"), never "nan".
+string(FIND "${out}" "nan" nan_at)
+if(NOT nan_at EQUAL -1)
+  message(FATAL_ERROR "a figure with nothing to measure printed as nan:\n${out}")
 endif()
 
 function(expect_refusal what expected)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "socnav/sim/figure_text.hpp"
+
 namespace socnav::firmware {
 namespace {
 
@@ -23,18 +25,6 @@ constexpr PairedFigure kPaired[] = {
 double nan() {
   return NavigationSummary::kNone;
 }
-
-// A figure for the table, "-" where it is undefined.
-struct Cell {
-  char text[32];
-  Cell(const char* fmt, double v) {
-    if (std::isnan(v)) {
-      std::snprintf(text, sizeof text, "-");
-    } else {
-      std::snprintf(text, sizeof text, fmt, v);
-    }
-  }
-};
 
 }  // namespace
 
@@ -109,17 +99,18 @@ void print_comparison(std::span<const ComparedPlanner> planners, std::FILE* out)
                   static_cast<unsigned long long>(s.collisions),
                   static_cast<unsigned long long>(s.collisions_driven),
                   static_cast<unsigned long long>(s.collisions_walker));
-    std::snprintf(steps, sizeof steps, "%s +/- %s", Cell("%.2f", s.steps_mean).text,
-                  Cell("%.2f", s.steps_std).text);
-    std::fprintf(
-        out, "%-18.*s %3llu/%-3llu %14s %14s %7s %8s %8s %8s %8s %9s\n",
-        static_cast<int>(p.name.size()), p.name.data(),
-        static_cast<unsigned long long>(s.reached_goal), static_cast<unsigned long long>(s.runs),
-        contacts, steps, Cell("%.2f", s.wait_distance_aware_mean_m).text,
-        Cell("%.2f", s.wait_distance_non_aware_mean_m).text,
-        Cell("%.2f", s.min_person_distance_mean_m).text,
-        Cell("%.2f", s.closest_unaware_approach_mean_m).text, Cell("%.1f", s.wait_time_mean_s).text,
-        Cell("%.2f%%", 100.0 * s.proxemic_share[0]).text);
+    std::snprintf(steps, sizeof steps, "%s +/- %s", FigureText("%.2f", s.steps_mean).text,
+                  FigureText("%.2f", s.steps_std).text);
+    std::fprintf(out, "%-18.*s %3llu/%-3llu %14s %14s %7s %8s %8s %8s %8s %9s\n",
+                 static_cast<int>(p.name.size()), p.name.data(),
+                 static_cast<unsigned long long>(s.reached_goal),
+                 static_cast<unsigned long long>(s.runs), contacts, steps,
+                 FigureText("%.2f", s.wait_distance_aware_mean_m).text,
+                 FigureText("%.2f", s.wait_distance_non_aware_mean_m).text,
+                 FigureText("%.2f", s.min_person_distance_mean_m).text,
+                 FigureText("%.2f", s.closest_unaware_approach_mean_m).text,
+                 FigureText("%.1f", s.wait_time_mean_s).text,
+                 FigureText("%.2f%%", 100.0 * s.proxemic_share[0]).text);
   }
   if (planners.size() < 2) return;
   std::fprintf(out, "\npaired differences from %.*s, mean +/- standard error (pairs):\n",
@@ -133,8 +124,9 @@ void print_comparison(std::span<const ComparedPlanner> planners, std::FILE* out)
     for (const PairedFigure& f : kPaired) {
       const PairedDifference d = paired_difference(planners[0].runs, planners[i].runs, f.figure);
       char cell[96];
-      std::snprintf(cell, sizeof cell, "%s +/- %s (%llu)", Cell("%+.2f", d.mean).text,
-                    Cell("%.2f", d.standard_error).text, static_cast<unsigned long long>(d.pairs));
+      std::snprintf(cell, sizeof cell, "%s +/- %s (%llu)", FigureText("%+.2f", d.mean).text,
+                    FigureText("%.2f", d.standard_error).text,
+                    static_cast<unsigned long long>(d.pairs));
       std::fprintf(out, " %22s", cell);
     }
     std::fprintf(out, "\n");
