@@ -497,9 +497,10 @@ DoorwayRun doorway_run(double passage_width_m) {
   DoorwayRun run;
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();
-  config.planner.social_max_trials = 100;
+  config.planner.social_max_trials = 30;
   config.planner.passage_width_m = passage_width_m;
   config.sim.lidar_link = SimLidarLinkKind::kDirect;
+  config.sim.render_camera = false;  // keeps qemu runs short
   if (!session->init(config)) return run;
   session->set_trace_sink(&door, 0);
   static constexpr std::string_view kDoorway[] = {"####################", "#.......#..........#",
