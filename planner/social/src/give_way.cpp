@@ -46,20 +46,6 @@ double least_gap(const Motion& base, std::span<const PersonReport> people,
   return least;
 }
 
-// Whether stepping along (c, s) from the base closes on a walker within `near_m` of it: one that
-// near may turn at any moment, and a step at them is the robot driving into them. (People
-// standing stay where they are, and the least gap judges those.)
-bool closes_on_a_near_walker(const BaseMotion& base, double c, double s,
-                             std::span<const PersonReport> people, const WalkerGuardConfig& guard,
-                             const GiveWayConfig& config) {
-  for (const PersonReport& p : people) {
-    if (!walking(p, guard)) continue;
-    const double dx = p.x_m - base.x_m, dy = p.y_m - base.y_m;
-    if (dx * dx + dy * dy < config.near_m * config.near_m && c * dx + s * dy > 0.0) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonReport> people,
@@ -79,7 +65,6 @@ GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonRepor
     const double a = 2.0 * std::numbers::pi * h / kGiveWayHeadings;
     const Motion stepping{planned.x_m, planned.y_m, config.speed_mps * std::cos(a),
                           config.speed_mps * std::sin(a), stop_s};
-    if (closes_on_a_near_walker(planned, std::cos(a), std::sin(a), people, guard, config)) continue;
     const double gap = least_gap(stepping, people, guard, kJudgedHorizons, false);
     if (gap <= best) continue;
     const double reach =

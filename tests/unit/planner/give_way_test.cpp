@@ -2,12 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <random>
 #include <vector>
 
 #include "person_reports.hpp"
@@ -107,49 +105,6 @@ TEST_F(GiveWayTest, AGoThatLeavesTheBaseInTheWayIsReplacedToo) {
   EXPECT_TRUE(step(people, 0.22).taken);
   config_.enabled = false;
   EXPECT_FALSE(step(people, 0.22).taken);
-}
-
-}  // namespace
-}  // namespace socnav::planner
-
-namespace socnav::planner {
-namespace {
-
-// Walkers within near_m of the base may turn at any moment: no step closes on one. Pairs of
-// seeded walkers round the base, walking every way (one alone is mostly best stepped from); with
-// the rule off some of the steps taken would close on the other.
-TEST_F(GiveWayTest, NoStepClosesOnAWalkerNearTheBase) {
-  const auto closing_steps = [&](double near_m, int& taken) {
-    config_.near_m = near_m;
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const auto walker = [&](std::uint32_t id) {
-      const double at = 2.0 * std::numbers::pi * unit(rng), r = 0.5 + 0.7 * unit(rng);
-      const double course = 2.0 * std::numbers::pi * unit(rng), speed = 0.4 + 0.6 * unit(rng);
-      return report(id, 5.0 + r * std::cos(at), std::clamp(1.0 + r * std::sin(at), 0.3, 1.7),
-                    speed * std::cos(course), speed * std::sin(course), false);
-    };
-    int closing = 0;
-    taken = 0;
-    for (int k = 0; k < 300; ++k) {
-      const std::array<PersonReport, 2> people{walker(1), walker(2)};
-      const GiveWayStep s = step(people);
-      if (!s.taken) continue;
-      ++taken;
-      for (const PersonReport& p : people) {
-        const bool near = std::hypot(p.x_m - 5.0, p.y_m - 1.0) < 1.2;
-        if (near && s.vx_mps * (p.x_m - 5.0) + s.vy_mps * (p.y_m - 1.0) > 0.0) {
-          ++closing;
-          break;
-        }
-      }
-    }
-    return closing;
-  };
-  int taken = 0;
-  EXPECT_EQ(closing_steps(1.2, taken), 0);
-  EXPECT_GT(taken, 30);
-  EXPECT_GT(closing_steps(0.0, taken), 0);
 }
 
 }  // namespace

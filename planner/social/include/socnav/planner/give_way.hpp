@@ -8,12 +8,11 @@
 // walker not known to be aware would still come within the walker guard's clearance of it within
 // its horizon (the guard's own settings: one notion of a walker's way),
 // it steps, holonomic as the HSR's base is, at `speed_mps` along whichever of 16 headings keeps
-// everyone farthest away, at most `max_step_m`, never closer to a walker within `near_m` (one
-// that near may turn, and constant velocity does not see it), and only where the map leaves
-// `wall_clearance_m` round the base's centre (checked in metres: a grid map's 0.75 m pixels and
-// their inflation are too coarse to tell a base 0.2 m from a wall from one 0.5 m away). It turns no
-// further: the control stage's protective field, laid along the step, guards what the map does not
-// know.
+// everyone farthest away, at most `max_step_m`, and only where the map leaves `wall_clearance_m`
+// round the base's centre (checked in metres: a grid map's 0.75 m pixels and their inflation are
+// too coarse to tell a base 0.2 m from a wall from one 0.5 m away). It
+// turns no further: the control stage's protective field, laid along the step, guards what the
+// map does not know.
 #include <span>
 
 #include "socnav/hal/hsr.hpp"
@@ -29,7 +28,6 @@ struct GiveWayConfig {
   double max_step_m = 0.6;   // then it stands again, off the walker's line
   double min_gain_m = 0.05;  // what a step must win over the planned motion to be taken
   double wall_clearance_m = hal::hsr::kBaseRadiusM + 0.05;
-  double near_m = 1.2;  // no step closes on a walker this near
 };
 
 struct GiveWayStep {
