@@ -1,5 +1,6 @@
-# socnav_sim on a map_server map: drives to a reachable goal (printing no "nan"); refuses an unreachable goal, a goal
-# in a wall and a broken map with exit status 2 and a message that says why.
+# socnav_sim on a map_server map: drives to a reachable goal (printing no "nan"); refuses an
+# unreachable goal, a goal in a wall and a broken map with exit status 2 and a message that says
+# why.
 set(maps ${SOURCE_DIR}/tests/data/maps)
 execute_process(COMMAND ${PROGRAM} --map ${maps}/depot.yaml --start 2,2 --goal 28,13
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

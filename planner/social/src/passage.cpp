@@ -12,7 +12,9 @@ constexpr double kStepM = 0.05;
 // the last free sample and the first blocked one.
 double free_run(const ObstacleMap& map, double x_m, double y_m, double dx, double dy,
                 double max_m) {
-  for (double run = kStepM; run < max_m + kStepM; run += kStepM) {
+  const int samples = static_cast<int>(std::ceil(max_m / kStepM));
+  for (int k = 1; k <= samples; ++k) {
+    const double run = k * kStepM;
     if (map.obstacle_near(x_m + run * dx, y_m + run * dy, 0.0))
       return std::min(max_m, run - kStepM / 2.0);
   }
