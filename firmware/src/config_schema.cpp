@@ -90,6 +90,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "R_aware: the collision penalty's reach round a person who is aware of the robot");
   v.f64("planner.social.non_aware_radius_m", c.planner.non_aware_radius_m, 0.1, 5.0,
         "R_non_aware: its reach round a person who is not (larger)");
+  v.f64("planner.social.walker_radius_m", c.planner.walker_radius_m, 0.1, 5.0,
+        "R_walker: its reach round a person who is not aware and walks a course the model "
+        "follows (between R_aware and R_non_aware)");
   v.f64("planner.social.goal_reward", c.planner.goal_reward, 0.0, 1e6,
         "reward for reaching the goal");
   v.f64("planner.social.step_reward", c.planner.step_reward, -1e4, 0.0,
@@ -217,6 +220,12 @@ hal::FixedString<256> cross_check(const Config& c) {
         "planner.social.aware_radius_m = %.2f must not exceed non_aware_radius_m = %.2f "
         "(an unaware person is the one to keep away from)",
         c.planner.aware_radius_m, c.planner.non_aware_radius_m);
+  } else if (c.planner.walker_radius_m < c.planner.aware_radius_m ||
+             c.planner.walker_radius_m > c.planner.non_aware_radius_m) {
+    problem.format(
+        "planner.social.walker_radius_m = %.2f must lie between aware_radius_m = %.2f and "
+        "non_aware_radius_m = %.2f",
+        c.planner.walker_radius_m, c.planner.aware_radius_m, c.planner.non_aware_radius_m);
   } else if (c.loop.plan_margin_us >= c.loop.period_us) {
     problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
                    c.loop.plan_margin_us, c.loop.period_us);

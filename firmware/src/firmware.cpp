@@ -144,6 +144,7 @@ hal::Status Firmware::init(const Config& config) {
     sp.model.collision_reward = config.planner.collision_reward;
     sp.model.aware_radius_m = config.planner.aware_radius_m;
     sp.model.non_aware_radius_m = config.planner.non_aware_radius_m;
+    sp.model.walker_radius_m = config.planner.walker_radius_m;
     sp.scenarios = config.planner.social_scenarios;
     sp.belief.particles = config.planner.belief_particles;
     sp.continuous = config.planner.social_model == SocialModelKind::kContinuous;

@@ -44,9 +44,18 @@ bool SocialModel::collides(const State& s, int index) const {
   for (const Person& p : s.people) {
     if (!p.present) continue;
     const double d = config_.cell_m * std::hypot(p.i - robot.i, p.j - robot.j);
-    if (d < config_.collision_radius_m(p.aware != 0)) return true;
+    if (d < collision_radius_m(p)) return true;
   }
   return false;
+}
+
+bool SocialModel::on_course(const Person& p) {
+  return std::max(std::abs(p.vi), std::abs(p.vj)) >= 2;
+}
+
+double SocialModel::collision_radius_m(const Person& p) const {
+  if (p.aware == 0 && on_course(p)) return config_.walker_radius_m;
+  return config_.collision_radius_m(p.aware != 0);
 }
 
 std::uint8_t SocialModel::encode_person(const Person& p, GridCell robot, bool aware) const {
@@ -98,13 +107,13 @@ bool SocialModel::step(State& s, despot::StepRandom& rng, int action, double& re
     // noise (sweeping it kept the robot from passing anyone standing near its way): for them
     // the end alone counts.
     double least = std::hypot(ti - robot.i, tj - robot.j);
-    if (!yielded && std::max(std::abs(p.vi), std::abs(p.vj)) >= 2) {
+    if (!yielded && on_course(p)) {
       least = std::min(
           least,
           closest_approach({1.0 * robot_was.i, 1.0 * robot_was.j, 1.0 * robot.i, 1.0 * robot.j},
                            {1.0 * p.i, 1.0 * p.j, 1.0 * (p.i + p.vi), 1.0 * (p.j + p.vj)}));
     }
-    if (config_.cell_m * least < config_.collision_radius_m(p.aware != 0)) collided = true;
+    if (config_.cell_m * least < collision_radius_m(p)) collided = true;
     p.i = static_cast<std::int16_t>(ti);
     p.j = static_cast<std::int16_t>(tj);
     if (std::abs(ti - robot.i) > kWindowHalf || std::abs(tj - robot.j) > kWindowHalf) p.present = 0;

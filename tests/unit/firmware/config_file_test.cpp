@@ -87,6 +87,14 @@ TEST(ConfigFile, BudgetsMustFitThePeriod) {
   EXPECT_NE(m.find("budgets add up"), std::string::npos) << m;
 }
 
+TEST(ConfigFile, TheWalkerRadiusLiesBetweenTheAwarenessRadii) {
+  const std::string wide = message_of("planner:\n  social:\n    walker_radius_m: 1.6\n");
+  EXPECT_NE(wide.find("walker_radius_m = 1.60 must lie between"), std::string::npos) << wide;
+  const std::string narrow = message_of("planner:\n  social:\n    walker_radius_m: 0.5\n");
+  EXPECT_NE(narrow.find("aware_radius_m = 0.75"), std::string::npos) << narrow;
+  EXPECT_TRUE(load_config_text("planner:\n  social:\n    walker_radius_m: 1.5\n", "r.yaml"));
+}
+
 TEST(ConfigFile, TheBaseWatchdogMustOutlastACycle) {
   const std::string m = message_of("devices:\n  base:\n    command_timeout_ms: 100\n");
   EXPECT_NE(m.find("longer than one cycle"), std::string::npos) << m;

@@ -752,12 +752,12 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   const NavigationSummary s = summarise(runs);
   EXPECT_EQ(s.reached_goal, 3u);
   EXPECT_EQ(s.collisions, 0u);
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.076444444444444);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.1609232596579118);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8101054649033206);
-  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.712852952686033);
-  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1982125636003369);
-  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.467914205758031);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.056888888888889);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.0372282151823791);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.706063175590206);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6510696098404889);
+  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1738827520688524);
+  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.45686400413173028);
 }
 
 }  // namespace

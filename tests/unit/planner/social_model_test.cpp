@@ -63,6 +63,37 @@ TEST_F(SocialModelTest, RewardsFollowThePaper) {
   EXPECT_FALSE(model_.collides(with_person(3, 0, false), 1));  // 1.5 m: not closer than rho
 }
 
+TEST(SocialModelWalker, AnUnawareWalkerOnACourseIsKeptRWalkerAway) {
+  SocialModelConfig config;
+  config.deviation = 0.0;  // the walker keeps its course exactly
+  SocialModel model(config);
+  const auto path = straight_path();
+  ASSERT_TRUE(model.set_path(path));
+  EXPECT_DOUBLE_EQ(model.collision_radius_m(with_person(0, 0, false, -2, 2).people[0]), 1.1);
+  EXPECT_DOUBLE_EQ(model.collision_radius_m(with_person(0, 0, true, -2, 2).people[0]), 0.75);
+  EXPECT_DOUBLE_EQ(model.collision_radius_m(with_person(0, 0, false, 1, 1).people[0]), 1.5);
+  // Two cells ahead, walking off the path two cells a step while the robot goes (0, 0) -> (1, 0):
+  // 1.5 m apart at the start and 1.68 m at the end, 1.34 m at the closest. Within R_non_aware,
+  // beyond R_walker: the robot may go on.
+  StepRandom rng(5);
+  double reward = 0.0;
+  Observation obs = 0;
+  SocialModel::State leaving = with_person(2, 0, false, 0, 2);
+  model.step(leaving, rng, SocialModel::kGo, reward, obs);
+  EXPECT_DOUBLE_EQ(reward, -2.0);
+  SocialModelConfig paper = config;
+  paper.walker_radius_m = paper.non_aware_radius_m;
+  SocialModel as_paper(paper);
+  ASSERT_TRUE(as_paper.set_path(path));
+  leaving = with_person(2, 0, false, 0, 2);
+  as_paper.step(leaving, rng, SocialModel::kGo, reward, obs);
+  EXPECT_DOUBLE_EQ(reward, -2.0 - 4000.0);
+  // Whole cells apart, the ends of a step are 1.06 or 1.5 m: both radii judge them alike.
+  EXPECT_TRUE(model.collides(with_person(2, 1, false, 2, 0), 1));   // 1.06 m
+  EXPECT_FALSE(model.collides(with_person(3, 0, false, 2, 0), 1));  // 1.5 m
+  EXPECT_FALSE(model.collides(with_person(2, 1, true, 2, 0), 1));   // aware: R_aware
+}
+
 TEST_F(SocialModelTest, AnAwarePersonYieldsTheRobotsCell) {
   int entered = 0;
   for (std::uint64_t k = 0; k < 2000; ++k) {

@@ -16,6 +16,13 @@
 //          (larger) for one who is not (the paper prints the formula with G's sign inverted: an
 //          unaware person is the one to keep away from, as its text says); each step, and each
 //          wait, costs time.
+//   Beyond the paper: an unaware person on a course (two cells or more a step) is kept R_walker
+//          away, between the two. R_non_aware's extra reach stands for not knowing where someone
+//          who has not seen the robot steps next; a walker's course is followed, and swept through
+//          each step, and with R_non_aware round that sweep the robot stood for walkers who would
+//          pass well clear of it (a walker who never yields walks into a robot that stands in
+//          their way). The ends of a step are whole cells apart (0.75, 1.06, 1.5 m...), so
+//          between 1.06 and 1.5 m R_walker tells only within the sweep.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -35,6 +42,7 @@ struct SocialModelConfig {
   double collision_reward = -4000.0;
   double aware_radius_m = 0.75;     // R_aware: an aware person lets the robot pass close
   double non_aware_radius_m = 1.5;  // R_non_aware
+  double walker_radius_m = 1.1;     // R_walker: an unaware person on a course
   double deviation = 0.2;           // chance an unaware person steps to a neighbour of its course
   double observe_exact = 0.8;       // the tracker's cell is the true one; else a 4-neighbour
   double observe_miss = 0.05;       // a present person not reported
@@ -83,6 +91,10 @@ class SocialModel {
   despot::Observation exact_observation(const State& s) const;
   // Whether the robot at path index `index` is within rho of a person of `s`.
   bool collides(const State& s, int index) const;
+  // rho round `p`: R_aware, R_walker or R_non_aware.
+  double collision_radius_m(const Person& p) const;
+  // Walking at least two cells a step: followed along a course, not a standing person's noise.
+  static bool on_course(const Person& p);
   const SocialModelConfig& config() const { return config_; }
 
  private:
