@@ -1,8 +1,11 @@
 # socnav::drivers: one folder per device, each implementing a hal interface over the real
-# protocol. Built so far: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/) and the
-# operator's command channel over UDP (drivers/udp/). The Xtion
-# (OpenNI2) and the CANopen base are not built yet: socnav_fw names them and exits non-zero.
+# protocol. Built so far: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/), the operator's
+# command channel over UDP (drivers/udp/), and of the CANopen base (drivers/base/) its bus port
+# and CiA 301 frames. The Xtion (OpenNI2) and the base itself are not built yet: socnav_fw names
+# them and exits non-zero.
 socnav_add_library(drivers
+  base/src/can_port.cpp
+  base/src/canopen_frames.cpp
   hokuyo/src/reply_framer.cpp
   hokuyo/src/scip_reply.cpp
   hokuyo/src/scip_scan.cpp
@@ -12,7 +15,8 @@ socnav_add_library(drivers
   hokuyo/src/tcp_client.cpp
   net/src/ipv4.cpp
   udp/src/udp_command_link.cpp)
-target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include
+target_include_directories(socnav_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/base/include
+                                                 ${CMAKE_CURRENT_SOURCE_DIR}/hokuyo/include
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/net/include
                                                  ${CMAKE_CURRENT_SOURCE_DIR}/udp/include)
 target_link_libraries(socnav_drivers PUBLIC socnav::hal)

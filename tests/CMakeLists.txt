@@ -44,6 +44,8 @@ socnav_add_test(hal_tests
 
 socnav_add_test(driver_tests
   SOURCES
+    unit/drivers/can_port_test.cpp
+    unit/drivers/canopen_frames_test.cpp
     unit/drivers/scip_codec_test.cpp
     unit/drivers/scip_fuzz_test.cpp
     unit/drivers/hokuyo_lidar_test.cpp
