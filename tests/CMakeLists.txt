@@ -46,6 +46,8 @@ socnav_add_test(driver_tests
   SOURCES
     unit/drivers/can_port_test.cpp
     unit/drivers/canopen_frames_test.cpp
+    unit/drivers/cia402_test.cpp
+    unit/drivers/twin_caster_test.cpp
     unit/drivers/scip_codec_test.cpp
     unit/drivers/scip_fuzz_test.cpp
     unit/drivers/hokuyo_lidar_test.cpp
