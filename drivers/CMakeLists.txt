@@ -1,12 +1,14 @@
 # socnav::drivers: one folder per device, each implementing a hal interface over the real
 # protocol. Built so far: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/), the operator's
 # command channel over UDP (drivers/udp/), and of the CANopen base (drivers/base/) its bus port,
-# CiA 301 frames, the CiA 402 state machine and the twin-caster kinematics. The Xtion (OpenNI2)
-# and the base itself are not built yet: socnav_fw names them and exits non-zero.
+# CiA 301 frames, the heartbeat consumer, the CiA 402 state machine and the twin-caster
+# kinematics. The Xtion (OpenNI2) and the base itself are not built yet: socnav_fw names them and
+# exits non-zero.
 socnav_add_library(drivers
   base/src/can_port.cpp
   base/src/canopen_frames.cpp
   base/src/cia402.cpp
+  base/src/heartbeat_monitor.cpp
   base/src/twin_caster.cpp
   hokuyo/src/reply_framer.cpp
   hokuyo/src/scip_reply.cpp

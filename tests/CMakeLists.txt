@@ -47,6 +47,7 @@ socnav_add_test(driver_tests
     unit/drivers/can_port_test.cpp
     unit/drivers/canopen_frames_test.cpp
     unit/drivers/cia402_test.cpp
+    unit/drivers/heartbeat_monitor_test.cpp
     unit/drivers/twin_caster_test.cpp
     unit/drivers/scip_codec_test.cpp
     unit/drivers/scip_fuzz_test.cpp
