@@ -127,7 +127,7 @@ bool CanPort::send(const CanFrame& frame) {
 }
 
 bool CanPort::receive(CanFrame& frame) {
-  while (fd_ >= 0) {
+  for (int skipped = 0; fd_ >= 0 && skipped <= kMaxSkippedPerReceive; ++skipped) {
     // MSG_TRUNC: a datagram longer than a frame reports its real size and is refused whole.
     const ssize_t n = ::recv(fd_, &frame, sizeof frame, MSG_DONTWAIT | MSG_TRUNC);
     if (n < 0) {

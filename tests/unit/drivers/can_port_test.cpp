@@ -77,6 +77,24 @@ TEST(CanPort, AFrameClaimingMoreThanEightBytesIsCountedAndSkipped) {
   EXPECT_EQ(master.health().malformed, 1u);
 }
 
+TEST(CanPort, AFloodOfErrorFramesCannotHoldAReceive) {
+  CanPort master, bus;
+  ASSERT_TRUE(CanPort::open_pair(master, bus));
+  CanFrame error;
+  error.id = kCanErrorFlag | 0x004;
+  error.dlc = 8;
+  for (int k = 0; k < 2 * CanPort::kMaxSkippedPerReceive; ++k) ASSERT_TRUE(bus.send(error));
+  ASSERT_TRUE(bus.send(sync_frame()));
+  CanFrame got;
+  EXPECT_FALSE(master.receive(got));  // gave up after its share of error frames
+  EXPECT_EQ(master.health().error_frames,
+            static_cast<std::uint32_t>(CanPort::kMaxSkippedPerReceive + 1));
+  ASSERT_TRUE(master.receive(got));  // the data frame behind them, on the next call
+  EXPECT_EQ(got.id, 0x080u);
+  EXPECT_EQ(master.health().error_frames,
+            static_cast<std::uint32_t>(2 * CanPort::kMaxSkippedPerReceive));
+}
+
 TEST(CanPort, AFullTransmitQueueIsRetriedThenDroppedWithoutBlocking) {
   CanPort master, drive;  // nobody reads the drive's end
   ASSERT_TRUE(CanPort::open_pair(master, drive));

@@ -44,7 +44,12 @@ class CanPort {
 
   // Writes `frame` without blocking; false when it was dropped (counted in health()).
   bool send(const CanFrame& frame);
-  // The next data frame waiting, without blocking; false when none is.
+  // At most this many error or malformed frames are read past in one receive(), so that a bus
+  // flooding them cannot hold the cycle; the rest wait for the next call.
+  static constexpr int kMaxSkippedPerReceive = 64;
+
+  // The next data frame waiting, without blocking; false when none is (or too many were
+  // skipped).
   bool receive(CanFrame& frame);
   // Waits up to `timeout_ns` for something to read: for bring-up, never inside the cycle.
   bool wait_readable(hal::TimeNs timeout_ns) const;
