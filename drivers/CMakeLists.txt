@@ -1,14 +1,16 @@
 # socnav::drivers: one folder per device, each implementing a hal interface over the real
-# protocol. Built so far: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/), the operator's
-# command channel over UDP (drivers/udp/), and of the CANopen base (drivers/base/) its bus port,
-# CiA 301 frames, the heartbeat consumer, the CiA 402 state machine and the twin-caster
-# kinematics. The Xtion (OpenNI2) and the base itself are not built yet: socnav_fw names them and
-# exits non-zero.
+# protocol: the Hokuyo SCIP 2.0 client over TCP (drivers/hokuyo/), the operator's command channel
+# over UDP (drivers/udp/), and the HSR-class base as a CANopen master of three CiA 402 drives over
+# SocketCAN (drivers/base/). The Xtion (OpenNI2) builds behind its option (drivers/xtion/).
 socnav_add_library(drivers
   base/src/can_port.cpp
+  base/src/canopen_base.cpp
   base/src/canopen_frames.cpp
+  base/src/caster_odometry.cpp
   base/src/cia402.cpp
+  base/src/drive_pdo.cpp
   base/src/heartbeat_monitor.cpp
+  base/src/sdo_sequence.cpp
   base/src/twin_caster.cpp
   hokuyo/src/reply_framer.cpp
   hokuyo/src/scip_reply.cpp
@@ -27,6 +29,8 @@ target_link_libraries(socnav_drivers PUBLIC socnav::hal)
 
 # The SCIP 2.0 sensor emulator, beside the driver and outside its library (drivers/hokuyo/emulator).
 add_subdirectory(hokuyo/emulator)
+# The base's simulated drives, beside the master and outside its library (drivers/base/sim).
+add_subdirectory(base/sim)
 
 if(SOCNAV_WITH_OPENNI2)
   add_subdirectory(xtion)

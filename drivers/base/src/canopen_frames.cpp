@@ -1,5 +1,7 @@
 #include "socnav/drivers/base/canopen_frames.hpp"
 
+#include "socnav/drivers/base/can_bytes.hpp"
+
 namespace socnav::drivers::base {
 namespace {
 
@@ -7,26 +9,8 @@ namespace {
 constexpr std::uint8_t kDownloadExpedited = 0x23;  // | (4 - size) << 2, size indicated
 constexpr std::uint8_t kDownloadReply = 0x60;
 constexpr std::uint8_t kUploadRequest = 0x40;
+constexpr std::uint8_t kUploadReplyExpedited = 0x43;  // | (4 - size) << 2
 constexpr std::uint8_t kAbort = 0x80;
-
-void put_u16(CanFrame& f, int at, std::uint16_t v) {
-  f.data[at] = static_cast<std::uint8_t>(v);
-  f.data[at + 1] = static_cast<std::uint8_t>(v >> 8);
-}
-
-void put_u32(CanFrame& f, int at, std::uint32_t v) {
-  for (int k = 0; k < 4; ++k) f.data[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
-}
-
-std::uint16_t get_u16(const CanFrame& f, int at) {
-  return static_cast<std::uint16_t>(f.data[at] | f.data[at + 1] << 8);
-}
-
-std::uint32_t get_u32(const CanFrame& f, int at) {
-  std::uint32_t v = 0;
-  for (int k = 0; k < 4; ++k) v |= static_cast<std::uint32_t>(f.data[at + k]) << (8 * k);
-  return v;
-}
 
 CanFrame frame(std::uint32_t id, std::uint8_t dlc) {
   CanFrame f;
@@ -44,11 +28,42 @@ CanFrame sdo_frame(std::uint32_t id, std::uint8_t command, std::uint16_t index, 
   return f;
 }
 
+// An expedited frame carrying `size` (1 to 4) bytes of `value`: `command` is the size-indicated
+// command byte for four bytes, and its n bits (3..2) say how many of the four are unused.
+CanFrame sized_frame(std::uint32_t id, std::uint8_t command, std::uint16_t index, std::uint8_t sub,
+                     std::uint32_t value, std::uint8_t size) {
+  const std::uint8_t bytes = size < 1 ? 1 : size > 4 ? 4 : size;
+  CanFrame f = sdo_frame(id, command | static_cast<std::uint8_t>((4 - bytes) << 2), index, sub);
+  put_u32(f, 4, bytes == 4 ? value : value & ((1u << (8 * bytes)) - 1u));
+  return f;
+}
+
+// The value of an expedited frame and its size from the command byte's s and n bits (0 when
+// not indicated: all four bytes are taken).
+std::uint32_t sized_value(const CanFrame& f, std::uint8_t& size) {
+  const std::uint8_t command = f.data[0];
+  const bool sized = (command & 0x01) != 0;
+  size = sized ? static_cast<std::uint8_t>(4 - ((command >> 2) & 0x03)) : 0;
+  const std::uint32_t raw = get_u32(f, 4);
+  return size == 0 || size == 4 ? raw : raw & ((1u << (8 * size)) - 1u);
+}
+
 // The node of a frame whose identifier is `base` + node, or 0.
 std::uint8_t node_of(const CanFrame& f, std::uint32_t base) {
   if ((f.id & (kCanExtendedFlag | kCanRemoteFlag | kCanErrorFlag)) != 0) return 0;
   const std::uint32_t node = f.id - base;
   return f.id > base && node <= kMaxNodeId ? static_cast<std::uint8_t>(node) : 0;
+}
+
+// A request or reply of node `node` (its identifier `base` + node), with its index and sub-index
+// read; the caller reads the command byte.
+template <typename Message>
+std::optional<Message> sdo_message(const CanFrame& f, std::uint32_t base, std::uint8_t node) {
+  if (node == 0 || node_of(f, base) != node || f.dlc != 8) return std::nullopt;
+  Message m;
+  m.index = get_u16(f, 1);
+  m.sub = f.data[3];
+  return m;
 }
 
 }  // namespace
@@ -66,12 +81,7 @@ CanFrame sync_frame() {
 
 CanFrame sdo_write_frame(std::uint8_t node, std::uint16_t index, std::uint8_t sub,
                          std::uint32_t value, std::uint8_t size) {
-  const std::uint8_t bytes = size < 1 ? 1 : size > 4 ? 4 : size;
-  const std::uint8_t command = kDownloadExpedited | static_cast<std::uint8_t>((4 - bytes) << 2);
-  CanFrame f = sdo_frame(kSdoRequestBase + node, command, index, sub);
-  const std::uint32_t kept = bytes == 4 ? value : value & ((1u << (8 * bytes)) - 1u);
-  put_u32(f, 4, kept);
-  return f;
+  return sized_frame(kSdoRequestBase + node, kDownloadExpedited, index, sub, value, size);
 }
 
 CanFrame sdo_read_frame(std::uint8_t node, std::uint16_t index, std::uint8_t sub) {
@@ -86,26 +96,59 @@ CanFrame sdo_abort_frame(std::uint8_t node, std::uint16_t index, std::uint8_t su
 }
 
 std::optional<SdoReply> decode_sdo_reply(const CanFrame& f, std::uint8_t node) {
-  if (node == 0 || node_of(f, kSdoReplyBase) != node || f.dlc != 8) return std::nullopt;
-  SdoReply r;
-  r.index = get_u16(f, 1);
-  r.sub = f.data[3];
+  std::optional<SdoReply> r = sdo_message<SdoReply>(f, kSdoReplyBase, node);
+  if (!r) return r;
   const std::uint8_t command = f.data[0];
   if (command == kDownloadReply) {
-    r.kind = SdoReply::Kind::kWritten;
+    r->kind = SdoReply::Kind::kWritten;
   } else if (command == kAbort) {
-    r.kind = SdoReply::Kind::kAborted;
-    r.abort_code = get_u32(f, 4);
+    r->kind = SdoReply::Kind::kAborted;
+    r->abort_code = get_u32(f, 4);
   } else if ((command & 0xF2) == 0x42) {  // upload reply, expedited (e = 1); s gives n
-    r.kind = SdoReply::Kind::kRead;
-    const bool sized = (command & 0x01) != 0;
-    r.size = sized ? static_cast<std::uint8_t>(4 - ((command >> 2) & 0x03)) : 0;
-    const std::uint32_t raw = get_u32(f, 4);
-    r.value = r.size == 0 || r.size == 4 ? raw : raw & ((1u << (8 * r.size)) - 1u);
+    r->kind = SdoReply::Kind::kRead;
+    r->value = sized_value(f, r->size);
   } else {
     return std::nullopt;  // segmented or block transfers: not used by this master
   }
   return r;
+}
+
+std::optional<SdoRequest> decode_sdo_request(const CanFrame& f, std::uint8_t node) {
+  std::optional<SdoRequest> r = sdo_message<SdoRequest>(f, kSdoRequestBase, node);
+  if (!r) return r;
+  const std::uint8_t command = f.data[0];
+  if (command == kUploadRequest) {
+    r->kind = SdoRequest::Kind::kRead;
+  } else if ((command & 0xF2) == 0x22) {  // download, expedited (e = 1); s gives n
+    r->kind = SdoRequest::Kind::kWrite;
+    r->value = sized_value(f, r->size);
+  } else {
+    return std::nullopt;  // segmented, block or abort: not served
+  }
+  return r;
+}
+
+CanFrame sdo_written_frame(std::uint8_t node, std::uint16_t index, std::uint8_t sub) {
+  return sdo_frame(kSdoReplyBase + node, kDownloadReply, index, sub);
+}
+
+CanFrame sdo_read_reply_frame(std::uint8_t node, std::uint16_t index, std::uint8_t sub,
+                              std::uint32_t value, std::uint8_t size) {
+  return sized_frame(kSdoReplyBase + node, kUploadReplyExpedited, index, sub, value, size);
+}
+
+std::optional<NmtRequest> decode_nmt(const CanFrame& f) {
+  if (f.id != kNmtId || f.dlc != 2 || f.data[1] > kMaxNodeId) return std::nullopt;
+  switch (f.data[0]) {
+    case 0x01:
+    case 0x02:
+    case 0x80:
+    case 0x81:
+    case 0x82:
+      return NmtRequest{static_cast<NmtCommand>(f.data[0]), f.data[1]};
+    default:
+      return std::nullopt;
+  }
 }
 
 const char* sdo_abort_text(std::uint32_t code) {

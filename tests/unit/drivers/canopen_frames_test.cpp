@@ -130,3 +130,53 @@ TEST(CanopenFrames, PdoMappingEntries) {
 
 }  // namespace
 }  // namespace socnav::drivers::base
+
+namespace socnav::drivers::base {
+namespace {
+
+TEST(CanopenServerFrames, AnExpeditedRequestIsReadAsTheServerSeesIt) {
+  // 0x601: 2F 60 60 00 03 00 00 00 asks node 1 to write one byte, 3, to 0x6060:00.
+  const std::optional<SdoRequest> w = decode_sdo_request(sdo_write_frame(1, 0x6060, 0, 3, 1), 1);
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->kind, SdoRequest::Kind::kWrite);
+  EXPECT_EQ(w->index, 0x6060);
+  EXPECT_EQ(w->value, 3u);
+  EXPECT_EQ(w->size, 1);
+  EXPECT_FALSE(decode_sdo_request(sdo_write_frame(1, 0x6060, 0, 3, 1), 2));
+  const std::optional<SdoRequest> r = decode_sdo_request(sdo_read_frame(3, 0x6041, 0), 3);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->kind, SdoRequest::Kind::kRead);
+}
+
+TEST(CanopenServerFrames, TheRepliesAreTheBytesTheClientDecodes) {
+  // Written: 0x581: 60 60 60 00 00 00 00 00. Read two bytes 0x0237: 0x583: 4B 41 60 00 37 02 00 00.
+  const CanFrame written = sdo_written_frame(1, 0x6060, 0);
+  EXPECT_EQ(written.id, 0x581u);
+  EXPECT_EQ(written.data[0], 0x60);
+  EXPECT_EQ(decode_sdo_reply(written, 1)->kind, SdoReply::Kind::kWritten);
+  const CanFrame read = sdo_read_reply_frame(3, 0x6041, 0, 0x0237, 2);
+  EXPECT_EQ(read.data[0], 0x4B);
+  EXPECT_EQ(read.data[4], 0x37);
+  EXPECT_EQ(read.data[5], 0x02);
+  const std::optional<SdoReply> back = decode_sdo_reply(read, 3);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->value, 0x0237u);
+  EXPECT_EQ(back->size, 2);
+}
+
+TEST(CanopenServerFrames, NmtCommandsDecodeAndUnknownOnesDoNot) {
+  // Reset node, every node: 0x000: 81 00.
+  const std::optional<NmtRequest> reset = decode_nmt(nmt_frame(NmtCommand::kResetNode, 0));
+  ASSERT_TRUE(reset);
+  EXPECT_EQ(reset->command, NmtCommand::kResetNode);
+  EXPECT_EQ(reset->node, 0);
+  CanFrame odd = nmt_frame(NmtCommand::kStart, 2);
+  odd.data[0] = 0x03;
+  EXPECT_FALSE(decode_nmt(odd));
+  odd = nmt_frame(NmtCommand::kStart, 2);
+  odd.dlc = 1;
+  EXPECT_FALSE(decode_nmt(odd));
+}
+
+}  // namespace
+}  // namespace socnav::drivers::base

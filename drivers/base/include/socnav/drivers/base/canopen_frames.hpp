@@ -58,10 +58,30 @@ struct SdoReply {
 // `frame` as `node`'s reply to an expedited request; nothing when it is none (another node, a
 // segmented transfer, a short frame or an unknown command byte).
 std::optional<SdoReply> decode_sdo_reply(const CanFrame& frame, std::uint8_t node);
+// The server's side of an expedited transfer: what a request asks, and the replies to it.
+struct SdoRequest {
+  enum class Kind : std::uint8_t { kWrite, kRead };
+  Kind kind = Kind::kRead;
+  std::uint16_t index = 0;
+  std::uint8_t sub = 0;
+  std::uint32_t value = 0;  // kWrite: the value, zero-extended from `size` bytes
+  std::uint8_t size = 0;    // kWrite: 1 to 4 bytes, or 0 when the client did not say
+};
+// `frame` as an expedited request to `node`; nothing when it is none.
+std::optional<SdoRequest> decode_sdo_request(const CanFrame& frame, std::uint8_t node);
+CanFrame sdo_written_frame(std::uint8_t node, std::uint16_t index, std::uint8_t sub);
+CanFrame sdo_read_reply_frame(std::uint8_t node, std::uint16_t index, std::uint8_t sub,
+                              std::uint32_t value, std::uint8_t size);
 CanFrame sdo_abort_frame(std::uint8_t node, std::uint16_t index, std::uint8_t sub,
                          std::uint32_t code);
 // The CiA 301 meaning of an abort code, or "unknown abort code".
 const char* sdo_abort_text(std::uint32_t code);
+
+struct NmtRequest {
+  NmtCommand command = NmtCommand::kStart;
+  std::uint8_t node = 0;  // 0: every node
+};
+std::optional<NmtRequest> decode_nmt(const CanFrame& frame);
 
 struct Heartbeat {
   std::uint8_t node = 0;

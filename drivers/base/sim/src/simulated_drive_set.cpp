@@ -1,0 +1,87 @@
+#include "socnav/drivers/base/sim/simulated_drive_set.hpp"
+
+#include <linux/can/error.h>
+
+namespace socnav::drivers::base::sim {
+
+void SimulatedDriveSet::Line::put(const CanFrame& frame) {
+  if (silent || never_boots) {
+    ++lost;
+    return;
+  }
+  // A full line loses its oldest frame, as a transmit queue that overflowed would.
+  if (queue.full()) ++lost;
+  (void)queue.push({frame, now_ns + delay_ns});
+}
+
+void SimulatedDriveSet::power_on(CanPort& port, const std::array<std::uint8_t, kDrives>& nodes) {
+  port_ = &port;
+  bus_off_ = false;
+  frames_in_ = frames_out_ = frames_lost_ = 0;
+  for (std::size_t k = 0; k < kDrives; ++k) {
+    const Line kept = lines_[k];  // faults set before power-on stay
+    lines_[k] = Line{};
+    lines_[k].delay_ns = kept.delay_ns;
+    lines_[k].silent = kept.silent;
+    lines_[k].never_boots = kept.never_boots;
+    drives_[k] = SimulatedDrive{};
+    drives_[k].power_on(nodes[k], lines_[k]);
+  }
+}
+
+void SimulatedDriveSet::service(hal::TimeNs now_ns) {
+  if (port_ == nullptr) return;
+  for (Line& line : lines_) line.now_ns = now_ns;
+  CanFrame frame;
+  while (port_->receive(frame)) {
+    ++frames_in_;
+    if (bus_off_) {
+      ++frames_lost_;
+      continue;
+    }
+    for (std::size_t k = 0; k < kDrives; ++k) {
+      if (!lines_[k].never_boots) drives_[k].receive(frame, now_ns, lines_[k]);
+    }
+  }
+  for (std::size_t k = 0; k < kDrives; ++k) {
+    if (!lines_[k].never_boots) drives_[k].tick(now_ns, lines_[k]);
+  }
+  send_due(now_ns);
+}
+
+void SimulatedDriveSet::send_due(hal::TimeNs now_ns) {
+  for (Line& line : lines_) {
+    while (!line.queue.empty() && line.queue[0].due_ns <= now_ns) {
+      Pending p;
+      (void)line.queue.pop(p);
+      if (bus_off_) {
+        ++frames_lost_;
+      } else if (port_->send(p.frame)) {
+        ++frames_out_;
+      } else {
+        ++frames_lost_;
+      }
+    }
+  }
+}
+
+void SimulatedDriveSet::advance(hal::TimeNs dt_ns) {
+  for (SimulatedDrive& d : drives_) d.advance(dt_ns);
+}
+
+void SimulatedDriveSet::raise_fault(std::size_t k, std::uint16_t code) {
+  drives_[k].raise_fault(code, lines_[k]);
+  send_due(lines_[k].now_ns);  // its EMCY goes out at once
+}
+
+void SimulatedDriveSet::set_bus_off(bool off) {
+  if (off == bus_off_ || port_ == nullptr) return;
+  bus_off_ = off;
+  // The master's controller reports its own state in an error frame.
+  CanFrame error;
+  error.id = kCanErrorFlag | (off ? CAN_ERR_BUSOFF : CAN_ERR_RESTARTED);
+  error.dlc = CAN_ERR_DLC;
+  (void)port_->send(error);
+}
+
+}  // namespace socnav::drivers::base::sim
