@@ -2,6 +2,8 @@
 # configuration and reports: everything the robot program runs, and nothing of the simulator.
 socnav_add_library(firmware
   src/camera_people.cpp
+  src/base_link_config.cpp
+  src/base_report.cpp
   src/command.cpp
   src/command_channel.cpp
   src/config_file.cpp

@@ -17,6 +17,8 @@
 #if SOCNAV_HAS_XTION
 #include "socnav/drivers/xtion/xtion_camera.hpp"
 #endif
+#include "socnav/firmware/base_link_config.hpp"
+#include "socnav/firmware/base_report.hpp"
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/firmware/dry_run_base.hpp"
 #include "socnav/firmware/firmware.hpp"
@@ -54,9 +56,12 @@ hal::MonotonicClock g_clock;
 drivers::hokuyo::HokuyoLidar g_lidar;
 drivers::udp::UdpCommandLink g_command_link;
 fw::DryRunBase g_dry_run_base(g_clock);
-// The devices socnav_fw runs with today: the Hokuyo lidar, the Xtion when built with OpenNI2 (or
-// no camera), the dry-run base. The command link is dropped at start-up when the configuration
-// turns it off; the camera is set at start-up when one is configured.
+drivers::base::CanPort g_can;
+drivers::base::CanopenBase g_canopen_base(g_clock);
+// The devices socnav_fw runs with: the Hokuyo lidar, the Xtion when built with OpenNI2 (or no
+// camera), and the CANopen base (or the dry-run base, which moves nothing). The command link is
+// dropped at start-up when the configuration turns it off; the camera and the CANopen base are
+// set at start-up when configured.
 fw::RobotIo g_io{&g_lidar, nullptr, nullptr, &g_dry_run_base, &g_clock, &g_clock, &g_command_link};
 // Made before the firmware, so that they outlive the camera worker that uses them.
 socnav::app::CameraFinders g_finders;
@@ -105,6 +110,39 @@ bool start_lidar(const fw::DeviceConfig& d) {
   return false;
 }
 
+// Opens the configured CAN interface and brings the three drives up to operation enabled
+// (bounded by the bring-up's own timeouts: start-up, not the loop); the loop then drives them.
+bool start_base(const fw::Config& config) {
+  const fw::DeviceConfig& d = config.devices;
+  if (d.base_driver != fw::BaseDriver::kCanopen) return true;
+  const drivers::base::CanopenBaseConfig base = fw::canopen_base_config(config);
+  // Only the drives' own frames reach the port: TPDOs, SDO replies, heartbeats and EMCYs.
+  std::uint32_t ids[drivers::base::kJointCount * 5];
+  std::size_t n = 0;
+  for (std::uint8_t node : base.nodes) {
+    for (std::uint32_t cob :
+         {drivers::base::kTpdo1Base, drivers::base::kTpdo2Base, drivers::base::kSdoReplyBase,
+          drivers::base::kHeartbeatBase, drivers::base::kEmcyBase})
+      ids[n++] = cob + node;
+  }
+  if (auto opened = g_can.open_socketcan(d.base_can_interface.view(), {ids, n}); !opened) {
+    std::fprintf(stderr, "socnav_fw: base: driver 'canopen' on %s: %s\n",
+                 d.base_can_interface.c_str(), opened.error().message.c_str());
+    return false;
+  }
+  hal::Status up = g_canopen_base.open(g_can, base);
+  if (up) up = g_canopen_base.bring_up();
+  if (!up) {
+    std::fprintf(stderr, "socnav_fw: base: driver 'canopen' on %s (nodes %u, %u, %u): %s\n",
+                 d.base_can_interface.c_str(), base.nodes[0], base.nodes[1], base.nodes[2],
+                 up.error().message.c_str());
+    g_can.close();
+    return false;
+  }
+  g_io.base = &g_canopen_base;
+  return true;
+}
+
 // Says which configured devices this build cannot run with. Returns how many.
 int report_unavailable(const fw::DeviceConfig& d) {
   int missing = 0;
@@ -113,13 +151,6 @@ int report_unavailable(const fw::DeviceConfig& d) {
                  "socnav_fw: camera: driver 'openni2' (device '%s') is not available in this "
                  "build; set devices.camera.driver to none to track people by laser alone\n",
                  d.camera_uri.empty() ? "first found" : d.camera_uri.c_str());
-    ++missing;
-  }
-  if (d.base_driver == fw::BaseDriver::kCanopen) {
-    std::fprintf(stderr,
-                 "socnav_fw: base: driver 'canopen' (node %u on %s) is not available in this "
-                 "build; set devices.base.driver to none for a dry run that moves nothing\n",
-                 d.base_node_id, d.base_can_interface.c_str());
     ++missing;
   }
   return missing;
@@ -143,11 +174,15 @@ class RobotSection final : public fw::ReportSection {
  public:
   void write(fw::JsonWriter& json) const override {
     fw::write_command_counters(g_firmware.command_channel().counters(), json);
-    json.begin_object("base");
+    const bool canopen = g_io.base == &g_canopen_base;
+    fw::begin_base_block(json, fw::name_of(g_firmware.config().devices.base_driver),
+                         canopen ? &g_canopen_base : nullptr);
     json.value("driver", fw::name_of(g_firmware.config().devices.base_driver));
-    json.value("commands", g_dry_run_base.commands());
-    json.value("moving_commands", g_dry_run_base.moving_commands());
-    json.value("stops", g_dry_run_base.stops());
+    if (!canopen) {
+      json.value("commands", g_dry_run_base.commands());
+      json.value("moving_commands", g_dry_run_base.moving_commands());
+      json.value("stops", g_dry_run_base.stops());
+    }
     json.end_object();
     json.begin_object("lidar");
     json.value("scans", g_lidar.counters().scans);
@@ -262,7 +297,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "socnav_fw: map.initial_pose: %s\n", free.error().message.c_str());
     return kExitConfig;
   }
-  if (!start_lidar(devices)) {
+  // The base first: a bus or a drive that is not there is said before the lidar is woken.
+  if (!start_base(config) || !start_lidar(devices)) {
     std::fprintf(stderr, "socnav_fw: not starting: the robot does not move without its devices\n");
     return kExitDevice;
   }
@@ -270,6 +306,7 @@ int main(int argc, char** argv) {
   // Only this thread becomes real-time: the Xtion's reader and the camera worker, started above,
   // keep the ordinary priority beneath it.
   if (!fw::enter_realtime_if_asked("socnav_fw", config)) {
+    (void)g_io.base->stop(g_clock.now_ns());
     g_lidar.shutdown();
     return kExitConfig;
   }
@@ -292,7 +329,7 @@ int main(int argc, char** argv) {
     g_firmware.run_cycle(scheduled);
     print_dry_run_log();
   }
-  (void)g_dry_run_base.stop(g_clock.now_ns());
+  (void)g_io.base->stop(g_clock.now_ns());
   print_dry_run_log();
   g_lidar.shutdown();
 #if SOCNAV_HAS_XTION

@@ -17,6 +17,7 @@
 #include "cli.hpp"
 #include "socnav/drivers/net/ipv4.hpp"
 #include "socnav/drivers/udp/udp_command_link.hpp"
+#include "socnav/firmware/base_report.hpp"
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/firmware/config_schema.hpp"
 #include "socnav/firmware/memory_report.hpp"
@@ -89,6 +90,18 @@ sim::ScenarioTemplate g_scenario;
 fw::TraceFile g_trace;
 fw::TimeStrip g_strip;  // --svg: each run's Fig. 7
 
+// The report's base block: the link of the last batch (the design's), and its drives as the
+// last run left them.
+class SimBaseSection final : public fw::ReportSection {
+ public:
+  void write(fw::JsonWriter& json) const override {
+    const fw::SimBaseLink& link = g_session.base_link();
+    fw::begin_base_block(json, link.through_canopen() ? "canopen" : "direct",
+                         link.through_canopen() ? &link.master() : nullptr);
+    json.end_object();
+  }
+};
+
 // "X,Y" in metres.
 bool parse_point(const char* text, const char* option, double& x, double& y) {
   char* end = nullptr;
@@ -140,7 +153,7 @@ int run_realtime(const sim::Scenario& scenario, std::uint64_t seed, std::uint64_
     g_session.run_cycle(result, pacer.wait_for_next_cycle());
   }
   g_session.finish_result(result);
-  (void)g_session.world().base().stop(g_session.world().now_ns());
+  (void)g_session.base_link().stop(g_session.world().now_ns());
   g_command_link.close();
   return 0;
 }
@@ -494,6 +507,8 @@ int main(int argc, char** argv) {
     const fw::ComparisonSection comparison({compared.data(), compared.size()});
     report.section =
         compare ? static_cast<const fw::ReportSection*>(&comparison) : &navigation_only;
+    const SimBaseSection base_section;
+    report.base = &base_section;
     report.planner = &planner;
     report.scenario = scenario_name;
     report.seed = seed;

@@ -19,11 +19,12 @@ devices:
     driver: openni2
     uri: ""
   base:
-    # canopen once its driver is in the build; none is a dry run: commands logged, nothing moves.
-    driver: none
+    # canopen: three CiA 402 drives on can0, node_id the right wheel's, the next two the left
+    # wheel's and the roll joint's; none is a dry run: commands logged, nothing moves.
+    driver: canopen
     can_interface: "can0"
     node_id: 1
-    command_timeout_ms: 150
+    command_timeout_ms: 200
 
 # Eye contact judged from the Xtion's own frames (the persons and gaze stages), with BlazeFace
 # finding the face in each head on the camera worker's thread (toolchain/install-deps.sh installs

@@ -141,9 +141,36 @@ void visit_config(Config& c, ConfigVisitor& v) {
          "base driver: CANopen (CiA 402) over SocketCAN; none, a dry run (commands are logged, "
          "nothing moves); or the simulated world");
   v.text("devices.base.can_interface", c.devices.base_can_interface, "SocketCAN interface");
-  v.u32("devices.base.node_id", c.devices.base_node_id, 1, 127, "CANopen node id of the drive");
+  v.u32("devices.base.node_id", c.devices.base_node_id, 1, 125,
+        "CANopen node id of the right wheel's drive; the left wheel's is the next, the roll "
+        "joint's the one after");
   v.u32("devices.base.command_timeout_ms", c.devices.base_command_timeout_ms, 20, 2'000,
-        "the base stops when no command arrived for this long");
+        "the base quick-stops when no command arrived for this long");
+  v.u32("devices.base.heartbeat_ms", c.devices.base_heartbeat_ms, 10, 1'000,
+        "the drives' heartbeat period, set at bring-up (0x1017)");
+  v.u32("devices.base.heartbeat_timeout_ms", c.devices.base_heartbeat_timeout_ms, 20, 5'000,
+        "the base stops when a drive's heartbeat is this late");
+  v.u32("devices.base.mode", c.devices.base_mode, 3, 9,
+        "CiA 402 mode of operation (0x6060): 9 cyclic synchronous velocity, 3 profile velocity");
+  v.f64("devices.base.counts_per_rad", c.devices.base_counts_per_rad, 1.0, 1e7,
+        "the drives' position unit per radian of the joint (velocities are counts per second)");
+  v.f64("devices.base.wheel_radius_m", c.devices.base_wheel_radius_m, 0.01, 0.5,
+        "radius of the twin-caster base's wheels");
+  v.f64("devices.base.caster_offset_m", c.devices.base_caster_offset_m, 0.01, 0.5,
+        "how far the wheels' axle trails the roll axis (zero would lose the sideways motion)");
+  v.f64("devices.base.tread_m", c.devices.base_tread_m, 0.05, 1.0, "distance between the wheels");
+  v.f64("devices.base.wheel_limit_radps", c.devices.base_wheel_limit_radps, 0.1, 200.0,
+        "wheel speed limit; a twist beyond any joint's limit is scaled down whole");
+  v.f64("devices.base.roll_limit_radps", c.devices.base_roll_limit_radps, 0.1, 50.0,
+        "roll (steer) joint speed limit");
+  v.f64("devices.base.accel_mps2", c.devices.base_accel_mps2, 0.05, 10.0,
+        "the body's acceleration: each cycle's twist differs from the last by at most this");
+  v.f64("devices.base.yaw_accel_radps2", c.devices.base_yaw_accel_radps2, 0.05, 50.0,
+        "the body's turning acceleration");
+  v.f64("devices.base.wheel_accel_radps2", c.devices.base_wheel_accel_radps2, 0.1, 1'000.0,
+        "the wheel drives' ramp limit (0x6083, 0x6084); their quick stop is three times it");
+  v.f64("devices.base.roll_accel_radps2", c.devices.base_roll_accel_radps2, 0.1, 1'000.0,
+        "the roll drive's ramp limit");
 
   v.text("map.yaml", c.map.yaml,
          "ROS map_server map (YAML) to navigate on; a relative path is taken from the "
@@ -206,6 +233,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
       v, "sim.lidar_link", c.sim.lidar_link,
       "socnav_sim: scip, simulated scans reach the firmware through the SCIP 2.0 emulator and the "
       "Hokuyo driver over loopback TCP; direct: in memory");
+  choice(v, "sim.base_link", c.sim.base_link,
+         "socnav_sim: canopen, commands and odometry go through the CANopen master and three "
+         "simulated CiA 402 drives over a socketpair bus; direct: the simulated base in memory");
 }
 
 hal::FixedString<256> cross_check(const Config& c) {
@@ -266,6 +296,16 @@ hal::FixedString<256> cross_check(const Config& c) {
     problem.assign(
         "perception.people_search.finder = yolo needs perception.people_search.yolo_model (no "
         "network ships with the firmware)");
+  } else if (c.devices.base_mode != 3 && c.devices.base_mode != 9) {
+    problem.format(
+        "devices.base.mode = %u: the base drives in velocity, 9 (cyclic synchronous) or 3 "
+        "(profile velocity)",
+        c.devices.base_mode);
+  } else if (c.devices.base_heartbeat_timeout_ms <= c.devices.base_heartbeat_ms) {
+    problem.format(
+        "devices.base.heartbeat_timeout_ms = %u must be longer than devices.base.heartbeat_ms = "
+        "%u, or every heartbeat would be late",
+        c.devices.base_heartbeat_timeout_ms, c.devices.base_heartbeat_ms);
   }
   return problem;
 }

@@ -24,6 +24,7 @@ hal::Status write_report_file(const char* path, const ReportContents& c) {
     json.value("seed", c.seed);
   }
   if (c.section != nullptr) c.section->write(json);
+  if (c.base != nullptr) c.base->write(json);
   const PlannerReport planner = c.planner != nullptr ? *c.planner : c.firmware->planner_report();
   const GazeReport gaze = c.firmware->gaze_report();  // counted over all runs
   write_timing_json(c.firmware->executive(), json, &planner, &gaze);

@@ -22,7 +22,11 @@ endfunction()
 set(map "map:\n  yaml: ${MAP}\n  initial_pose: {x_m: 2.0, y_m: 2.0}\n")
 expect_refusal(unbuilt_drivers
   "devices:\n  lidar: {driver: hokuyo_scip, host: \"127.0.0.1\", port: 9}\n  camera: {driver: openni2}\n  base: {driver: canopen}\n${map}"
-  3 "camera: driver 'openni2'" "base: driver 'canopen'")
+  3 "camera: driver 'openni2'")
+# A CAN interface that is not there (or a kernel without SocketCAN, as on this build machine).
+expect_refusal(no_can_bus
+  "devices:\n  lidar: {driver: hokuyo_scip, host: \"127.0.0.1\", port: 9}\n  camera: {driver: none}\n  base: {driver: canopen, can_interface: vcan9}\n${map}command:\n  port: 0\n"
+  3 "base: driver 'canopen' on vcan9:")
 expect_refusal(silent_lidar
   "devices:\n  lidar: {driver: hokuyo_scip, host: \"127.0.0.1\", port: 9}\n  camera: {driver: none}\n  base: {driver: none}\n${map}command:\n  port: 0\n"
   3 "lidar: driver 'hokuyo_scip' at 127.0.0.1:9")

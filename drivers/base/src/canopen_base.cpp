@@ -1,5 +1,6 @@
 #include "socnav/drivers/base/canopen_base.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 
@@ -15,6 +16,10 @@ constexpr hal::TimeNs kBringUpWaitNs = 5 * hal::kNsPerMs;
 
 std::int32_t to_counts(double rate_radps, double per_radps) {
   return static_cast<std::int32_t>(std::lround(rate_radps * per_radps));
+}
+
+double toward(double from, double to, double max_step) {
+  return from + std::clamp(to - from, -max_step, max_step);
 }
 
 bool is_fault(DriveState s) {
@@ -298,7 +303,9 @@ BaseStopCause CanopenBase::assess(hal::TimeNs now_ns) const {
     if (n.feedback_ns < previous_sync_ns_) return BaseStopCause::kNoFeedback;
   }
   if (stop_requested_) return BaseStopCause::kStopRequested;
-  if (now_ns - last_command_ns_ > config_.command_timeout_ns) return BaseStopCause::kCommandTimeout;
+  // Two cycles' timeout: the second read without a command in between stops the base.
+  if (now_ns - last_command_ns_ >= config_.command_timeout_ns)
+    return BaseStopCause::kCommandTimeout;
   return BaseStopCause::kNone;
 }
 
@@ -373,6 +380,7 @@ hal::CommandResult CanopenBase::command(const hal::VelocityCommand& cmd) {
   if (faulted || stop_requested_) {
     send_cycle(JointRates{}, true, now);
     commanded_ = {};
+    sent_twist_ = {};
     return cmd.is_stop() ? hal::CommandResult::kSent : hal::CommandResult::kRejected;
   }
   const TwinCasterGeometry& g = config_.geometry;
@@ -380,13 +388,19 @@ hal::CommandResult CanopenBase::command(const hal::VelocityCommand& cmd) {
   // the twist asked for on average over it.
   const double since = hal::ns_to_s(now - odometry_.sample_ns());
   const double phi_now = odometry_.steer_rad() + odometry_.steer_rate_radps() * since;
-  const BodyTwist wanted = saturate(g, {cmd.vx_mps, cmd.vy_mps, cmd.wz_radps}, phi_now);
+  const double cycle_s = hal::ns_to_s(config_.cycle_ns);
+  const double dv = config_.accel_mps2 * cycle_s;
+  const BodyTwist ramped{
+      toward(sent_twist_.vx_mps, cmd.vx_mps, dv), toward(sent_twist_.vy_mps, cmd.vy_mps, dv),
+      toward(sent_twist_.omega_radps, cmd.wz_radps, config_.yaw_accel_radps2 * cycle_s)};
+  const BodyTwist wanted = saturate(g, ramped, phi_now);
   JointRates rates = joint_rates(g, wanted, phi_now);
-  const double half_cycle = 0.5 * hal::ns_to_s(config_.cycle_ns);
+  const double half_cycle = 0.5 * cycle_s;
   for (int k = 0; k < 2; ++k)
     rates = joint_rates(g, wanted, phi_now + rates.roll_radps * half_cycle);
   const bool ready = all_enabled();
   commanded_ = ready ? rates : JointRates{};
+  sent_twist_ = ready ? wanted : BodyTwist{};
   send_cycle(commanded_, false, now);
   if (!ready && !cmd.is_stop()) return hal::CommandResult::kRejected;  // still enabling
   return hal::CommandResult::kSent;
@@ -398,6 +412,7 @@ hal::CommandResult CanopenBase::stop(hal::TimeNs) {
   last_command_ns_ = clock_.now_ns();
   send_cycle(JointRates{}, true, last_command_ns_);
   commanded_ = {};
+  sent_twist_ = {};
   return hal::CommandResult::kSent;
 }
 

@@ -50,7 +50,10 @@ constexpr Named<hal::sim::CrowdFormat> kCrowdFormats[] = {
 constexpr Named<hal::sim::FaultKind> kFaultKinds[] = {
     {"lidar_dropout", hal::sim::FaultKind::kLidarDropout},
     {"camera_freeze", hal::sim::FaultKind::kCameraFreeze},
-    {"cpu_hog", hal::sim::FaultKind::kCpuHog}};
+    {"cpu_hog", hal::sim::FaultKind::kCpuHog},
+    {"base_drive_fault", hal::sim::FaultKind::kBaseDriveFault},
+    {"base_heartbeat_loss", hal::sim::FaultKind::kBaseHeartbeatLoss},
+    {"base_bus_off", hal::sim::FaultKind::kBaseBusOff}};
 constexpr Named<hal::sim::TrueAwareness> kAwareness[] = {
     {"gaze", hal::sim::TrueAwareness::kFromGaze},
     {"aware", hal::sim::TrueAwareness::kAware},

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "socnav/firmware/base_link_config.hpp"
 #include "socnav/hal/alloc_counter.hpp"
 
 namespace socnav::firmware {
@@ -25,7 +26,7 @@ hal::sim::WorldSettings world_settings(const Config& config) {
 }
 
 SimSession::SimSession()
-    : io_{&lidar_link_,    &world_.camera(), &world_.camera(), &world_.base(),
+    : io_{&lidar_link_,    &world_.camera(), &world_.camera(), &base_link_,
           &world_.clock(), &timing_clock_,   &command_link_},
       firmware_(io_) {}
 
@@ -50,6 +51,7 @@ hal::Status SimSession::init(const Config& config, hal::CommandLink* operator_li
   world_allocations_ = 0;
   hal::Status link = lidar_link_.init(config.sim.lidar_link == SimLidarLinkKind::kScip);
   if (!link) return link;
+  base_link_.init(config.sim.base_link == SimBaseLinkKind::kCanopen, canopen_base_config(config));
   return firmware_.init(config);
 }
 
@@ -121,6 +123,8 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
   seed_ = seed;
   hal::Status lidar = lidar_link_.begin_run();
   if (!lidar) return lidar;
+  hal::Status base = base_link_.begin_run();
+  if (!base) return base;
   planner::Navigation& nav = firmware_.navigation();
   if (!scenario.map_rows.empty()) {
     // A built-in map: the robot knows the world's walls (the paper maps in advance).
@@ -189,6 +193,7 @@ void SimSession::start_result(SimRunResult& result) {
 
 bool SimSession::apply_faults(double t_s) {
   bool lidar = false, camera = false, any = false;
+  BaseFaults base;
   double stolen_ms = 0.0;
   for (const hal::sim::ScenarioFault& f : scenario_.faults) {
     if (!f.active_at(t_s)) continue;
@@ -203,8 +208,18 @@ bool SimSession::apply_faults(double t_s) {
       case hal::sim::FaultKind::kCpuHog:
         stolen_ms = std::max(stolen_ms, f.stolen_ms);
         break;
+      case hal::sim::FaultKind::kBaseDriveFault:
+        base.drive_fault = true;
+        break;
+      case hal::sim::FaultKind::kBaseHeartbeatLoss:
+        base.heartbeat_loss = true;
+        break;
+      case hal::sim::FaultKind::kBaseBusOff:
+        base.bus_off = true;
+        break;
     }
   }
+  base_link_.set_faults(base);
   world_.lidar().set_fault(lidar ? hal::sim::SensorFault::kStall : hal::sim::SensorFault::kNone);
   world_.camera().set_fault(camera ? hal::sim::SensorFault::kStall : hal::sim::SensorFault::kNone);
   timing_clock_.steal_per_reading(static_cast<hal::TimeNs>(stolen_ms * 1e6));

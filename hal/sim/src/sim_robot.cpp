@@ -28,6 +28,12 @@ void SimRobot::set_target(double vx_mps, double vy_mps, double w_radps) {
   target_w_radps_ = std::clamp(w_radps, -limits_.max_yaw_rate_radps, limits_.max_yaw_rate_radps);
 }
 
+void SimRobot::set_velocity(double vx_mps, double vy_mps, double w_radps) {
+  v_mps_ = target_v_mps_ = vx_mps;
+  vy_mps_ = target_vy_mps_ = vy_mps;
+  w_radps_ = target_w_radps_ = w_radps;
+}
+
 RobotPose SimRobot::predict(TimeNs dt_ns) {
   const double dt_s = ns_to_s(dt_ns);
   v_mps_ = approach(v_mps_, target_v_mps_, limits_.max_accel_mps2 * dt_s);

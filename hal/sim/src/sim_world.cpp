@@ -105,7 +105,11 @@ void SimWorld::place_replayed(TimeNs t_ns, TimeNs dt_ns) {
 }
 
 void SimWorld::step_physics(TimeNs dt_ns) {
-  base_.apply(clock_.now_ns());
+  if (actuator_ != nullptr) {
+    actuator_->actuate(clock_.now_ns(), dt_ns, robot_);
+  } else {
+    base_.apply(clock_.now_ns());
+  }
   // Recorded people go where they went, whatever the robot does (as in SocNavBench).
   place_replayed(clock_.now_ns() + dt_ns, dt_ns);
   const RobotPose& robot = robot_.pose();

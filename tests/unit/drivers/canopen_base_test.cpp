@@ -167,19 +167,22 @@ TEST(CanopenBase, TheWatchdogStopsTheDrivesWhenCommandsStop) {
   BaseBench bench;
   ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kDone);
   bench.run(0.2, 0.0, 0.0, 20);
+  const hal::TimeNs last_command = bench.clock.now_ns() - kCycle;
   int cycles = 0;
-  while (!bench.drives_at_rest() && cycles < 20) {
+  while (bench.base.stop_cause() != BaseStopCause::kCommandTimeout && cycles < 20) {
     bench.cycle(nullptr);  // the loop reads but commands nothing
     ++cycles;
   }
-  EXPECT_TRUE(bench.drives_at_rest());
-  EXPECT_EQ(bench.base.stop_cause(), BaseStopCause::kCommandTimeout);
+  // Timeout 200 ms, two cycles: the second read without a command quick-stops the drives.
+  EXPECT_EQ(cycles, 2);
   EXPECT_EQ(bench.base.watchdog_stops(), 1u);
-  // Timeout 200 ms: the quick stop goes out at the third read, the drives stop within it.
-  EXPECT_LE(cycles, 4);
+  EXPECT_EQ(bench.base.health().state, hal::DeviceState::kOk);  // a reaction, not a fault
+  // The quick stop went out at that read; the drives are at rest within its cycle.
+  EXPECT_TRUE(bench.drives_at_rest());
+  EXPECT_EQ(bench.clock.now_ns() - last_command, 3 * kCycle);
   // Commands again: the drives come back through the 402 states and move.
   bench.run(0.2, 0.0, 0.0, 10);
-  EXPECT_EQ(bench.base.health().state, hal::DeviceState::kOk);
+  EXPECT_EQ(bench.base.stop_cause(), BaseStopCause::kNone);
   EXPECT_GT(bench.wheel_speed(0), 4.0);
 }
 

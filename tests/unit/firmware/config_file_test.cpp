@@ -100,6 +100,20 @@ TEST(ConfigFile, TheBaseWatchdogMustOutlastACycle) {
   EXPECT_NE(m.find("longer than one cycle"), std::string::npos) << m;
 }
 
+TEST(ConfigFile, TheCanopenBaseSettingsAreChecked) {
+  const std::string mode = message_of("devices:\n  base:\n    mode: 4\n");
+  EXPECT_NE(mode.find("devices.base.mode = 4"), std::string::npos) << mode;
+  const std::string beat = message_of("devices:\n  base:\n    heartbeat_timeout_ms: 50\n");
+  EXPECT_NE(beat.find("must be longer than devices.base.heartbeat_ms = 50"), std::string::npos)
+      << beat;
+  const std::string offset = message_of("devices:\n  base:\n    caster_offset_m: 0\n");
+  EXPECT_NE(offset.find("devices.base.caster_offset_m"), std::string::npos) << offset;
+  const std::string link = message_of("sim:\n  base_link: can\n");
+  EXPECT_NE(link.find("sim.base_link"), std::string::npos) << link;
+  EXPECT_TRUE(load_config_text("devices:\n  base:\n    mode: 3\nsim:\n  base_link: direct\n",
+                               "r.yaml"));
+}
+
 TEST(ConfigFile, AFaceFinderBelongsToTheVisionStages) {
   const std::string m = message_of("perception:\n  gaze: {face_finder: blazeface}\n");
   EXPECT_NE(m.find("set perception.camera_people to vision"), std::string::npos) << m;

@@ -144,7 +144,10 @@ void SimulatedDrive::on_sync(hal::TimeNs now_ns, FrameSink& out) {
     pending_rpdo_.reset();
   }
   if (!is_sync) return;
+  if (last_sync_ns_ >= 0 && now_ns > last_sync_ns_) sync_period_ns_ = now_ns - last_sync_ns_;
   last_sync_ns_ = now_ns;
+  // Cyclic synchronous: the drive interpolates from here to the new target by the next SYNC.
+  velocity_at_sync_ = velocity_;
   for (const Pdo& pdo : tpdo_) {
     if ((pdo.cob_id & kDisabled) == 0 && pdo.transmission >= 1 && pdo.transmission <= 240)
       send_tpdo(pdo, out);
@@ -415,7 +418,13 @@ void SimulatedDrive::advance(hal::TimeNs dt_ns) {
   if (state_ == DriveState::kOperationEnabled && mode_ != 0) {
     const double target = static_cast<double>(target_);
     const bool speeding_up = std::abs(target) > std::abs(velocity_) && target * velocity_ >= 0.0;
-    velocity_ = ramp(velocity_, target, speeding_up ? acceleration_ : deceleration_, dt);
+    double rate = speeding_up ? acceleration_ : deceleration_;
+    if (mode_ == kModeCyclicSynchronousVelocity && sync_period_ns_ > 0) {
+      // Over one SYNC period, within the drive's own ramp limit: joints the master changes
+      // together arrive together, so the base keeps the twist's direction.
+      rate = std::min(rate, std::abs(target - velocity_at_sync_) / hal::ns_to_s(sync_period_ns_));
+    }
+    velocity_ = ramp(velocity_, target, rate, dt);
   } else {
     // Quick stop, a fault's brake, or a power stage turned off: down to rest.
     velocity_ = ramp(velocity_, 0.0, quick_stop_deceleration_, dt);

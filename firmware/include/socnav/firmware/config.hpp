@@ -149,10 +149,25 @@ struct DeviceConfig {
   ConfigText camera_uri{""};  // empty: the first OpenNI2 device found
   BaseDriver base_driver = BaseDriver::kCanopen;
   ConfigText base_can_interface{"can0"};
+  // The three drives' CANopen node ids: this one the right wheel, the next the left wheel, the
+  // next the roll (steer) joint.
   std::uint32_t base_node_id = 1;
-  // The drive stops when commands stop: 1.5 cycles, so one missing command stops the base within
-  // the next cycle.
-  std::uint32_t base_command_timeout_ms = 150;
+  // The base stops when commands stop: two cycles.
+  std::uint32_t base_command_timeout_ms = 200;
+  std::uint32_t base_heartbeat_ms = 50;           // the drives' heartbeat period (0x1017)
+  std::uint32_t base_heartbeat_timeout_ms = 150;  // three heartbeats missed
+  std::uint32_t base_mode = 9;            // 0x6060: 9 cyclic synchronous, 3 profile velocity
+  double base_counts_per_rad = 10'000.0;  // the drives' position unit per joint radian
+  // The published HSR-B model (base_v3), and its joints' limits.
+  double base_wheel_radius_m = 0.0445;
+  double base_caster_offset_m = 0.110;
+  double base_tread_m = 0.266;
+  double base_wheel_limit_radps = 20.8;
+  double base_roll_limit_radps = 2.5;
+  double base_accel_mps2 = 1.0;  // the body's ramp, which the three joints follow together
+  double base_yaw_accel_radps2 = 3.0;
+  double base_wheel_accel_radps2 = 60.0;  // the drives' own ramp limits
+  double base_roll_accel_radps2 = 30.0;
 };
 
 struct SimConfig {
@@ -162,6 +177,9 @@ struct SimConfig {
   double lidar_noise_m = 0.01;  // UST-20LX: +-40 mm accuracy, about 10 mm repeatability
   // scip: scans go through the SCIP 2.0 emulator and the Hokuyo driver; direct: in memory.
   SimLidarLinkKind lidar_link = SimLidarLinkKind::kScip;
+  // canopen: commands and odometry go through the CANopen master and three simulated CiA 402
+  // drives over a socketpair bus; direct: the simulated base in memory.
+  SimBaseLinkKind base_link = SimBaseLinkKind::kCanopen;
 };
 
 // The map the robot navigates on, and where it starts on it. Until a localiser runs, the pose is

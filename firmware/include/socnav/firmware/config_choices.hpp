@@ -19,6 +19,7 @@ enum class SocialModelKind : std::uint8_t { kGrid, kContinuous };
 // baselines, everyone unaware (ignored) or everyone aware (all_aware).
 enum class PlannedAwareness : std::uint8_t { kObserved, kIgnored, kAllAware };
 enum class SimLidarLinkKind : std::uint8_t { kScip, kDirect };
+enum class SimBaseLinkKind : std::uint8_t { kCanopen, kDirect };
 // Where the camera's people come from: a people detector behind the HAL (the simulator's model),
 // or the loop's own vision stages on the camera's frames.
 enum class CameraPeopleSource : std::uint8_t { kDetector, kVision };
@@ -55,6 +56,10 @@ struct ChoiceNames<PlannedAwareness> {
 template <>
 struct ChoiceNames<SimLidarLinkKind> {
   static constexpr std::array<std::string_view, 2> names = {"scip", "direct"};
+};
+template <>
+struct ChoiceNames<SimBaseLinkKind> {
+  static constexpr std::array<std::string_view, 2> names = {"canopen", "direct"};
 };
 template <>
 struct ChoiceNames<CameraPeopleSource> {

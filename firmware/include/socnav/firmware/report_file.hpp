@@ -21,6 +21,7 @@ struct ReportContents {
   const char* program = "";
   const Firmware* firmware = nullptr;
   const ReportSection* section = nullptr;  // optional
+  const ReportSection* base = nullptr;     // optional: the base block, after the section
   const PlannerReport* planner = nullptr;  // all runs' figures; default: the firmware's last
   const char* scenario = nullptr;
   std::uint64_t seed = 0;

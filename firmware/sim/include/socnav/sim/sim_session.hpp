@@ -19,6 +19,7 @@
 #include "socnav/sim/recorded_crowd.hpp"
 #include "socnav/sim/run_metrics.hpp"
 #include "socnav/sim/run_trace.hpp"
+#include "socnav/sim/sim_base_link.hpp"
 #include "socnav/sim/sim_lidar_link.hpp"
 #include "socnav/sim/stolen_time_clock.hpp"
 
@@ -96,6 +97,8 @@ class SimSession {
   const hal::sim::SimWorld& world() const { return world_; }
   hal::sim::SimWorld& world() { return world_; }  // for fault injection
   SimLidarLink& lidar_link() { return lidar_link_; }
+  SimBaseLink& base_link() { return base_link_; }
+  const SimBaseLink& base_link() const { return base_link_; }
   // The in-memory command link (runs without an operator's link): the goal's reply, for tests.
   hal::sim::MemoryCommandLink& command_link() { return command_link_; }
   const PersonTrail& trail(std::size_t person) const { return trails_[person]; }
@@ -115,6 +118,7 @@ class SimSession {
   StolenTimeClock timing_clock_;
   hal::sim::SimWorld world_;
   SimLidarLink lidar_link_{world_};
+  SimBaseLink base_link_{world_};
   CameraModelPersonFinder camera_model_people_{world_.camera()};
   hal::sim::MemoryCommandLink command_link_;
   RobotIo io_;

@@ -38,8 +38,12 @@ struct CanopenBaseConfig {
   TwinCasterGeometry geometry;
   double counts_per_rad = kDefaultCountsPerRad;
   std::int8_t mode = kModeCyclicSynchronousVelocity;
-  double wheel_accel_radps2 = 22.5;  // 1 m/s^2 at the wheel's rim
-  double roll_accel_radps2 = 12.0;
+  // The body's own ramp: each cycle's twist differs from the last sent by at most this much a
+  // second, so that the three joints change together (the drives' ramps below are only limits).
+  double accel_mps2 = 1.0;
+  double yaw_accel_radps2 = 3.0;
+  double wheel_accel_radps2 = 60.0;  // the drives' own limits (0x6083, 0x6084)
+  double roll_accel_radps2 = 30.0;
   double quick_stop_factor = 3.0;  // quick-stop deceleration, as a multiple of the ramp
   std::uint16_t heartbeat_ms = 50;
   hal::TimeNs heartbeat_timeout_ns = 150 * hal::kNsPerMs;  // three heartbeats missed
@@ -109,7 +113,8 @@ class CanopenBase final : public hal::Base {
   std::uint32_t watchdog_stops() const { return watchdog_stops_; }
   std::uint32_t syncs() const { return syncs_; }
   const CasterOdometry& odometry() const { return odometry_; }
-  // Of the last command sent: the joint rates asked for (after saturation).
+  // Of the last command sent: the body twist (ramped, saturated) and its joint rates.
+  const BodyTwist& commanded_twist() const { return sent_twist_; }
   const JointRates& commanded_rates() const { return commanded_; }
 
  private:
@@ -159,6 +164,7 @@ class CanopenBase final : public hal::Base {
   bool stop_requested_ = false;
   bool sdo_failed_ = false;
   JointRates commanded_;
+  BodyTwist sent_twist_;  // the ramped twist of the last command
   std::uint32_t watchdog_stops_ = 0;
   std::uint32_t syncs_ = 0;
   std::uint32_t odometry_sequence_ = 0;

@@ -18,6 +18,11 @@ enum class FaultKind : std::uint8_t {
   kCameraFreeze,  // the camera delivers no frames and no people
   kCpuHog,        // something else takes the CPU: every reading of the loop's timing clock is
                   // later by `stolen_ms`, so the stages overrun and the cycle misses its deadline
+  // The base's faults: through the CANopen link, at the simulated drives (in memory, the base
+  // node plays dead for each).
+  kBaseDriveFault,     // the left wheel's drive faults (EMCY 0x2310, over-current) until it ends
+  kBaseHeartbeatLoss,  // the roll drive's frames stop: no heartbeat, no PDOs
+  kBaseBusOff,         // the master's controller goes bus-off
 };
 
 struct ScenarioFault {

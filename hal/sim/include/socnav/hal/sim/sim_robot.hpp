@@ -32,6 +32,9 @@ class SimRobot {
   // Advances the kinematics by dt; returns the pose it would reach (the world decides whether
   // that pose is free before accepting it with `accept`).
   RobotPose predict(TimeNs dt_ns);
+  // The body velocity the drives' joints give it, held until the next call: drives that ramp
+  // their own joints leave the body no ramp of its own (and no limit: theirs apply).
+  void set_velocity(double vx_mps, double vy_mps, double w_radps);
   void accept(const RobotPose& pose);
   // A bumper stop: velocity to zero at once, as the base's bumper does.
   void halt();

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 
+#include "socnav/hal/sim/base_actuator.hpp"
 #include "socnav/hal/sim/replay_source.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/hal/sim/sim_base.hpp"
@@ -51,6 +52,8 @@ class SimWorld {
   // Where the scenario's recorded people (WalkMode::kReplay) come from; it must outlive the
   // runs. Without one they are out of the world.
   void set_replay(const ReplaySource* source) { replay_ = source; }
+  // Drives that move the robot in the SimBase's place (nullptr: the SimBase).
+  void set_actuator(BaseActuator* actuator) { actuator_ = actuator; }
   // Advances time by dt: robot, people and sensors, in physics steps.
   void step(TimeNs dt_ns);
 
@@ -58,6 +61,7 @@ class SimWorld {
   SimLidar& lidar() { return lidar_; }
   SimCamera& camera() { return camera_; }
   SimBase& base() { return base_; }
+  const SimBase& base() const { return base_; }
 
   const SimMap& map() const { return map_; }
   const SimRobot& robot() const { return robot_; }
@@ -91,6 +95,7 @@ class SimWorld {
   std::uint32_t touching_mask_ = 0;  // people in contact with the robot in the last step
   StaticVector<WalkerBody, Scenario::kMaxPeople> others_;  // a step's other walkers
   const ReplaySource* replay_ = nullptr;
+  BaseActuator* actuator_ = nullptr;
 };
 
 }  // namespace socnav::hal::sim

@@ -2,7 +2,8 @@
 // One simulated CiA 402 velocity drive, as a CANopen slave: NMT states with a boot-up message and
 // a heartbeat producer (0x1017), an SDO server for the objects it has, PDOs mapped by SDO (any
 // mapping of those objects, packed as written), the 402 power state machine, and a motor that
-// ramps its velocity with the configured acceleration, deceleration and quick-stop deceleration.
+// ramps its velocity with the configured acceleration, deceleration and quick-stop deceleration
+// (in cyclic synchronous mode, it reaches each target by the next SYNC, within those).
 // Synchronous RPDOs take effect at the next SYNC, after which the TPDOs are sampled and sent.
 // It stops by itself when the SYNCs stop (its comm-loss reaction: a quick stop).
 #include <array>
@@ -86,6 +87,8 @@ class SimulatedDrive {
   std::uint16_t heartbeat_ms_ = 0;
   hal::TimeNs next_heartbeat_ns_ = 0;
   hal::TimeNs last_sync_ns_ = -1;
+  hal::TimeNs sync_period_ns_ = 0;  // between the last two SYNCs
+  double velocity_at_sync_ = 0.0;
   Pdo rpdo_;
   std::array<Pdo, 2> tpdo_{};
   std::optional<CanFrame> pending_rpdo_;
