@@ -341,7 +341,8 @@ int main(int argc, char** argv) {
 
   const fw::PlannerReport planner = g_firmware.planner_report();
   const fw::GazeReport gaze = g_firmware.gaze_report();
-  fw::print_timing_report(g_firmware.executive(), stdout, &planner, &gaze);
+  const fw::BaseIoReport base_io = g_firmware.base_io_report();
+  fw::print_timing_report(g_firmware.executive(), stdout, &planner, &gaze, &base_io);
   fw::print_memory_report(fw::memory_figures(g_firmware), stdout);
   if (const char* json_path = cli.text("json", nullptr)) {
     const RobotSection section;

@@ -496,7 +496,8 @@ int main(int argc, char** argv) {
   }
   std::printf("\n");
   const fw::GazeReport gaze = g_session.firmware().gaze_report();
-  fw::print_timing_report(g_session.firmware().executive(), stdout, &planner, &gaze);
+  const fw::BaseIoReport base_io = g_session.firmware().base_io_report();
+  fw::print_timing_report(g_session.firmware().executive(), stdout, &planner, &gaze, &base_io);
   fw::print_memory_report(fw::memory_figures(g_session.firmware()), stdout);
 
   if (const char* json_path = cli.text("json", nullptr)) {

@@ -27,7 +27,8 @@ hal::Status write_report_file(const char* path, const ReportContents& c) {
   if (c.base != nullptr) c.base->write(json);
   const PlannerReport planner = c.planner != nullptr ? *c.planner : c.firmware->planner_report();
   const GazeReport gaze = c.firmware->gaze_report();  // counted over all runs
-  write_timing_json(c.firmware->executive(), json, &planner, &gaze);
+  const BaseIoReport base = c.firmware->base_io_report();
+  write_timing_json(c.firmware->executive(), json, &planner, &gaze, &base);
   MemoryFigures memory = memory_figures(*c.firmware);
   if (c.host_stub_bytes > 0) {
     memory.host_stub_bytes = c.host_stub_bytes;

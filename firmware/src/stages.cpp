@@ -26,6 +26,7 @@ void SenseStage::run(const CycleContext& ctx) {
 
   read_people(ctx.world_now_ns);
 
+  const hal::TimeNs base_started_ns = io_.timing_clock->now_ns();
   s.odometry_is_new = io_.base->read_odometry(s.odometry_raw) == hal::ReadResult::kNew;
   if (s.odometry_is_new) {
     s.status.last_odometry_ns = s.odometry_raw.stamp_ns;
@@ -33,6 +34,7 @@ void SenseStage::run(const CycleContext& ctx) {
       frame_.anchor(initial_pose_, s.odometry_raw, PoseSource::kConfiguration);
   }
   s.status.base = io_.base->health();
+  base_reads_.add(io_.timing_clock->now_ns() - base_started_ns);
   s.odometry = frame_.anchored() ? frame_.to_map(s.odometry_raw) : s.odometry_raw;
 
   // Commands last, so that they see this cycle's pose; set_pose moves it at once.
@@ -194,7 +196,9 @@ void ControlStage::run(const CycleContext& ctx) {
     cmd.wz_radps = std::clamp(static_cast<float>(follow.w_radps), -limits_.max_yaw_rate_radps,
                               limits_.max_yaw_rate_radps);
   }
+  const hal::TimeNs base_started_ns = io_.timing_clock->now_ns();
   const hal::CommandResult result = io_.base->command(cmd);
+  base_commands_.add(io_.timing_clock->now_ns() - base_started_ns);
   supervisor_.on_command_result(result, ctx.world_now_ns);
   status_.command = cmd;
   status_.motion_allowed = supervisor_.motion_allowed();

@@ -31,7 +31,7 @@ const char* kind_name(StageKind kind) {
 }  // namespace
 
 void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport* planner,
-                         const GazeReport* gaze) {
+                         const GazeReport* gaze, const BaseIoReport* base) {
   const LoopStats& loop = e.loop_stats();
   const StageStats& c = loop.cycle;
   std::fprintf(out, "%s target=%.*s period_us=%u clock=monotonic\n", kTimingReportVersion,
@@ -96,6 +96,13 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
         g.search_failures, g.camera_only_people, g.people_without_depth, g.people_over_capacity,
         g.heap_per_frame_max, g.cpu_per_frame_max_ms);
   }
+  if (base != nullptr && base->reads.count > 0) {
+    std::fprintf(out,
+                 "base_driver reads=%" PRIu64 " read_avg=%.1fus read_max=%.1fus commands=%" PRIu64
+                 " command_avg=%.1fus command_max=%.1fus\n",
+                 base->reads.count, base->reads.mean_us(), base->reads.max_us(),
+                 base->commands.count, base->commands.mean_us(), base->commands.max_us());
+  }
   std::fputs("cycle/period", out);
   for (std::size_t b = 0; b < loop.cycle_share_bins.size(); ++b) {
     if (b < kCycleShareBinEdges.size()) {
@@ -109,7 +116,7 @@ void print_timing_report(const Executive& e, std::FILE* out, const PlannerReport
 }
 
 void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport* planner,
-                       const GazeReport* gaze) {
+                       const GazeReport* gaze, const BaseIoReport* base) {
   const LoopStats& loop = e.loop_stats();
   json.begin_object("timing");
   json.value("version", kTimingReportVersion);
@@ -207,6 +214,16 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
     json.value("people_over_capacity", g.people_over_capacity);
     json.value("heap_per_frame_max", g.heap_per_frame_max);
     json.value("cpu_per_frame_max_ms", g.cpu_per_frame_max_ms);
+    json.end_object();
+  }
+  if (base != nullptr && base->reads.count > 0) {
+    json.begin_object("base_driver");
+    json.value("reads", base->reads.count);
+    json.value("read_avg_us", base->reads.mean_us());
+    json.value("read_max_us", base->reads.max_us());
+    json.value("commands", base->commands.count);
+    json.value("command_avg_us", base->commands.mean_us());
+    json.value("command_max_us", base->commands.max_us());
     json.end_object();
   }
   json.end_object();

@@ -54,6 +54,9 @@ TEST(SimSession, TenThousandCyclesWithoutAHeapAllocation) {
   EXPECT_EQ(session->world_heap_allocations(), 0u);
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kSense).count(), 10'000u);
   EXPECT_EQ(session->firmware().executive().stage_stats(StageId::kSense).allocations(), 0u);
+  // Through the CANopen base (the default link): its driver was timed in every cycle.
+  EXPECT_EQ(session->firmware().base_io_report().reads.count, 10'000u);
+  EXPECT_EQ(session->firmware().base_io_report().commands.count, 10'000u);
   // The sense stage saw the sensors' rates: one new scan per cycle, and the supervisor never
   // found a sensor stale (those checks run on the virtual clock; a deadline miss, which depends
   // on how loaded the host is, is not asserted on here).

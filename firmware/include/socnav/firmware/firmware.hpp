@@ -4,6 +4,7 @@
 // loop touches no heap, and the executive counts it to prove so.
 #include <cstdint>
 
+#include "socnav/firmware/base_io_report.hpp"
 #include "socnav/firmware/command_channel.hpp"
 #include "socnav/firmware/config.hpp"
 #include "socnav/firmware/executive.hpp"
@@ -78,6 +79,7 @@ class Firmware {
   PlannerReport planner_report() const;
   // The gaze stage's figures (not wired unless perception.camera_people is vision).
   GazeReport gaze_report() const;
+  BaseIoReport base_io_report() const { return {sense_.base_reads(), control_.base_commands()}; }
   const MapFrame& map_frame() const { return frame_; }
   const CommandChannel& command_channel() const { return channel_; }
   const OperatorCommands& operator_commands() const { return operator_; }

@@ -1,5 +1,6 @@
 #pragma once
 // The stages this firmware runs so far. Each is a StageHook the executive calls by the table.
+#include "socnav/firmware/base_io_report.hpp"
 #include "socnav/firmware/command_channel.hpp"
 #include "socnav/firmware/control_status.hpp"
 #include "socnav/firmware/map_frame.hpp"
@@ -37,10 +38,12 @@ class SenseStage final : public StageHook {
   // Where the robot stands on the map when the base's first odometry arrives.
   void set_initial_pose(const MapPose& pose) { initial_pose_ = pose; }
   void run(const CycleContext& ctx) override;
+  const CallTimes& base_reads() const { return base_reads_; }
 
  private:
   void read_people(hal::TimeNs now_ns);
 
+  CallTimes base_reads_;
   const RobotIo& io_;
   SensorSnapshot& snapshot_;
   MapFrame& frame_;
@@ -169,6 +172,7 @@ class ControlStage final : public StageHook {
 
   // Cycles in which the protective field held the base against the planner's Go (or give-way).
   std::uint64_t protective_stops() const { return protective_stops_; }
+  const CallTimes& base_commands() const { return base_commands_; }
   void reset() { protective_stops_ = 0; }
 
  private:
@@ -176,6 +180,7 @@ class ControlStage final : public StageHook {
   // along it.
   hal::VelocityCommand give_way_command(hal::TimeNs now_ns);
 
+  CallTimes base_commands_;
   const RobotIo& io_;
   const SensorSnapshot& snapshot_;
   const MotionTarget& target_;
