@@ -286,13 +286,11 @@ bool CanopenBase::feedback_complete() const {
 
 BaseStopCause CanopenBase::assess(hal::TimeNs now_ns) const {
   if (port_->health().bus_off) return BaseStopCause::kBusOff;
+  // A rebooted node may be silent until configured: its reboot explains the silence.
+  if (rebooted_joint() >= 0 || reconfiguring_) return BaseStopCause::kNodeRebooted;
   for (std::size_t j = 0; j < kJointCount; ++j) {
     const NodeHeartbeat* beat = heartbeats_.node(config_.nodes[j]);
     if (beat != nullptr && beat->silent) return BaseStopCause::kHeartbeatLost;
-  }
-  for (std::size_t j = 0; j < kJointCount; ++j) {
-    const NodeHeartbeat* beat = heartbeats_.node(config_.nodes[j]);
-    if (beat != nullptr && beat->reboots > reboots_seen_[j]) return BaseStopCause::kNodeRebooted;
   }
   for (const DriveNodeStatus& n : nodes_) {
     if (is_fault(n.state) || n.emcy_code != 0) return BaseStopCause::kDriveFault;
@@ -307,6 +305,39 @@ BaseStopCause CanopenBase::assess(hal::TimeNs now_ns) const {
   if (now_ns - last_command_ns_ >= config_.command_timeout_ns)
     return BaseStopCause::kCommandTimeout;
   return BaseStopCause::kNone;
+}
+
+int CanopenBase::rebooted_joint() const {
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    const NodeHeartbeat* beat = heartbeats_.node(config_.nodes[j]);
+    if (beat != nullptr && beat->reboots > reboots_seen_[j]) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+void CanopenBase::reconfigure(hal::TimeNs now_ns) {
+  if (sdo_failed_) return;  // a standing fault: the set-up was refused
+  if (!reconfiguring_) {
+    const int j = rebooted_joint();
+    if (j < 0) return;
+    start_configuring(static_cast<std::size_t>(j));
+    reconfiguring_ = true;
+  }
+  sdo_.service(*port_, now_ns);
+  if (sdo_.state() == SdoSequence::State::kFailed) {
+    error_.assign(sdo_.failure().view());
+    sdo_failed_ = true;
+    reconfiguring_ = false;
+    return;
+  }
+  if (sdo_.state() != SdoSequence::State::kDone) return;
+  const std::uint8_t id = config_.nodes[configuring_];
+  (void)port_->send(nmt_frame(NmtCommand::kStart, id));
+  reboots_seen_[configuring_] = heartbeats_.node(id)->reboots;  // watched since bring-up
+  nodes_[configuring_].feedback_ns = last_sync_ns_;             // its PDOs start again from here
+  odometry_.rebase();
+  reconfiguring_ = false;
+  ++reconfigurations_;
 }
 
 void CanopenBase::send_cycle(const JointRates& rates, bool quick_stop, hal::TimeNs now_ns) {
@@ -357,6 +388,7 @@ hal::ReadResult CanopenBase::read_odometry(hal::Odometry& out) {
     fresh_position_ = {};
     fresh = true;
   }
+  if (rebooted_joint() >= 0 || reconfiguring_) reconfigure(now);
   const BaseStopCause was = cause_;
   cause_ = assess(now);
   if (cause_ == BaseStopCause::kCommandTimeout) {

@@ -25,6 +25,8 @@ void CasterOdometry::add(const JointCounts& p, const JointCounts& v, hal::TimeNs
   rates_ = {v.right / counts_per_rad_, v.left / counts_per_rad_, v.roll / counts_per_rad_};
   if (!started_) {
     phi_rad_ = std::remainder(p.roll / counts_per_rad_, 2.0 * std::numbers::pi);
+  } else if (rebase_) {
+    rebase_ = false;
   } else {
     const JointRates turned{delta(p.right, last_.right) / counts_per_rad_,
                             delta(p.left, last_.left) / counts_per_rad_,

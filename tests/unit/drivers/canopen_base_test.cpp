@@ -110,6 +110,11 @@ TEST(CanopenBase, BringUpTakesEveryDriveToOperationEnabled) {
   EXPECT_EQ(bench.base.health().state, hal::DeviceState::kOk);
   // Three SDO set-ups of 25 writes, one request in flight: well inside a second.
   EXPECT_LT(bench.clock.now_ns(), 200 * kMs);
+  // To the drives: NMT reset, 75 SDO writes, NMT start, then four rounds of three RPDOs and a
+  // SYNC: controlwords 0x00 (the states not yet known), 0x06, 0x07, 0x0F.
+  EXPECT_EQ(bench.drives.frames_in(), 1u + 75u + 1u + 4u * 4u);
+  EXPECT_EQ(bench.base.syncs(), 4u);
+  EXPECT_EQ(bench.base.node(Joint::kRoll).controlword, kControlEnableOperation);
 }
 
 TEST(CanopenBase, NothingMovesBeforeTheBringUp) {
@@ -231,6 +236,33 @@ TEST(CanopenBase, ANodeThatFallsSilentStopsTheBase) {
   bench.drives.set_silent(2, false);
   bench.run(0.2, 0.0, 0.0, 10);
   EXPECT_EQ(bench.base.health().state, hal::DeviceState::kOk);
+}
+
+TEST(CanopenBase, ANodeThatBootsAgainIsConfiguredAgainInTheLoop) {
+  BaseBench bench;
+  ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kDone);
+  bench.run(0.2, 0.0, 0.0, 20);
+  const double x_before = bench.odometry.x_m;
+  bench.drives.reboot(0);  // the right wheel's drive browns out
+  bench.run(0.2, 0.0, 0.0, 1);
+  EXPECT_EQ(bench.base.stop_cause(), BaseStopCause::kNodeRebooted);
+  EXPECT_EQ(bench.base.health().state, hal::DeviceState::kFault);
+  EXPECT_EQ(bench.result, hal::CommandResult::kRejected);
+  // Its 25 writes, one a cycle, then its start and the 402 states again.
+  int cycles = 1;
+  while (!bench.base.health().ok() && cycles < 60) {
+    bench.run(0.2, 0.0, 0.0, 1);
+    ++cycles;
+  }
+  EXPECT_EQ(bench.base.reconfigurations(), 1u);
+  EXPECT_EQ(bench.drives.drive(0).nmt(), NmtState::kOperational);
+  EXPECT_LE(cycles, 32);
+  bench.run(0.2, 0.0, 0.0, 10);
+  EXPECT_NEAR(bench.wheel_speed(0), 0.2 / 0.0445, 1e-3);
+  // The odometry went on from where it was. What the base rolled while the node was down (the
+  // others' quick stop, about 2 cm here) is lost: no complete set of counts came meanwhile.
+  EXPECT_GT(bench.odometry.x_m, x_before);
+  EXPECT_NEAR(bench.odometry.x_m, bench.true_x - 0.2 * 0.1, 0.03);
 }
 
 TEST(CanopenBase, BusOffStopsTheBaseUntilTheControllerRestarts) {

@@ -69,6 +69,11 @@ void SimulatedDriveSet::advance(hal::TimeNs dt_ns) {
   for (SimulatedDrive& d : drives_) d.advance(dt_ns);
 }
 
+void SimulatedDriveSet::reboot(std::size_t k) {
+  drives_[k].power_on(drives_[k].node(), lines_[k]);
+  send_due(lines_[k].now_ns);  // its boot-up goes out at once
+}
+
 void SimulatedDriveSet::raise_fault(std::size_t k, std::uint16_t code) {
   drives_[k].raise_fault(code, lines_[k]);
   send_due(lines_[k].now_ns);  // its EMCY goes out at once

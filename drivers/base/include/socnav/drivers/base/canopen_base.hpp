@@ -9,7 +9,8 @@
 // In the loop nothing blocks or allocates. read_odometry() reads whatever came (TPDOs,
 // heartbeats, EMCYs, error frames), checks the heartbeats and the command watchdog, and quick
 // stops every drive the moment anything is wrong: a drive fault, a lost heartbeat, bus-off, a
-// node that booted again, or no fresh command within command_timeout. command() turns the body
+// node that booted again (which it then configures again, one SDO a cycle, and starts), or no
+// fresh command within command_timeout. command() turns the body
 // twist into joint rates, sends the RPDOs, then one SYNC: the drives take the new targets and
 // sample what they report at that SYNC.
 #include <array>
@@ -111,6 +112,7 @@ class CanopenBase final : public hal::Base {
   const CanBusHealth& bus() const { return port_->health(); }
   std::uint32_t bus_errors() const;
   std::uint32_t watchdog_stops() const { return watchdog_stops_; }
+  std::uint32_t reconfigurations() const { return reconfigurations_; }
   std::uint32_t syncs() const { return syncs_; }
   const CasterOdometry& odometry() const { return odometry_; }
   // Of the last command sent: the body twist (ramped, saturated) and its joint rates.
@@ -134,6 +136,10 @@ class CanopenBase final : public hal::Base {
   // RPDOs (controlword, target) to every node, then one SYNC.
   void send_cycle(const JointRates& rates, bool quick_stop, hal::TimeNs now_ns);
   void start_configuring(std::size_t joint);
+  // A joint whose node booted again since it was configured, or -1.
+  int rebooted_joint() const;
+  // Configures a rebooted node again, one SDO a call, then starts it: in the loop, no blocking.
+  void reconfigure(hal::TimeNs now_ns);
   void fail(const char* fmt, ...) __attribute__((format(printf, 2, 3)));
   bool all_enabled() const;
   bool feedback_complete() const;
@@ -163,6 +169,8 @@ class CanopenBase final : public hal::Base {
   std::array<std::uint32_t, kJointCount> reboots_seen_{};
   bool stop_requested_ = false;
   bool sdo_failed_ = false;
+  bool reconfiguring_ = false;
+  std::uint32_t reconfigurations_ = 0;
   JointRates commanded_;
   BodyTwist sent_twist_;  // the ramped twist of the last command
   std::uint32_t watchdog_stops_ = 0;

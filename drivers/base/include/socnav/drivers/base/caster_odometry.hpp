@@ -26,6 +26,10 @@ class CasterOdometry {
   // only fixes the start (the pose stays at the origin; the steer angle is the roll's count).
   void add(const JointCounts& positions, const JointCounts& velocities, hal::TimeNs sample_ns);
 
+  // A drive that booted again may count from anywhere: the next set only fixes the counts
+  // afresh, and the pose and steer angle go on from where they were.
+  void rebase() { rebase_ = true; }
+
   bool started() const { return started_; }
   double steer_rad() const { return phi_rad_; }
   double steer_rate_radps() const { return rates_.roll_radps; }
@@ -40,6 +44,7 @@ class CasterOdometry {
   TwinCasterGeometry geometry_;
   double counts_per_rad_ = kDefaultCountsPerRad;
   bool started_ = false;
+  bool rebase_ = false;
   JointCounts last_;
   double phi_rad_ = 0.0;
   double x_m_ = 0.0, y_m_ = 0.0, yaw_rad_ = 0.0;

@@ -28,6 +28,8 @@ class SimulatedDriveSet {
   void raise_fault(std::size_t k, std::uint16_t code);
   void clear_fault(std::size_t k) { drives_[k].clear_fault(); }
   void set_silent(std::size_t k, bool silent) { lines_[k].silent = silent; }
+  // A brown-out: the drive boots again and has lost its set-up (its encoder keeps counting).
+  void reboot(std::size_t k);
   // A node that never boots: silent from now, including a boot-up it had not yet sent.
   void set_never_boots(std::size_t k, bool never) {
     lines_[k].never_boots = never;
