@@ -110,8 +110,8 @@ TEST(ConfigFile, TheCanopenBaseSettingsAreChecked) {
   EXPECT_NE(offset.find("devices.base.caster_offset_m"), std::string::npos) << offset;
   const std::string link = message_of("sim:\n  base_link: can\n");
   EXPECT_NE(link.find("sim.base_link"), std::string::npos) << link;
-  EXPECT_TRUE(load_config_text("devices:\n  base:\n    mode: 3\nsim:\n  base_link: direct\n",
-                               "r.yaml"));
+  EXPECT_TRUE(
+      load_config_text("devices:\n  base:\n    mode: 3\nsim:\n  base_link: direct\n", "r.yaml"));
 }
 
 TEST(ConfigFile, AFaceFinderBelongsToTheVisionStages) {
