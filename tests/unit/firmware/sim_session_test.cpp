@@ -956,6 +956,11 @@ TEST(SimSession, EachBaseFaultEndsInZeroVelocityAndTheBaseFaultStop) {
   const auto base = static_cast<std::size_t>(StopReason::kBaseFault);
   EXPECT_GE(result.stops[base], 3u);
   EXPECT_EQ(result.recoveries[base], result.stops[base]);
+  // A run that ends with the faults on leaves none to the next: its drives are a fresh set.
+  session->base_link().set_faults({true, true, true});
+  const hal::Status next = session->begin_run(scenario.value(), 2);
+  ASSERT_TRUE(next) << next.error().message.c_str();
+  EXPECT_EQ(session->base_link().health().state, hal::DeviceState::kOk);
 }
 
 }  // namespace

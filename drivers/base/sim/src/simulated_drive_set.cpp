@@ -19,11 +19,7 @@ void SimulatedDriveSet::power_on(CanPort& port, const std::array<std::uint8_t, k
   bus_off_ = false;
   frames_in_ = frames_out_ = frames_lost_ = 0;
   for (std::size_t k = 0; k < kDrives; ++k) {
-    const Line kept = lines_[k];  // faults set before power-on stay
-    lines_[k] = Line{};
-    lines_[k].delay_ns = kept.delay_ns;
-    lines_[k].silent = kept.silent;
-    lines_[k].never_boots = kept.never_boots;
+    lines_[k] = Line{};  // and no fault: a fresh set
     drives_[k] = SimulatedDrive{};
     drives_[k].power_on(nodes[k], lines_[k]);
   }

@@ -17,7 +17,7 @@ class SimulatedDriveSet {
  public:
   static constexpr std::size_t kDrives = 3;
 
-  // Power on every drive on `port` (the far end from the master), at rest.
+  // Power on every drive on `port` (the far end from the master), at rest and without faults.
   void power_on(CanPort& port, const std::array<std::uint8_t, kDrives>& nodes);
   // Delivers what the master sent by `now_ns`, and sends what is due (replies, heartbeats).
   void service(hal::TimeNs now_ns);
