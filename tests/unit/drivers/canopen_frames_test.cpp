@@ -128,12 +128,6 @@ TEST(CanopenFrames, PdoMappingEntries) {
   EXPECT_EQ(pdo_mapping_entry(0x60FF, 0, 32), 0x60FF0020u);  // target velocity
 }
 
-}  // namespace
-}  // namespace socnav::drivers::base
-
-namespace socnav::drivers::base {
-namespace {
-
 TEST(CanopenServerFrames, AnExpeditedRequestIsReadAsTheServerSeesIt) {
   // 0x601: 2F 60 60 00 03 00 00 00 asks node 1 to write one byte, 3, to 0x6060:00.
   const std::optional<SdoRequest> w = decode_sdo_request(sdo_write_frame(1, 0x6060, 0, 3, 1), 1);

@@ -885,12 +885,6 @@ TEST(SimSession, InjectedFaultsEndInAStopNotAContact) {
   EXPECT_EQ(result.stops[static_cast<std::size_t>(StopReason::kCameraStale)], 0u);
 }
 
-}  // namespace
-}  // namespace socnav::firmware
-
-namespace socnav::firmware {
-namespace {
-
 // Through the CANopen base: a drive fault, a silent drive and bus-off, each for 2 s. For each,
 // the cycles from its start until the supervisor holds the robot for the base and the master
 // commands zero, and until the robot stands; then it goes on and reaches the goal.
