@@ -257,8 +257,9 @@ void CanopenBase::take(const CanFrame& frame, hal::TimeNs now_ns) {
       fresh_velocity_[j] = true;
       return;
     }
-    if (const std::optional<std::int32_t> position = decode_tpdo2(frame, n.id)) {
-      n.position_actual = *position;
+    if (const std::optional<DrivePosition> position = decode_tpdo2(frame, n.id)) {
+      n.position_actual = position->position_actual;
+      n.error_code = position->error_code;
       fresh_position_[j] = true;
       return;
     }
@@ -459,6 +460,7 @@ hal::DeviceHealth CanopenBase::health() const {
   h.error_count = bus_errors();
   for (const DriveNodeStatus& n : nodes_) {
     h.error_count += n.emcy_count;
+    if (n.error_code != 0) h.last_error_code = n.error_code;  // 0x603F, then the EMCY's
     if (n.emcy_code != 0) h.last_error_code = n.emcy_code;
   }
   switch (phase_) {

@@ -43,6 +43,10 @@ class SetupList {
     if (count_ < out_.size()) out_[count_++] = {index, sub, value, size};
   }
 
+  void check(std::uint16_t index, std::uint8_t sub, std::uint32_t value) {
+    if (count_ < out_.size()) out_[count_++] = {index, sub, value, 0, true};
+  }
+
   void map_pdo(std::uint16_t communication, std::uint16_t mapping, std::uint32_t cob_id,
                std::span<const std::uint32_t> entries) {
     add(communication, 1, kPdoDisabled | cob_id, 4);
@@ -81,15 +85,16 @@ std::optional<DriveFeedback> decode_tpdo1(const CanFrame& f, std::uint8_t node) 
   return DriveFeedback{get_u16(f, 0), signed_at(f, 2)};
 }
 
-CanFrame tpdo2_frame(std::uint8_t node, std::int32_t position_actual) {
-  CanFrame f = pdo_frame(kTpdo2Base + node, 4);
-  put_u32(f, 0, static_cast<std::uint32_t>(position_actual));
+CanFrame tpdo2_frame(std::uint8_t node, const DrivePosition& position) {
+  CanFrame f = pdo_frame(kTpdo2Base + node, 6);
+  put_u32(f, 0, static_cast<std::uint32_t>(position.position_actual));
+  put_u16(f, 4, position.error_code);
   return f;
 }
 
-std::optional<std::int32_t> decode_tpdo2(const CanFrame& f, std::uint8_t node) {
-  if (!is_pdo(f, kTpdo2Base, node, 4)) return std::nullopt;
-  return signed_at(f, 0);
+std::optional<DrivePosition> decode_tpdo2(const CanFrame& f, std::uint8_t node) {
+  if (!is_pdo(f, kTpdo2Base, node, 6)) return std::nullopt;
+  return DrivePosition{signed_at(f, 0), get_u16(f, 4)};
 }
 
 std::span<const SdoWrite> drive_setup(std::uint8_t node, const DriveSettings& s,
@@ -102,12 +107,15 @@ std::span<const SdoWrite> drive_setup(std::uint8_t node, const DriveSettings& s,
   const std::uint32_t tpdo1[] = {pdo_mapping_entry(kObjectStatusword, 0, 16),
                                  pdo_mapping_entry(kObjectVelocityActual, 0, 32)};
   list.map_pdo(0x1800, 0x1A00, kTpdo1Base + node, tpdo1);
-  const std::uint32_t tpdo2[] = {pdo_mapping_entry(kObjectPositionActual, 0, 32)};
+  const std::uint32_t tpdo2[] = {pdo_mapping_entry(kObjectPositionActual, 0, 32),
+                                 pdo_mapping_entry(kObjectErrorCode, 0, 16)};
   list.map_pdo(0x1801, 0x1A01, kTpdo2Base + node, tpdo2);
   list.add(kObjectModesOfOperation, 0, static_cast<std::uint8_t>(s.mode), 1);
   list.add(kObjectAcceleration, 0, s.acceleration, 4);
   list.add(kObjectDeceleration, 0, s.deceleration, 4);
   list.add(kObjectQuickStopDeceleration, 0, s.quick_stop_deceleration, 4);
+  // Some drives take a while to switch modes: by now the display must show it.
+  list.check(kObjectModesDisplay, 0, static_cast<std::uint8_t>(s.mode));
   return list.written();
 }
 

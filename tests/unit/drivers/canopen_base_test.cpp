@@ -108,11 +108,12 @@ TEST(CanopenBase, BringUpTakesEveryDriveToOperationEnabled) {
   }
   EXPECT_TRUE(bench.base.operational());
   EXPECT_EQ(bench.base.health().state, hal::DeviceState::kOk);
-  // Three SDO set-ups of 25 writes, one request in flight: well inside a second.
+  // Three SDO set-ups of 27 requests, one in flight at a time: well inside a second.
   EXPECT_LT(bench.clock.now_ns(), 200 * kMs);
-  // To the drives: NMT reset, 75 SDO writes, NMT start, then four rounds of three RPDOs and a
-  // SYNC: controlwords 0x00 (the states not yet known), 0x06, 0x07, 0x0F.
-  EXPECT_EQ(bench.drives.frames_in(), 1u + 75u + 1u + 4u * 4u);
+  // To the drives: NMT reset, 3 x 27 SDO requests (26 writes, the mode read back), NMT start,
+  // then four rounds of three RPDOs and a SYNC: controlwords 0x00 (the states not yet known),
+  // 0x06, 0x07, 0x0F.
+  EXPECT_EQ(bench.drives.frames_in(), 1u + 81u + 1u + 4u * 4u);
   EXPECT_EQ(bench.base.syncs(), 4u);
   EXPECT_EQ(bench.base.node(Joint::kRoll).controlword, kControlEnableOperation);
 }
@@ -248,7 +249,7 @@ TEST(CanopenBase, ANodeThatBootsAgainIsConfiguredAgainInTheLoop) {
   EXPECT_EQ(bench.base.stop_cause(), BaseStopCause::kNodeRebooted);
   EXPECT_EQ(bench.base.health().state, hal::DeviceState::kFault);
   EXPECT_EQ(bench.result, hal::CommandResult::kRejected);
-  // Its 25 writes, one a cycle, then its start and the 402 states again.
+  // Its 27 requests, one a cycle, then its start and the 402 states again.
   int cycles = 1;
   while (!bench.base.health().ok() && cycles < 60) {
     bench.run(0.2, 0.0, 0.0, 1);
@@ -256,7 +257,7 @@ TEST(CanopenBase, ANodeThatBootsAgainIsConfiguredAgainInTheLoop) {
   }
   EXPECT_EQ(bench.base.reconfigurations(), 1u);
   EXPECT_EQ(bench.drives.drive(0).nmt(), NmtState::kOperational);
-  EXPECT_LE(cycles, 32);
+  EXPECT_LE(cycles, 34);
   bench.run(0.2, 0.0, 0.0, 10);
   EXPECT_NEAR(bench.wheel_speed(0), 0.2 / 0.0445, 1e-3);
   // The odometry went on from where it was. What the base rolled while the node was down (the
@@ -288,6 +289,15 @@ TEST(CanopenBase, AnSdoAbortAtSetUpNamesTheNodeTheObjectAndTheReason) {
   EXPECT_STREQ(bench.base.bring_up_error().c_str(),
                "node 2: SDO write 0x6060:00 aborted: invalid value for parameter (0x06090030)");
   EXPECT_EQ(bench.base.health().state, hal::DeviceState::kFault);
+}
+
+TEST(CanopenBase, ADriveThatDoesNotTakeTheModeIsNamed) {
+  BaseBench bench;
+  bench.config.mode = kModeProfileVelocity;
+  // It acknowledges the write and keeps its own mode: the read-back of 0x6061 catches it.
+  bench.drives.ignore_writes(0, 0x6060);
+  ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kFailed);
+  EXPECT_STREQ(bench.base.bring_up_error().c_str(), "node 1: 0x6061:00 reads 0, not 3 as set");
 }
 
 TEST(CanopenBase, ANodeThatNeverBootsIsNamedAfterTheBootTimeout) {

@@ -56,12 +56,13 @@ double ramp(double value, double target, double rate_per_s, double dt_s) {
 void SimulatedDrive::power_on(std::uint8_t node, FrameSink& out) {
   // The encoder keeps counting through a reset, and the firmware keeps its refusals.
   const double position = position_;
-  const std::uint16_t refused_index = refused_index_;
+  const std::uint16_t refused_index = refused_index_, ignored_index = ignored_index_;
   const std::uint32_t refused_code = refused_code_;
   *this = SimulatedDrive{};
   node_ = node;
   position_ = position;
   refuse_writes(refused_index, refused_code);
+  ignore_writes(ignored_index);
   nmt_ = NmtState::kPreOperational;
   state_ = DriveState::kSwitchOnDisabled;  // not ready to switch on passes at once
   out.put(heartbeat_frame(node_, NmtState::kBootUp));
@@ -193,6 +194,8 @@ void SimulatedDrive::serve_sdo(const SdoRequest& r, FrameSink& out) {
   std::uint32_t code = 0;
   if (refused_code_ != 0 && r.index == refused_index_) {
     code = refused_code_;
+  } else if (ignored_index_ != 0 && r.index == ignored_index_) {
+    code = 0;
   } else {
     std::uint8_t size = 0;
     const bool exists = read(r.index, r.sub, size).has_value();

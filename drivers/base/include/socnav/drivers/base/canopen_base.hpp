@@ -3,7 +3,8 @@
 // one CAN bus, driven as a CANopen master.
 //
 // Bring-up (bring_up_step, bounded, before the loop): NMT reset of every node, each node's
-// boot-up within boot_timeout, its set-up by SDO (heartbeat, PDO maps, mode, ramps), NMT start,
+// boot-up within boot_timeout, its set-up by SDO (heartbeat, PDO maps, mode, ramps, and the mode
+// read back from 0x6061), NMT start,
 // then the 402 states up to operation enabled through the PDOs. A failure names the node.
 //
 // In the loop nothing blocks or allocates. read_odometry() reads whatever came (TPDOs,
@@ -78,6 +79,7 @@ struct DriveNodeStatus {
   std::int32_t velocity_actual = 0;
   std::int32_t position_actual = 0;
   hal::TimeNs feedback_ns = -1;  // the SYNC of its last TPDO1
+  std::uint16_t error_code = 0;  // 0x603F, from TPDO2
   std::uint16_t emcy_code = 0;   // the last EMCY's error code (0: reset or none)
   std::uint32_t emcy_count = 0;
   std::uint32_t faults = 0;  // entries into the fault state

@@ -49,6 +49,9 @@ class SimulatedDrive {
     refused_code_ = abort_code;
   }
 
+  // The object whose writes it acknowledges and drops (a drive that keeps its own mode, say).
+  void ignore_writes(std::uint16_t index) { ignored_index_ = index; }
+
   std::uint8_t node() const { return node_; }
   NmtState nmt() const { return nmt_; }
   DriveState state() const { return state_; }
@@ -103,6 +106,7 @@ class SimulatedDrive {
   bool reset_emcy_due_ = false;
   std::uint16_t refused_index_ = 0;
   std::uint32_t refused_code_ = 0;
+  std::uint16_t ignored_index_ = 0;
 };
 
 }  // namespace socnav::drivers::base::sim

@@ -39,6 +39,7 @@ class SimulatedDriveSet {
   void refuse_writes(std::size_t k, std::uint16_t index, std::uint32_t code) {
     drives_[k].refuse_writes(index, code);
   }
+  void ignore_writes(std::size_t k, std::uint16_t index) { drives_[k].ignore_writes(index); }
   // The bus goes off (nothing passes, and the master's controller says so), or comes back.
   void set_bus_off(bool off);
 
