@@ -255,6 +255,9 @@ void CanopenBase::take(const CanFrame& frame, hal::TimeNs now_ns) {
       n.velocity_actual = fb->velocity_actual;
       n.feedback_ns = last_sync_ns_;
       fresh_velocity_[j] = true;
+      // Sampled at a SYNC sent after the EMCY came: the drive's own state now says whether it
+      // was a fault (the state holds the stop) or a warning (it lifts).
+      if (n.emcy_pending && last_sync_ns_ >= n.emcy_ns) n.emcy_pending = false;
       return;
     }
     if (const std::optional<DrivePosition> position = decode_tpdo2(frame, n.id)) {
@@ -266,6 +269,8 @@ void CanopenBase::take(const CanFrame& frame, hal::TimeNs now_ns) {
     if (const std::optional<Emergency> emcy = decode_emergency(frame); emcy && emcy->node == n.id) {
       n.emcy_code = emcy->error_code;
       ++n.emcy_count;
+      n.emcy_pending = emcy->error_code != 0;
+      n.emcy_ns = now_ns;
       return;
     }
   }
@@ -294,7 +299,7 @@ BaseStopCause CanopenBase::assess(hal::TimeNs now_ns) const {
     if (beat != nullptr && beat->silent) return BaseStopCause::kHeartbeatLost;
   }
   for (const DriveNodeStatus& n : nodes_) {
-    if (is_fault(n.state) || n.emcy_code != 0) return BaseStopCause::kDriveFault;
+    if (is_fault(n.state) || n.emcy_pending) return BaseStopCause::kDriveFault;
   }
   if (sdo_failed_) return BaseStopCause::kSdoFailure;
   for (const DriveNodeStatus& n : nodes_) {

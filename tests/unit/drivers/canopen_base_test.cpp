@@ -9,6 +9,7 @@
 
 #include "socnav/drivers/base/sim/simulated_drive_set.hpp"
 #include "socnav/hal/alloc_counter.hpp"
+#include "socnav/hal/random.hpp"
 #include "socnav/hal/sim/virtual_clock.hpp"
 
 namespace socnav::drivers::base {
@@ -63,6 +64,9 @@ class BaseBench {
       cycle(&cmd);
     }
   }
+
+  // The drives' end of the bus, for frames no drive would send.
+  CanPort& drive_side() { return drive_end_; }
 
   double wheel_speed(std::size_t k) const {
     return drives.drive(k).velocity() / config.counts_per_rad;
@@ -344,6 +348,63 @@ TEST(CanopenBase, TheCycleDoesNotTouchTheHeap) {
   bench.drives.raise_fault(0, 0x2310);
   bench.run(0.2, 0.0, 0.3, 20);
   EXPECT_EQ(scope.allocations(), 0u);
+}
+
+}  // namespace
+}  // namespace socnav::drivers::base
+
+namespace socnav::drivers::base {
+namespace {
+
+TEST(CanopenBase, AWarningEmcyStopsTheBaseForACycleAndNoLonger) {
+  BaseBench bench;
+  ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kDone);
+  bench.run(0.2, 0.0, 0.0, 20);
+  // A temperature warning (0x4210) from the roll drive, which stays enabled.
+  Emergency warning;
+  warning.node = 3;
+  warning.error_code = 0x4210;
+  ASSERT_TRUE(bench.drive_side().send(emergency_frame(warning)));
+  bench.run(0.2, 0.0, 0.0, 1);
+  EXPECT_EQ(bench.base.stop_cause(), BaseStopCause::kDriveFault);  // at once, to be safe
+  bench.run(0.2, 0.0, 0.0, 6);
+  EXPECT_EQ(bench.base.stop_cause(), BaseStopCause::kNone);    // its statusword shows no fault
+  EXPECT_EQ(bench.base.node(Joint::kRoll).emcy_code, 0x4210);  // still reported
+  EXPECT_GT(bench.wheel_speed(0), 4.0);
+}
+
+// Frames the drives would never send, at random among the real ones: nothing crashes, nothing
+// allocates, no drive moves while the master sees a fault, and the base comes back after.
+TEST(CanopenBase, RandomFramesOnTheBusEndInASafeStateAndTheBaseRecovers) {
+  BaseBench bench;
+  ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kDone);
+  hal::Random random(7);
+  const hal::alloc::Scope scope;
+  constexpr std::uint32_t kBases[] = {0x000, 0x080, 0x180, 0x280, 0x580, 0x700, 0x7FF};
+  int stopped = 0;
+  for (int cycle = 0; cycle < 400; ++cycle) {
+    for (int k = 0; k < 8; ++k) {
+      CanFrame f;
+      f.id = kBases[random.below(7)] + random.below(5);
+      if (random.below(16) == 0) f.id |= kCanErrorFlag;
+      f.dlc = static_cast<std::uint8_t>(random.below(10));  // 9: malformed
+      for (std::uint8_t& b : f.data) b = static_cast<std::uint8_t>(random.below(256));
+      (void)bench.drive_side().send(f);
+    }
+    bench.run(0.2, 0.0, 0.2, 1);
+    if (bench.base.stop_cause() != BaseStopCause::kNone) {
+      ++stopped;
+      EXPECT_EQ(bench.base.commanded_rates().right_radps, 0.0) << "cycle " << cycle;
+    }
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_GT(stopped, 0);  // the storm did stop the base
+  EXPECT_GT(bench.base.bus_errors(), 0u);
+  // The storm over, the base comes back: faults reset, nodes reconfigured, bus restarted.
+  bench.drives.set_bus_off(true);  // its error frame, then the restart's, to clear a random one
+  bench.drives.set_bus_off(false);
+  for (int k = 0; k < 200 && !bench.base.health().ok(); ++k) bench.run(0.2, 0.0, 0.0, 1);
+  EXPECT_EQ(bench.base.health().state, hal::DeviceState::kOk) << to_string(bench.base.stop_cause());
 }
 
 }  // namespace

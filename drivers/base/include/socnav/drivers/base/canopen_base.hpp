@@ -9,9 +9,9 @@
 //
 // In the loop nothing blocks or allocates. read_odometry() reads whatever came (TPDOs,
 // heartbeats, EMCYs, error frames), checks the heartbeats and the command watchdog, and quick
-// stops every drive the moment anything is wrong: a drive fault, a lost heartbeat, bus-off, a
-// node that booted again (which it then configures again, one SDO a cycle, and starts), or no
-// fresh command within command_timeout. command() turns the body
+// stops every drive the moment anything is wrong: a drive fault (its EMCY, or its statusword),
+// a lost heartbeat, bus-off, a node that booted again (which it then configures again, one SDO
+// a cycle, and starts), or no fresh command within command_timeout. command() turns the body
 // twist into joint rates, sends the RPDOs, then one SYNC: the drives take the new targets and
 // sample what they report at that SYNC.
 #include <array>
@@ -82,6 +82,10 @@ struct DriveNodeStatus {
   std::uint16_t error_code = 0;  // 0x603F, from TPDO2
   std::uint16_t emcy_code = 0;   // the last EMCY's error code (0: reset or none)
   std::uint32_t emcy_count = 0;
+  // An EMCY with a code stops the base at once, until a statusword sampled after it tells a
+  // fault (the fault state then holds the stop) from a warning.
+  bool emcy_pending = false;
+  hal::TimeNs emcy_ns = 0;
   std::uint32_t faults = 0;  // entries into the fault state
 };
 
