@@ -12,6 +12,8 @@ option(SOCNAV_WITH_OPENNI2 "Build the Xtion driver that needs OpenNI2" OFF)
 # UBSan's vptr check needs RTTI, so the sanitizer preset turns this off.
 option(SOCNAV_NO_RTTI "Build the loop libraries without RTTI" ON)
 option(SOCNAV_WERROR "Treat warnings as errors in the project's own code" ON)
+# The libFuzzer targets (tests/fuzz), for the `fuzz` preset's clang build.
+option(SOCNAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -45,4 +47,8 @@ include(toolchain/cmake/packaging.cmake)
 if(SOCNAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SOCNAV_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

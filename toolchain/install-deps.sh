@@ -23,6 +23,7 @@ apt_install() {
 
 host_packages=(
   build-essential cmake ninja-build ccache pkg-config clang-format
+  clang libclang-rt-14-dev
   libeigen3-dev libyaml-cpp-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev opencv-data libopenni2-dev

@@ -100,7 +100,6 @@ class PersonTracker {
   TrackerConfig config_;
   hal::StaticVector<Track, kMaxTracks> tracks_;
   Assignment<kMaxDetections> assignment_;
-  std::array<int, kMaxDetections> track_to_detection_{};
   std::array<bool, kMaxDetections> detection_used_{};
   std::uint32_t next_id_ = 1;
   hal::TimeNs time_ns_ = 0;

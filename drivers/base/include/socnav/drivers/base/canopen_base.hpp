@@ -181,7 +181,6 @@ class CanopenBase final : public hal::Base {
   BodyTwist sent_twist_;  // the ramped twist of the last command
   std::uint32_t watchdog_stops_ = 0;
   std::uint32_t syncs_ = 0;
-  std::uint32_t odometry_sequence_ = 0;
 };
 
 }  // namespace socnav::drivers::base
