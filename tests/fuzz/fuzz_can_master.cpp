@@ -33,17 +33,13 @@ struct Bench {
     if (!base::CanPort::open_pair(master_end, drive_end)) return false;
     drives.power_on(drive_end, config.nodes);
     if (!master.open(master_end, config)) return false;
-    for (int turn = 0; turn < 3000; ++turn) {
-      const auto step = master.bring_up_step(clock.now_ns());
-      if (step == base::CanopenBase::BringUp::kDone) {
-        master.begin_operation();
-        return true;
-      }
-      if (step == base::CanopenBase::BringUp::kFailed) return false;
-      drives.service(clock.now_ns());
-      clock.advance(hal::kNsPerMs);
-    }
-    return false;
+    hal::TimeNs reached_ns = 0;
+    if (base::sim::bring_up_against(master, drives, clock.now_ns(), hal::kNsPerMs, reached_ns) !=
+        base::CanopenBase::BringUp::kDone)
+      return false;
+    clock.reset(reached_ns);
+    master.begin_operation();
+    return true;
   }
 
   void cycle() {

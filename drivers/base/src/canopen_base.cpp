@@ -88,6 +88,12 @@ hal::Status CanopenBase::open(CanPort& port, const CanopenBaseConfig& config) {
     s.quick_stop_deceleration =
         static_cast<std::uint32_t>(accel * config.quick_stop_factor * config.counts_per_rad);
     setup_used_[j] = drive_setup(config.nodes[j], s, setup_[j]);
+    if (setup_used_[j].empty()) {
+      return hal::Error::make(hal::ErrorCode::kCapacity,
+                              "base: node %u's set-up is more than the %zu SDO requests it may "
+                              "take",
+                              config.nodes[j], kDriveSetupWrites);
+    }
     nodes_[j] = DriveNodeStatus{};
     nodes_[j].id = config.nodes[j];
   }

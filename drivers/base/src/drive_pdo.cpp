@@ -40,11 +40,17 @@ class SetupList {
   explicit SetupList(std::span<SdoWrite, kDriveSetupWrites> out) : out_(out) {}
 
   void add(std::uint16_t index, std::uint8_t sub, std::uint32_t value, std::uint8_t size) {
-    if (count_ < out_.size()) out_[count_++] = {index, sub, value, size};
+    if (count_ < out_.size())
+      out_[count_++] = {index, sub, value, size};
+    else
+      overflowed_ = true;
   }
 
   void check(std::uint16_t index, std::uint8_t sub, std::uint32_t value) {
-    if (count_ < out_.size()) out_[count_++] = {index, sub, value, 0, true};
+    if (count_ < out_.size())
+      out_[count_++] = {index, sub, value, 0, true};
+    else
+      overflowed_ = true;
   }
 
   void map_pdo(std::uint16_t communication, std::uint16_t mapping, std::uint32_t cob_id,
@@ -58,11 +64,15 @@ class SetupList {
     add(communication, 1, cob_id, 4);
   }
 
-  std::span<const SdoWrite> written() const { return out_.first(count_); }
+  // Nothing when the set-up did not fit: a drive half set up must not be started.
+  std::span<const SdoWrite> written() const {
+    return overflowed_ ? std::span<const SdoWrite>{} : out_.first(count_);
+  }
 
  private:
   std::span<SdoWrite, kDriveSetupWrites> out_;
   std::size_t count_ = 0;
+  bool overflowed_ = false;
 };
 
 }  // namespace

@@ -25,14 +25,12 @@ hal::Status SimBaseLink::begin_run() {
   drives_.power_on(drive_end_, config_.nodes);
   hal::Status opened = master_.open(master_end_, config_);
   if (!opened) return opened;
-  for (hal::TimeNs t = world_.now_ns();; t += kBringUpTurnNs) {
-    const auto step = master_.bring_up_step(t);
-    if (step == drivers::base::CanopenBase::BringUp::kFailed) {
-      return hal::Error::make(hal::ErrorCode::kUnavailable, "base through CANopen: %s",
-                              master_.bring_up_error().c_str());
-    }
-    if (step == drivers::base::CanopenBase::BringUp::kDone) break;
-    drives_.service(t);
+  hal::TimeNs reached_ns = 0;
+  if (drivers::base::sim::bring_up_against(master_, drives_, world_.now_ns(), kBringUpTurnNs,
+                                           reached_ns) !=
+      drivers::base::CanopenBase::BringUp::kDone) {
+    return hal::Error::make(hal::ErrorCode::kUnavailable, "base through CANopen: %s",
+                            master_.bring_up_error().c_str());
   }
   master_.begin_operation();
   world_.set_actuator(this);

@@ -33,16 +33,12 @@ class BaseBench {
   // Both ends in turn, 1 ms of time a turn, until the master is done or fails.
   CanopenBase::BringUp bring_up() {
     if (!open()) return CanopenBase::BringUp::kFailed;
-    for (int turn = 0; turn < 5000; ++turn) {
-      const CanopenBase::BringUp step = base.bring_up_step(clock.now_ns());
-      if (step != CanopenBase::BringUp::kRunning) {
-        if (step == CanopenBase::BringUp::kDone) base.begin_operation();
-        return step;
-      }
-      drives.service(clock.now_ns());
-      clock.advance(kMs);
-    }
-    return CanopenBase::BringUp::kRunning;
+    hal::TimeNs reached_ns = 0;
+    const CanopenBase::BringUp step =
+        sim::bring_up_against(base, drives, clock.now_ns(), kMs, reached_ns);
+    clock.reset(reached_ns);  // the loop's clock goes on from there
+    if (step == CanopenBase::BringUp::kDone) base.begin_operation();
+    return step;
   }
 
   // One loop cycle: sense (odometry), control (the command, when given), then the bus and the

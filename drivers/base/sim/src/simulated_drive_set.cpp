@@ -85,4 +85,14 @@ void SimulatedDriveSet::set_bus_off(bool off) {
   (void)port_->send(error);
 }
 
+CanopenBase::BringUp bring_up_against(CanopenBase& master, SimulatedDriveSet& drives,
+                                      hal::TimeNs start_ns, hal::TimeNs turn_ns,
+                                      hal::TimeNs& end_ns) {
+  for (end_ns = start_ns;; end_ns += turn_ns) {
+    const CanopenBase::BringUp step = master.bring_up_step(end_ns);
+    if (step != CanopenBase::BringUp::kRunning) return step;
+    drives.service(end_ns);
+  }
+}
+
 }  // namespace socnav::drivers::base::sim

@@ -58,7 +58,7 @@ struct SdoWrite {
 };
 
 // The writes that configure `node` as above, in order, ending with a read-back of the mode the
-// drive took (0x6061). Fits kDriveSetupWrites.
+// drive took (0x6061). Fits kDriveSetupWrites; empty if it ever did not.
 inline constexpr std::size_t kDriveSetupWrites = 28;
 std::span<const SdoWrite> drive_setup(std::uint8_t node, const DriveSettings& settings,
                                       std::span<SdoWrite, kDriveSetupWrites> out);

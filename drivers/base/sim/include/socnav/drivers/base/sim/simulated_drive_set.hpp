@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "socnav/drivers/base/can_port.hpp"
+#include "socnav/drivers/base/canopen_base.hpp"
 #include "socnav/drivers/base/sim/simulated_drive.hpp"
 #include "socnav/hal/ring_buffer.hpp"
 #include "socnav/hal/time.hpp"
@@ -72,5 +73,13 @@ class SimulatedDriveSet {
   bool bus_off_ = false;
   std::uint32_t frames_in_ = 0, frames_out_ = 0, frames_lost_ = 0;
 };
+
+// The master's bring-up against `drives`: both serviced in turn, `turn_ns` of the master's own
+// time a turn from `start_ns`, until it is done or fails (its timeouts bound the turns). A
+// simulated bus needs no simulated time to pass. `end_ns` is the time the bring-up reached; the
+// caller starts the master's operation on its own clock.
+CanopenBase::BringUp bring_up_against(CanopenBase& master, SimulatedDriveSet& drives,
+                                      hal::TimeNs start_ns, hal::TimeNs turn_ns,
+                                      hal::TimeNs& end_ns);
 
 }  // namespace socnav::drivers::base::sim
