@@ -8,9 +8,11 @@ socnav_add_library(firmware
   src/command_channel.cpp
   src/config_file.cpp
   src/config_schema.cpp
+  src/cycle_decision.cpp
   src/dry_run_base.cpp
   src/executive.cpp
   src/firmware.cpp
+  src/flight_recorder.cpp
   src/json_writer.cpp
   src/latency_histogram.cpp
   src/map_frame.cpp
@@ -19,6 +21,8 @@ socnav_add_library(firmware
   src/people_stages.cpp
   src/vision_stages.cpp
   src/protective_field.cpp
+  src/recorded_values.cpp
+  src/recording_taps.cpp
   src/realtime_start.cpp
   src/report_file.cpp
   src/stage_stats.cpp

@@ -188,6 +188,10 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.u32("command.telemetry_period_ms", c.command.telemetry_period_ms, 0, 60'000,
         "telemetry to each watcher every this many milliseconds (0: none)");
 
+  v.u32("recorder.seconds", c.recorder.seconds, 0, 600,
+        "the flight recorder keeps at least the last this many seconds of the loop's inputs and "
+        "decisions, 32 kB a cycle (0: off)");
+
   v.f64("perception.static_map_tolerance_m", c.perception.static_map_tolerance_m, 0.0, 1.0,
         "leg candidates this near an obstacle of the static map are taken for it, not tracked "
         "(0: track them all)");

@@ -1,5 +1,7 @@
 #include "socnav/firmware/firmware.hpp"
 
+#include <algorithm>
+
 #include "socnav/firmware/config_schema.hpp"
 #include "socnav/hal/alloc_counter.hpp"
 
@@ -28,9 +30,11 @@ perception::TrackerConfig tracker_config(const Config& config) {
 }
 
 Firmware::Firmware(const RobotIo& io)
-    : io_(io),
-      supervisor_(*io.base, events_),
-      executive_(*io.timing_clock),
+    : inner_io_(io),
+      taps_(io, recorder_),
+      io_(taps_.io()),
+      supervisor_(*io_.base, events_),
+      executive_(*io_.timing_clock),
       sense_(io_, snapshot_, frame_, channel_, operator_),
       legs_(snapshot_, people_),
       persons_(snapshot_, people_),
@@ -68,15 +72,20 @@ std::array<StageBinding, kStageCount> Firmware::stage_bindings() {
 }
 
 hal::Status Firmware::init(const Config& config) {
-  if (!io_.complete()) {
+  if (!inner_io_.complete()) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
                             "firmware: lidar, base and both clocks are required");
   }
+  taps_.refresh();
   const hal::FixedString<256> problem = cross_check(config);
   if (!problem.empty()) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument, "%s", problem.c_str());
   }
   config_ = config;
+  const std::size_t cycles_per_s = std::max<std::size_t>(1, 1'000'000 / config.loop.period_us);
+  const std::size_t ring_bytes =
+      std::size_t{config.recorder.seconds} * cycles_per_s * FlightRecorder::kMaxFrameBytes;
+  if (auto s = recorder_.init(ring_bytes); !s) return s;
 
   supervisor_.configure(config.supervisor);
 
@@ -186,6 +195,7 @@ void Firmware::begin_run() {
 }
 
 void Firmware::begin_run(const MapPose& initial_pose) {
+  recorder_.begin_run(initial_pose);
   supervisor_.reset(io_.world_clock->now_ns());
   frame_.reset();
   sense_.set_initial_pose(initial_pose);
@@ -210,7 +220,39 @@ void Firmware::begin_run(const MapPose& initial_pose) {
 }
 
 bool Firmware::run_cycle(hal::TimeNs scheduled_start_ns) {
-  return executive_.run_cycle(io_.world_clock->now_ns(), scheduled_start_ns);
+  recorder_.begin_cycle(executive_.loop_stats().cycles, scheduled_start_ns);
+  const bool met = executive_.run_cycle(io_.world_clock->now_ns(), scheduled_start_ns);
+  if (recorder_.enabled()) recorder_.end_cycle(decision());
+  return met;
+}
+
+CycleDecision Firmware::decision() const {
+  CycleDecision d;
+  d.navigation_state = static_cast<std::uint8_t>(navigation_.state());
+  if (config_.planner.social) {
+    const planner::SocialDecision& s = plan_.last_decision();
+    d.action = static_cast<std::uint8_t>(s.action);
+    d.trials = s.trials;
+    d.deadline_reached = s.deadline_reached;
+    const auto words = social_.random().words();
+    d.planner_random = fnv1a(words.data(), sizeof words);
+  }
+  d.motion_mode = static_cast<std::uint8_t>(motion_target_.mode);
+  d.motion_allowed = supervisor_.motion_allowed();
+  d.active_stops = supervisor_.active_mask();
+  std::uint64_t tracks = kFnvOffset;
+  for (const perception::Track& t : people_.tracker().tracks()) {
+    if (!t.confirmed) continue;
+    const std::uint32_t id = t.id;
+    const double x = t.state(0), y = t.state(1);
+    const int g = awareness_.integrator().awareness(t.id);
+    tracks = fnv1a(&id, sizeof id, tracks);
+    tracks = fnv1a(&x, sizeof x, tracks);
+    tracks = fnv1a(&y, sizeof y, tracks);
+    tracks = fnv1a(&g, sizeof g, tracks);
+  }
+  d.tracks = tracks;
+  return d;
 }
 
 GazeReport Firmware::gaze_report() const {

@@ -200,6 +200,11 @@ struct CommandConfig {
   std::uint32_t telemetry_period_ms = 500;  // to each watcher; 0: none
 };
 
+// The flight recorder (flight_recorder.hpp): the last seconds of the loop's inputs and decisions.
+struct RecorderConfig {
+  std::uint32_t seconds = 20;  // the ring holds at least this long at the loop's rate; 0: off
+};
+
 struct Config {
   LoopConfig loop;
   std::array<StageConfig, kStageCount> stages = default_stage_configs(kTargetStageTable);
@@ -211,6 +216,7 @@ struct Config {
   DeviceConfig devices;
   MapConfig map;
   CommandConfig command;
+  RecorderConfig recorder;
   SimConfig sim;
 
   static std::array<StageConfig, kStageCount> default_stage_configs(const StageTable& table) {

@@ -7,12 +7,15 @@
 #include "socnav/firmware/base_io_report.hpp"
 #include "socnav/firmware/command_channel.hpp"
 #include "socnav/firmware/config.hpp"
+#include "socnav/firmware/cycle_decision.hpp"
 #include "socnav/firmware/executive.hpp"
+#include "socnav/firmware/flight_recorder.hpp"
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/operator_commands.hpp"
 #include "socnav/firmware/people_stages.hpp"
 #include "socnav/firmware/planner_report.hpp"
+#include "socnav/firmware/recording_taps.hpp"
 #include "socnav/firmware/robot_io.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stages.hpp"
@@ -44,8 +47,8 @@ struct StageBinding {
 class Firmware {
  public:
   // `io` must outlive the firmware. Its base and clocks are bound here; the other devices and
-  // the command link are read when init() is called. The object is large (it holds a camera
-  // frame): give it static storage.
+  // the command link are read when init() is called. Every device call goes through the flight
+  // recorder's taps. The object is large (it holds a camera frame): give it static storage.
   explicit Firmware(const RobotIo& io);
   Firmware(const Firmware&) = delete;
   Firmware& operator=(const Firmware&) = delete;
@@ -90,11 +93,17 @@ class Firmware {
   const Config& config() const { return config_; }
   const InitHeap& init_heap() const { return init_heap_; }
   void clear_telemetry() { telemetry_.clear(); }
+  // The last cycle's decision, as the flight recorder keeps it and a replay checks it.
+  CycleDecision decision() const;
+  const FlightRecorder& recorder() const { return recorder_; }
 
  private:
   std::array<StageBinding, kStageCount> stage_bindings();
 
-  const RobotIo& io_;
+  const RobotIo& inner_io_;
+  FlightRecorder recorder_;
+  RecordingTaps taps_;
+  const RobotIo& io_;  // the taps in front of inner_io_'s devices
   Config config_;
   InitHeap init_heap_;
   hal::EventLog events_;

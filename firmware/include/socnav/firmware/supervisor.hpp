@@ -55,6 +55,8 @@ class Supervisor final : public DeadlineHandler {
   void on_deadline_miss(hal::TimeNs world_now_ns, std::int64_t overrun_us) override;
 
   bool motion_allowed() const { return active_mask_ == 0; }
+  // The active stops, one bit per StopReason.
+  std::uint32_t active_mask() const { return active_mask_; }
   bool active(StopReason reason) const { return (active_mask_ & bit(reason)) != 0; }
   std::uint64_t stop_count(StopReason reason) const {
     return stops_[static_cast<std::size_t>(reason)];

@@ -2,6 +2,8 @@
 // A small, fast, seedable generator (xoshiro256**, Blackman & Vigna 2018) with the draws the
 // simulator and the planners need. Deterministic for a seed on a given platform, unlike the
 // distributions of <random>, whose algorithms the standard leaves to the library.
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -62,6 +64,13 @@ class Random {
     return u * f;
   }
   double normal(double mean, double sigma) { return mean + sigma * normal(); }
+
+  // The generator's whole state as words (the flight recorder's digest of it): two generators
+  // with equal words and spares draw the same numbers.
+  std::array<std::uint64_t, 5> words() const {
+    return {state_[0], state_[1], state_[2], state_[3],
+            has_spare_normal_ ? std::bit_cast<std::uint64_t>(spare_normal_) : 0};
+  }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

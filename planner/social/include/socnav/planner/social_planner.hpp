@@ -61,6 +61,8 @@ class SocialPlanner {
   const PeopleBelief& belief() const { return *belief_; }
   std::uint64_t belief_redraws() const { return belief_ != nullptr ? belief_->depletions() : 0; }
   const PeopleBelief::UpdateStats& last_belief_update() const { return belief_stats_; }
+  // The belief's and the solver's generator, for the flight recorder's digest.
+  const hal::Random& random() const { return rng_; }
 
  private:
   SocialPlannerConfig config_;
