@@ -21,9 +21,13 @@ socnav_add_library(firmware
   src/people_stages.cpp
   src/vision_stages.cpp
   src/protective_field.cpp
+  src/recorded_event.cpp
   src/recorded_values.cpp
+  src/recording_file.cpp
   src/recording_taps.cpp
   src/realtime_start.cpp
+  src/replay_io.cpp
+  src/replayer.cpp
   src/report_file.cpp
   src/stage_stats.cpp
   src/stages.cpp
@@ -66,6 +70,10 @@ add_executable(socnav_fw app/socnav_fw.cpp)
 target_link_libraries(socnav_fw PRIVATE socnav::firmware socnav_cli socnav_camera_finders
                                         socnav_loop_options)
 socnav_link_optional(socnav_fw SOCNAV_WITH_OPENNI2 socnav::xtion SOCNAV_HAS_XTION)
+
+# Replays a flight recording through the firmware's own code and checks every decision.
+add_executable(socnav_replay app/socnav_replay.cpp)
+target_link_libraries(socnav_replay PRIVATE socnav::firmware socnav_cli socnav_loop_options)
 
 # The operator's client of the command channel (both programs).
 add_executable(socnav_ctl app/socnav_ctl.cpp)

@@ -133,6 +133,7 @@ socnav_add_test(firmware_tests
     unit/firmware/config_file_test.cpp
     unit/firmware/dry_run_base_test.cpp
     unit/firmware/executive_test.cpp
+    unit/firmware/flight_recorder_test.cpp
     unit/firmware/json_writer_test.cpp
     unit/firmware/latency_histogram_test.cpp
     unit/firmware/map_frame_test.cpp
@@ -147,6 +148,7 @@ socnav_add_test(sim_session_tests
     unit/firmware/navigation_summary_test.cpp
     unit/firmware/planner_comparison_test.cpp
     unit/firmware/recorded_crowd_test.cpp
+    unit/firmware/replay_test.cpp
     unit/firmware/run_metrics_test.cpp
     unit/firmware/scenario_file_test.cpp
     unit/firmware/sim_session_test.cpp
@@ -181,6 +183,11 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/socnav_sim_map
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim_map.cmake)
+  add_test(NAME socnav_replay_repeats_a_recorded_run
+    COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:socnav_sim> -DREPLAY=$<TARGET_FILE:socnav_replay>
+            -DMAP=${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/socnav_replay
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_replay.cmake)
   add_test(NAME socnav_fw_names_missing_devices
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_fw>
             -DMAP=${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml

@@ -2,6 +2,7 @@
 // prints a summary and the timing-budget report, and writes the JSON report and pictures.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cinttypes>
@@ -23,6 +24,7 @@
 #include "socnav/firmware/memory_report.hpp"
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/realtime_start.hpp"
+#include "socnav/firmware/recording_file.hpp"
 #include "socnav/firmware/report_file.hpp"
 #include "socnav/firmware/timing_report.hpp"
 #include "socnav/hal/sim/scenario_template.hpp"
@@ -62,6 +64,7 @@ constexpr CliOption kOptions[] = {
      "write pictures into DIR (created if missing): each run, its steps' local windows, the "
      "batch"},
     {"trace", "FILE", "write every cycle of every run to FILE as JSON lines"},
+    {"record", "FILE", "write the run's flight recording to FILE (one run; socnav_replay FILE)"},
     {"events", nullptr, "print the supervisor's events of the last run"},
     {"compare", nullptr,
      "run each seed with the design and its baselines (path_only, awareness_ignored, all_aware, "
@@ -338,6 +341,23 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "socnav_sim: --realtime runs one run\n");
     return 2;
   }
+  const char* record_path = cli.text("record", nullptr);
+  if (record_path != nullptr) {
+    if (runs != 1 || cli.has("compare")) {
+      std::fprintf(stderr, "socnav_sim: --record writes one run: --runs 1, without --compare\n");
+      return 2;
+    }
+    // The ring holds the whole run, so that the recording replays from its start: the run's
+    // time limit (--cycles, the scenario's, or at most the recorder's 600 s when the limit comes
+    // from the route).
+    const double period_s = config.loop.period_us * 1e-6;
+    const double run_s = max_cycles > 0 ? static_cast<double>(max_cycles) * period_s
+                         : g_scenario.time_limit_ns > 0
+                             ? socnav::hal::ns_to_s(g_scenario.time_limit_ns)
+                             : 600.0;
+    config.recorder.seconds = static_cast<std::uint32_t>(
+        std::clamp(std::ceil(run_s) + 1.0, static_cast<double>(config.recorder.seconds), 600.0));
+  }
   if (command != nullptr) {
     // The channel binds where the operator's client will send: HOST:PORT, IPv4. The
     // configuration's own checks then apply (off loopback it needs command.secret).
@@ -414,6 +434,16 @@ int main(int argc, char** argv) {
     }
     if (i == 0) planner = planner_runs;
     compared[i] = {name, batch.results, fw::summarise(batch.results)};
+  }
+  if (record_path != nullptr) {
+    if (auto written = fw::write_recording(record_path, g_session.firmware()); !written) {
+      std::fprintf(stderr, "socnav_sim: %s\n", written.error().message.c_str());
+      return 1;
+    }
+    const fw::FlightRecorder& recorder = g_session.firmware().recorder();
+    std::printf("flight recording %s: %" PRIu64 " frames, %zu bytes, largest frame %zu bytes\n",
+                record_path, recorder.frames(), recorder.used_bytes(),
+                recorder.largest_frame_bytes());
   }
   if (auto closed = g_trace.close(); !closed) {
     std::fprintf(stderr, "socnav_sim: %s\n", closed.error().message.c_str());

@@ -7,6 +7,8 @@ void encode(ByteWriter& out, const CycleDecision& d) {
   out.u8(d.action);
   out.u32(d.trials);
   out.u8(d.deadline_reached ? 1 : 0);
+  out.u32(d.cut.trials);
+  out.u32(d.cut.expansions);
   out.u8(d.motion_mode);
   out.u8(d.motion_allowed ? 1 : 0);
   out.u32(d.active_stops);
@@ -20,6 +22,8 @@ CycleDecision decode_decision(ByteReader& in) {
   d.action = in.u8();
   d.trials = in.u32();
   d.deadline_reached = in.u8() != 0;
+  d.cut.trials = in.u32();
+  d.cut.expansions = in.u32();
   d.motion_mode = in.u8();
   d.motion_allowed = in.u8() != 0;
   d.active_stops = in.u32();
@@ -41,6 +45,8 @@ hal::FixedString<160> describe_difference(const CycleDecision& recorded,
   differs("action", recorded.action, replayed.action);
   differs("trials", recorded.trials, replayed.trials);
   differs("deadline reached", recorded.deadline_reached, replayed.deadline_reached);
+  differs("search cut at trial", recorded.cut.trials, replayed.cut.trials);
+  differs("search cut at expansion", recorded.cut.expansions, replayed.cut.expansions);
   differs("motion mode", recorded.motion_mode, replayed.motion_mode);
   differs("motion allowed", recorded.motion_allowed, replayed.motion_allowed);
   differs("supervisor stops", recorded.active_stops, replayed.active_stops);

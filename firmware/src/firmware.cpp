@@ -180,6 +180,7 @@ hal::Status Firmware::init(const Config& config) {
     if (auto s = social_.init(sp); !s) return s;
     init_heap_.social_planner_bytes = social_heap.bytes();
   }
+  plan_.set_search_clock(inner_io_.timing_clock);
   plan_.configure(config.planner.social, hal::us_to_ns(config.loop.plan_margin_us),
                   hal::us_to_ns(config.stages[static_cast<std::size_t>(StageId::kPlan)].budget_us));
   for (const StageBinding& binding : stage_bindings()) {
@@ -219,6 +220,10 @@ void Firmware::begin_run(const MapPose& initial_pose) {
   events_.clear();
 }
 
+void Firmware::replay_search(const planner::despot::SearchCut& cut) {
+  plan_.replay_search(cut);
+}
+
 bool Firmware::run_cycle(hal::TimeNs scheduled_start_ns) {
   recorder_.begin_cycle(executive_.loop_stats().cycles, scheduled_start_ns);
   const bool met = executive_.run_cycle(io_.world_clock->now_ns(), scheduled_start_ns);
@@ -234,6 +239,7 @@ CycleDecision Firmware::decision() const {
     d.action = static_cast<std::uint8_t>(s.action);
     d.trials = s.trials;
     d.deadline_reached = s.deadline_reached;
+    d.cut = s.cut;
     const auto words = social_.random().words();
     d.planner_random = fnv1a(words.data(), sizeof words);
   }

@@ -60,8 +60,17 @@ ByteWriter* FlightRecorder::event(EventTag tag) {
   return &writer_;
 }
 
+void FlightRecorder::clock_reading(EventTag clock, hal::TimeNs reading_ns) {
+  ByteWriter* w = event(clock);
+  if (w == nullptr) return;
+  hal::TimeNs& last = clocks_.of(clock);
+  w->varint(reading_ns - last);
+  last = reading_ns;
+}
+
 void FlightRecorder::open(FrameKind kind) {
   writer_ = ByteWriter(staging_);
+  clocks_ = ClockSteps{};
   kind_ = kind;
   open_ = true;
 }

@@ -21,6 +21,7 @@ MemoryFigures memory_figures(const Firmware& firmware) {
       {"telemetry", sizeof(TelemetryHistory), 0},
       {"command_channel", sizeof(CommandChannel), 0},
       {"executive", sizeof(Executive), 0},
+      {"flight_recorder", sizeof(FlightRecorder), firmware.recorder().ring_bytes()},
   };
   for (const ModuleMemory& module : modules) {
     if (m.module_count == m.modules.size()) break;

@@ -102,7 +102,7 @@ hal::DeviceHealth RecordingTaps::BaseTap::health() const {
 
 hal::TimeNs RecordingTaps::ClockTap::now_ns() const {
   const hal::TimeNs t = inner_->now_ns();
-  if (ByteWriter* w = t_.recorder_.event(tag_)) w->i64(t);
+  t_.recorder_.clock_reading(tag_, t);
   return t;
 }
 

@@ -112,8 +112,9 @@ void PlanStage::run(const CycleContext& ctx) {
   if (go && social_enabled_) {
     const hal::TimeNs deadline =
         std::min(ctx.deadline_ns - margin_ns_, started_ns + budget_ns_ - hal::kNsPerMs);
-    decision_ =
-        social_.decide(*ctx.timing_clock, deadline, ctx.world_now_ns, control_.held_by_field);
+    const hal::Clock& clock = search_clock_ != nullptr ? *search_clock_ : *ctx.timing_clock;
+    decision_ = social_.decide(clock, deadline, ctx.world_now_ns, control_.held_by_field,
+                               replaying_ ? &replay_cut_ : nullptr);
     ++counts_[static_cast<int>(decision_.action)];
     trials_total_ += decision_.trials;
     trials_min_ = std::min(trials_min_, decision_.trials);
@@ -136,6 +137,7 @@ void PlanStage::run(const CycleContext& ctx) {
     target_.speed_scale = 1.0;
     target_.lateral_offset_m = 0.0;
   }
+  replaying_ = false;
   target_.mode = give_way ? MotionMode::kGiveWay : go ? MotionMode::kFollowPath : MotionMode::kHold;
   target_.cycle = ctx.cycle;
   target_.written = true;

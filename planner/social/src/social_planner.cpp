@@ -117,14 +117,15 @@ void SocialPlanner::prepare_path(const SmoothPath& smooth, const ObstacleMap& ma
 }
 
 SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadline_ns,
-                                     hal::TimeNs world_now_ns, bool held) {
+                                     hal::TimeNs world_now_ns, bool held,
+                                     const despot::SearchCut* replay_cut) {
   SocialDecision d;
   d.people = people_;
   if (!have_path_ || scenario_count_ == 0) {
     d.no_path = true;
     return d;  // Wait
   }
-  if (!strategy_->decide({&clock, deadline_ns, config_.max_trials}, rng_, d)) {
+  if (!strategy_->decide({&clock, deadline_ns, config_.max_trials, replay_cut}, rng_, d)) {
     return d;  // no time: Wait
   }
   // A passage is no place to stand (passage.hpp): the model's Wait there is Go on through.

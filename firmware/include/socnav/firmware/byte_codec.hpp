@@ -25,6 +25,20 @@ class ByteWriter {
   void f32(float v) { u32(std::bit_cast<std::uint32_t>(v)); }
   void f64(double v) { u64(std::bit_cast<std::uint64_t>(v)); }
   void bytes(std::span<const std::uint8_t> b) { put(b.data(), b.size()); }
+  // A signed value in 1 to 10 bytes: zigzag, then 7 bits a byte, low first (LEB128). Small
+  // values of either sign take one or two bytes.
+  void varint(std::int64_t v) {
+    std::uint64_t z = (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+    std::uint8_t b[10];
+    std::size_t n = 0;
+    do {
+      b[n] = static_cast<std::uint8_t>(z & 0x7F);
+      z >>= 7;
+      if (z != 0) b[n] |= 0x80;
+      ++n;
+    } while (z != 0);
+    put(b, n);
+  }
   // A length (u32) and the characters.
   void text(std::string_view s) {
     u32(static_cast<std::uint32_t>(s.size()));
@@ -72,6 +86,18 @@ class ByteReader {
   std::int64_t i64() { return static_cast<std::int64_t>(u64()); }
   float f32() { return std::bit_cast<float>(u32()); }
   double f64() { return std::bit_cast<double>(u64()); }
+  std::int64_t varint() {
+    std::uint64_t z = 0;
+    for (int shift = 0; shift < 70; shift += 7) {
+      const std::uint8_t b = u8();
+      if (!ok_) return 0;
+      z |= std::uint64_t{b & 0x7Fu} << shift;
+      if ((b & 0x80) == 0)
+        return static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1);
+    }
+    ok_ = false;  // more than ten bytes
+    return 0;
+  }
   // The next `n` bytes in place (empty, and not ok, when fewer remain).
   std::span<const std::uint8_t> bytes(std::size_t n) {
     if (!ok_ || n > remaining()) {

@@ -7,6 +7,7 @@
 
 #include "socnav/firmware/byte_codec.hpp"
 #include "socnav/hal/fixed_string.hpp"
+#include "socnav/planner/despot/search_cut.hpp"
 
 namespace socnav::firmware {
 
@@ -17,7 +18,8 @@ struct CycleDecision {
   std::uint8_t action = kNoAction;    // planner::SocialAction of the plan stage's last search
   std::uint32_t trials = 0;
   bool deadline_reached = false;
-  std::uint8_t motion_mode = 0;  // MotionMode
+  planner::despot::SearchCut cut;  // where the deadline ended it: a replay stops it there
+  std::uint8_t motion_mode = 0;    // MotionMode
   bool motion_allowed = false;
   std::uint32_t active_stops = 0;    // the supervisor's StopReason bits
   std::uint64_t planner_random = 0;  // FNV-1a of the social planner's generator state

@@ -63,6 +63,8 @@ class Firmware {
   void begin_run(const MapPose& initial_pose);
   // One cycle of the loop. `scheduled_start_ns` as for Executive::run_cycle.
   bool run_cycle(hal::TimeNs scheduled_start_ns = -1);
+  // A replay (replayer.hpp): the next cycle's search stops where the recorded one did.
+  void replay_search(const planner::despot::SearchCut& cut);
 
   const Executive& executive() const { return executive_; }
   const Supervisor& supervisor() const { return supervisor_; }
@@ -96,6 +98,8 @@ class Firmware {
   // The last cycle's decision, as the flight recorder keeps it and a replay checks it.
   CycleDecision decision() const;
   const FlightRecorder& recorder() const { return recorder_; }
+  // The devices as the stages see them (through the recorder's taps).
+  const RobotIo& devices() const { return io_; }
 
  private:
   std::array<StageBinding, kStageCount> stage_bindings();

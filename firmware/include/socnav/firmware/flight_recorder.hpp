@@ -13,6 +13,7 @@
 #include "socnav/firmware/byte_codec.hpp"
 #include "socnav/firmware/cycle_decision.hpp"
 #include "socnav/firmware/map_frame.hpp"
+#include "socnav/firmware/recorded_event.hpp"
 #include "socnav/firmware/recording_format.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/hal/time.hpp"
@@ -21,8 +22,10 @@ namespace socnav::firmware {
 
 class FlightRecorder {
  public:
-  // A cycle's frame: a full UST-20LX scan with intensities (8.7 kB) and, with room to spare, the
-  // clock readings of a few hundred search trials. A larger frame is cut and marked.
+  // A cycle's frame: a full UST-20LX scan with intensities (8.7 kB), the command lines and the
+  // stages' clock readings, with room to spare (the search's own readings are not recorded, only
+  // where the deadline cut it). A paper-scenario cycle takes under 5 kB. A larger frame is cut
+  // and marked, and its recording cannot be replayed.
   static constexpr std::size_t kMaxFrameBytes = 32 * 1024;
 
   // Initialisation: a ring of `ring_bytes` (0: the recorder is off and records nothing).
@@ -40,6 +43,8 @@ class FlightRecorder {
   // Where a tap writes an event, or null when no frame is open (the recorder off, or a device
   // called between cycles: counted as unframed).
   ByteWriter* event(EventTag tag);
+  // A clock's reading as a step from the frame's previous one (ClockSteps).
+  void clock_reading(EventTag clock, hal::TimeNs reading_ns);
 
   // What the ring holds.
   std::uint64_t frames() const { return frames_; }
@@ -77,6 +82,7 @@ class FlightRecorder {
   std::array<std::uint8_t, kMaxFrameBytes> staging_{};
   ByteWriter writer_{staging_};
   FrameKind kind_ = FrameKind::kCycle;
+  ClockSteps clocks_;
   bool open_ = false;
 };
 

@@ -20,7 +20,7 @@ struct ModuleMemory {
 };
 
 struct MemoryFigures {
-  static constexpr std::size_t kModules = 8;
+  static constexpr std::size_t kModules = 9;
   std::size_t static_bytes = 0;       // the whole Firmware object
   std::uint64_t init_heap_bytes = 0;  // all modules'
   std::array<ModuleMemory, kModules> modules{};

@@ -39,8 +39,8 @@ enum DeviceBit : std::uint8_t { kHasCamera = 1u << 0, kHasPeople = 1u << 1, kHas
 enum class ConfigValueKind : std::uint8_t { kU32 = 1, kF64 = 2, kBool = 3, kText = 4, kChoice = 5 };
 
 enum class EventTag : std::uint8_t {
-  kWorldClock = 1,   // i64 reading
-  kTimingClock = 2,  // i64 reading
+  kWorldClock = 1,   // varint: the reading less the frame's previous one of this clock (or 0)
+  kTimingClock = 2,  // the same, for the timing clock
   kLidarRead = 3,    // u8 ReadResult; when new: the scan (see recording_taps.cpp)
   kLidarHealth = 4,  // DeviceHealth
   kCameraRead = 5,   // u8 ReadResult; when new: stamp, sequence, intrinsics (never the images)

@@ -103,6 +103,15 @@ class PlanStage final : public StageHook {
     margin_ns_ = margin_ns;
     budget_ns_ = budget_ns;
   }
+  // The clock the search reads: the timing clock itself, not the flight recorder's tap in front
+  // of it (a search reads it thousands of times; the recording keeps where the deadline cut the
+  // search instead, in the cycle's decision).
+  void set_search_clock(const hal::Clock* clock) { search_clock_ = clock; }
+  // A replay: this cycle's search, if there is one, stops at `cut` without reading a clock.
+  void replay_search(const planner::despot::SearchCut& cut) {
+    replay_cut_ = cut;
+    replaying_ = true;
+  }
   void run(const CycleContext& ctx) override;
   const planner::SocialDecision& last_decision() const { return decision_; }
   std::uint64_t decisions(planner::SocialAction a) const { return counts_[static_cast<int>(a)]; }
@@ -123,6 +132,9 @@ class PlanStage final : public StageHook {
  private:
   bool avoid(const CycleContext& ctx);
 
+  const hal::Clock* search_clock_ = nullptr;  // null: the cycle's timing clock
+  planner::despot::SearchCut replay_cut_;
+  bool replaying_ = false;
   const SensorSnapshot& snapshot_;
   const ControlStatus& control_;  // last cycle's
   planner::Navigation& navigation_;

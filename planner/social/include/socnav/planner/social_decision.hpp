@@ -2,6 +2,8 @@
 // What the social planner decides each cycle: the action, and what the search did.
 #include <cstdint>
 
+#include "socnav/planner/despot/search_cut.hpp"
+
 namespace socnav::planner {
 
 // kGiveWay is no choice of the model's: it replaces a Wait or a Go that would leave the base in an
@@ -23,6 +25,7 @@ struct SocialDecision {
   std::uint32_t trials = 0;
   std::uint32_t people = 0;  // in the window, planned for
   bool deadline_reached = false;
+  despot::SearchCut cut;  // where the deadline ended the search (for a replay)
   bool no_path = false;
   bool passage_go = false;         // the model's Wait made Go: the base stood in a passage
   bool walker_guard_held = false;  // the model's Go (or Slow, or a side-step) held: a walker's way

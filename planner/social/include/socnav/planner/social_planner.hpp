@@ -52,9 +52,10 @@ class SocialPlanner {
   void prepare_path(const SmoothPath& smooth, const ObstacleMap& map, std::uint32_t path_version);
   std::uint32_t prepared_path_version() const { return prepared_version_; }
   // plan: Go, Wait or Avoid, searching until `deadline_ns` on `clock`. `held` says the last Go
-  // was not carried out (the protective field stopped the base): it counts as waiting.
+  // was not carried out (the protective field stopped the base): it counts as waiting. With
+  // `replay_cut` (a replay of a recorded search) the search stops where that one stopped.
   SocialDecision decide(const hal::Clock& clock, hal::TimeNs deadline_ns, hal::TimeNs world_now_ns,
-                        bool held = false);
+                        bool held = false, const despot::SearchCut* replay_cut = nullptr);
 
   const SocialPlannerConfig& config() const { return config_; }
   bool continuous() const { return config_.continuous; }

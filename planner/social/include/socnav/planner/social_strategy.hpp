@@ -27,6 +27,8 @@ struct SearchBudget {
   const hal::Clock* clock = nullptr;
   hal::TimeNs deadline_ns = 0;
   std::uint32_t max_trials = 0;
+  // A replay: the recorded search's cut stands in for the clock and the deadline.
+  const despot::SearchCut* cut = nullptr;
 };
 
 class SocialStrategy {
@@ -54,6 +56,8 @@ int search_action(despot::Solver<Model>& solver, std::span<const typename Model:
   if (budget.max_trials > 0) {
     // The executive's deadline still guards the cycle.
     limits.max_trials = budget.max_trials;
+  } else if (budget.cut != nullptr) {
+    limits.cut = budget.cut;
   } else {
     limits.clock = budget.clock;
     limits.deadline_ns = budget.deadline_ns;
@@ -62,10 +66,10 @@ int search_action(despot::Solver<Model>& solver, std::span<const typename Model:
   const auto chosen = solver.search(scenarios, rng.next_u64(), limits, stats);
   d.trials = stats.trials;
   d.deadline_reached = stats.deadline_reached;
-  if (stats.trials == 0 && limits.clock != nullptr &&
-      limits.clock->now_ns() >= budget.deadline_ns) {
-    return -1;  // no time
-  }
+  d.cut = stats.cut();
+  // No time for a single trial. (A search that closed its gap at once has its answer, deadline
+  // or not: only the deadline's own stop counts, which a replay's cut repeats.)
+  if (stats.trials == 0 && stats.deadline_reached) return -1;
   return chosen.action;
 }
 

@@ -26,6 +26,7 @@
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/result.hpp"
 #include "socnav/planner/despot/despot_model.hpp"
+#include "socnav/planner/despot/search_cut.hpp"
 
 namespace socnav::planner::despot {
 
@@ -57,6 +58,8 @@ struct SearchLimits {
   const hal::Clock* clock = nullptr;  // required with a deadline
   hal::TimeNs deadline_ns = std::numeric_limits<hal::TimeNs>::max();
   std::uint32_t max_trials = std::numeric_limits<std::uint32_t>::max();
+  // In place of the clock and deadline: the deadline's cut of a recorded search.
+  const SearchCut* cut = nullptr;
 };
 
 struct SearchStats {
@@ -76,6 +79,20 @@ struct SearchStats {
   // same one. The search ends there rather than at the deadline (its answer is the same).
   bool converged = false;
   hal::TimeNs longest_trial_ns = 0;
+  std::uint32_t expansions = 0;    // nodes expanded
+  bool expansion_refused = false;  // the deadline came at an expansion (else before a trial)
+
+  // Where the deadline cut this search (nowhere, when it did not).
+  SearchCut cut() const {
+    SearchCut c;
+    if (!deadline_reached) return c;
+    if (expansion_refused) {
+      c.expansions = expansions;
+    } else {
+      c.trials = trials;
+    }
+    return c;
+  }
 };
 
 template <Model M>
@@ -159,6 +176,10 @@ class Solver {
         break;
       }
       hal::TimeNs start_ns = 0;
+      if (limits.cut != nullptr && stats.trials >= limits.cut->trials) {
+        stats.deadline_reached = true;
+        break;
+      }
       if (clock != nullptr) {
         start_ns = clock->now_ns();
         if (start_ns + stats.longest_trial_ns >= limits.deadline_ns) {
@@ -444,13 +465,19 @@ class Solver {
         static_cast<double>(a) * n *
         (config_.search_depth - std::min(vnodes_[vi].depth, config_.search_depth) + 1);
     hal::TimeNs start_ns = 0;
+    const SearchCut* cut = limits_->cut;
+    if (cut != nullptr && stats_->expansions >= cut->expansions) {
+      stats_->deadline_reached = stats_->expansion_refused = true;
+      return false;
+    }
     if (clock != nullptr) {
       start_ns = clock->now_ns();
       if (start_ns + static_cast<hal::TimeNs>(ns_per_work_ * work) >= limits_->deadline_ns) {
-        stats_->deadline_reached = true;
+        stats_->deadline_reached = stats_->expansion_refused = true;
         return false;
       }
     }
+    ++stats_->expansions;
     if (!in_pool) write_particles(vi);
     vnodes_[vi].first_q = qnode_count_;
     qnode_count_ += a;
