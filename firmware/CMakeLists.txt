@@ -25,6 +25,8 @@ socnav_add_library(firmware
   src/recorded_values.cpp
   src/recording_file.cpp
   src/recording_taps.cpp
+  src/recording_triggers.cpp
+  src/recording_writer.cpp
   src/realtime_start.cpp
   src/replay_io.cpp
   src/replayer.cpp

@@ -214,7 +214,7 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_robot.sh
             $<TARGET_FILE:socnav_fw> $<TARGET_FILE:socnav_ctl> $<TARGET_FILE:scip_emulator>
             ${robot_lidar_port} ${robot_command_port} ${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml
-            ${CMAKE_CURRENT_BINARY_DIR}/fw_robot)
+            ${CMAKE_CURRENT_BINARY_DIR}/fw_robot $<TARGET_FILE:socnav_replay>)
   set_tests_properties(socnav_sim_realtime_command_channel socnav_fw_dry_run_against_scip_peer
                        PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
   if(SOCNAV_WITH_OPENNI2)
@@ -222,7 +222,7 @@ if(NOT CMAKE_CROSSCOMPILING)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_fw_robot.sh
               $<TARGET_FILE:socnav_fw> $<TARGET_FILE:socnav_ctl> $<TARGET_FILE:scip_emulator>
               ${robot_lidar_port} ${robot_command_port} ${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml
-              ${CMAKE_CURRENT_BINARY_DIR}/fw_robot_camera dummy)
+              ${CMAKE_CURRENT_BINARY_DIR}/fw_robot_camera $<TARGET_FILE:socnav_replay> dummy)
     set_tests_properties(socnav_fw_dry_run_with_the_dummy_camera PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
                          ENVIRONMENT "${socnav_openni2_env}")
     # It configures an OpenNI2 camera, which starts OpenNI2.

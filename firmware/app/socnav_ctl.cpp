@@ -33,6 +33,7 @@ constexpr CliOption kOptions[] = {
 
 constexpr const char* kCommands =
     "commands: goal X Y [YAW] | cancel | stop | resume | status | set_pose X Y [YAW] | watch | "
+    "record | "
     "send LINE";
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -85,7 +86,7 @@ bool build_line(int argc, char** argv, const char* secret, hal::FixedString<8192
     }
     return true;
   }
-  for (const char* simple : {"cancel", "stop", "resume", "status", "watch"}) {
+  for (const char* simple : {"cancel", "stop", "resume", "status", "watch", "record"}) {
     if (cmd != simple) continue;
     if (argc != 1) {
       std::fprintf(stderr, "socnav_ctl: %s takes no arguments\n", argv[0]);

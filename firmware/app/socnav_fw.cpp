@@ -3,6 +3,9 @@
 // --cycles cycles). Then it stops the base, closes the devices and writes its report. A device
 // that cannot be opened is named, and the program exits non-zero without moving anything.
 // It links no simulator code: the simulated world runs under socnav_sim --realtime.
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cinttypes>
 #include <csignal>
 #include <cstdio>
@@ -25,6 +28,8 @@
 #include "socnav/firmware/memory_report.hpp"
 #include "socnav/firmware/pacer.hpp"
 #include "socnav/firmware/realtime_start.hpp"
+#include "socnav/firmware/recording_triggers.hpp"
+#include "socnav/firmware/recording_writer.hpp"
 #include "socnav/firmware/report_file.hpp"
 #include "socnav/firmware/timing_report.hpp"
 
@@ -194,6 +199,20 @@ class RobotSection final : public fw::ReportSection {
   }
 };
 
+// The flight recording's files: <recorder.directory>/socnav-<cycle>-<why>.rec, handed to the
+// writer thread between cycles.
+fw::RecordingWriter g_recording_writer;
+fw::RecordingTriggers g_recording_triggers;
+
+bool write_recording_file(const fw::Config& config, const char* why) {
+  hal::FixedString<1024> path;
+  path.format("%s/socnav-%06" PRIu64 "-%s.rec", config.recorder.directory.c_str(),
+              g_firmware.executive().loop_stats().cycles, why);
+  if (!g_recording_writer.submit(path.c_str())) return false;
+  std::printf("socnav_fw: flight recording to %s\n", path.c_str());
+  return true;
+}
+
 // The dry run's log: each change of command, printed between cycles.
 void print_dry_run_log() {
   hal::VelocityCommand cmd;
@@ -286,6 +305,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "socnav_fw: %s\n", status.error().message.c_str());
     return kExitConfig;
   }
+  const bool recording_files = !config.recorder.directory.empty();
+  if (recording_files) {
+    struct stat st {};
+    if (config.recorder.seconds == 0 || ::stat(config.recorder.directory.c_str(), &st) != 0 ||
+        !S_ISDIR(st.st_mode)) {
+      std::fprintf(stderr, "socnav_fw: recorder.directory: %s: %s\n",
+                   config.recorder.directory.c_str(),
+                   config.recorder.seconds == 0 ? "the recorder is off (recorder.seconds: 0)"
+                                                : "not a directory");
+      return kExitConfig;
+    }
+  }
   const fw::ConfigText map = beside_config(config_path, config.map.yaml);
   if (auto map_loaded = g_firmware.navigation().load_map_file(map.c_str()); !map_loaded) {
     std::fprintf(stderr, "socnav_fw: map.yaml: %s\n", map_loaded.error().message.c_str());
@@ -296,6 +327,14 @@ int main(int argc, char** argv) {
       !free) {
     std::fprintf(stderr, "socnav_fw: map.initial_pose: %s\n", free.error().message.c_str());
     return kExitConfig;
+  }
+  if (recording_files) {
+    // After the map: a recording holds it. The writer's thread keeps the ordinary priority.
+    if (auto started = g_recording_writer.start(g_firmware); !started) {
+      std::fprintf(stderr, "socnav_fw: %s\n", started.error().message.c_str());
+      return kExitConfig;
+    }
+    g_recording_triggers.configure(config.recorder);
   }
   // The base first: a bus or a drive that is not there is said before the lidar is woken.
   if (!start_base(config) || !start_lidar(devices)) {
@@ -328,6 +367,14 @@ int main(int argc, char** argv) {
     const hal::TimeNs scheduled = pacer.wait_for_next_cycle();
     g_firmware.run_cycle(scheduled);
     print_dry_run_log();
+    hal::FixedString<64> why;
+    if (recording_files &&
+        g_recording_triggers.after_cycle(g_firmware.supervisor().active_mask(),
+                                         g_firmware.operator_commands().record_requests(),
+                                         g_clock.now_ns(), why) &&
+        write_recording_file(config, why.c_str())) {
+      g_recording_triggers.written(g_clock.now_ns(), why.view().starts_with("stop"));
+    }
   }
   (void)g_io.base->stop(g_clock.now_ns());
   print_dry_run_log();
@@ -338,6 +385,19 @@ int main(int argc, char** argv) {
   g_command_link.close();
   std::printf("socnav_fw: stopped%s; the base commanded to stop\n",
               g_stop_requested ? " by signal" : "");
+  if (recording_files) {
+    g_recording_writer.wait_idle();  // a file from a late stop first
+    (void)write_recording_file(config, "exit");
+    g_recording_writer.stop();
+    std::printf("socnav_fw: %" PRIu64 " flight recording(s) written, %" PRIu64 " failed, %" PRIu64
+                " not written (busy, too soon or past max_files)\n",
+                g_recording_writer.written(), g_recording_writer.failed(),
+                g_recording_writer.refused_busy() + g_recording_triggers.skipped());
+    if (g_recording_writer.failed() > 0) {
+      std::fprintf(stderr, "socnav_fw: flight recording: %s\n",
+                   g_recording_writer.last_error().c_str());
+    }
+  }
 
   const fw::PlannerReport planner = g_firmware.planner_report();
   const fw::GazeReport gaze = g_firmware.gaze_report();

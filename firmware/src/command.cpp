@@ -22,6 +22,8 @@ const char* to_string(CommandKind kind) {
       return "status";
     case CommandKind::kWatch:
       return "watch";
+    case CommandKind::kRecord:
+      return "record";
   }
   return "?";
 }
@@ -30,7 +32,7 @@ namespace {
 
 constexpr CommandKind kKinds[] = {CommandKind::kGoal,   CommandKind::kCancel,  CommandKind::kStop,
                                   CommandKind::kResume, CommandKind::kSetPose, CommandKind::kStatus,
-                                  CommandKind::kWatch};
+                                  CommandKind::kWatch,  CommandKind::kRecord};
 
 // A cursor over the line; each reader reports the first problem into `parse`.
 class Reader {

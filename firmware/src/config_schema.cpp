@@ -191,6 +191,12 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.u32("recorder.seconds", c.recorder.seconds, 0, 600,
         "the flight recorder keeps at least the last this many seconds of the loop's inputs and "
         "decisions, 32 kB a cycle (0: off)");
+  v.text("recorder.directory", c.recorder.directory,
+         "socnav_fw writes the flight recording here on a supervisor stop (at most one a "
+         "recorder.seconds), on the command `record` and on exit (empty: nowhere)");
+  v.u32("recorder.max_files", c.recorder.max_files, 0, 10'000,
+        "the most recordings socnav_fw writes for stops and commands in one run (the one on exit "
+        "comes besides)");
 
   v.f64("perception.static_map_tolerance_m", c.perception.static_map_tolerance_m, 0.0, 1.0,
         "leg candidates this near an obstacle of the static map are taken for it, not tracked "

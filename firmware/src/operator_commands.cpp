@@ -25,6 +25,9 @@ bool OperatorCommands::execute(const Command& command, hal::TimeNs now_ns, JsonW
     case CommandKind::kSetPose:
       if (!set_pose(command, refusal)) return false;
       break;
+    case CommandKind::kRecord:
+      ++record_requests_;  // the program writes it between cycles
+      break;
     case CommandKind::kStatus:
     case CommandKind::kWatch:
       break;  // the channel answers these itself

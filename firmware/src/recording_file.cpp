@@ -131,25 +131,32 @@ std::size_t map_bytes(const planner::ObstacleMap& map) {
   return std::size_t{map.width()} * map.height();
 }
 
-hal::Status write_all(const char* path, std::span<const std::uint8_t> bytes) {
-  const std::string temporary = std::string(path) + ".part";
+// Writes the parts one after another to a temporary beside `path`, then renames it over `path`.
+hal::Status write_all(const char* path, std::span<const std::span<const std::uint8_t>> parts) {
+  hal::FixedString<1024> temporary;
+  temporary.format("%s.part", path);
+  if (temporary.size() != std::strlen(path) + 5) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument, "%s: the path is too long", path);
+  }
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
   if (fd < 0) {
     return hal::Error::make(hal::ErrorCode::kIo, "%s: cannot write: %s", temporary.c_str(),
                             std::strerror(errno));
   }
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int e = errno;
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      return hal::Error::make(hal::ErrorCode::kIo, "%s: write failed: %s", temporary.c_str(),
-                              std::strerror(e));
+  for (const std::span<const std::uint8_t> bytes : parts) {
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int e = errno;
+        ::close(fd);
+        ::unlink(temporary.c_str());
+        return hal::Error::make(hal::ErrorCode::kIo, "%s: write failed: %s", temporary.c_str(),
+                                std::strerror(e));
+      }
+      done += static_cast<std::size_t>(n);
     }
-    done += static_cast<std::size_t>(n);
   }
   if (::close(fd) != 0 || std::rename(temporary.c_str(), path) != 0) {
     const int e = errno;
@@ -161,26 +168,21 @@ hal::Status write_all(const char* path, std::span<const std::uint8_t> bytes) {
 
 }  // namespace
 
-hal::Status write_recording(const char* path, const Firmware& firmware) {
-  const FlightRecorder& recorder = firmware.recorder();
-  if (!recorder.enabled()) {
-    return hal::Error::make(hal::ErrorCode::kUnavailable,
-                            "%s: the flight recorder is off (recorder.seconds: 0)", path);
-  }
+RingState ring_state(const FlightRecorder& recorder) {
+  RingState r;
+  if (recorder.starts_at_run()) r.flags |= kStartsAtRun;
+  if (recorder.frames_truncated() > 0) r.flags |= kHasTruncatedFrame;
+  r.frames_dropped = recorder.frames_dropped();
+  r.unframed_events = recorder.unframed_events();
+  r.frames = static_cast<std::uint32_t>(recorder.frames());
+  return r;
+}
+
+std::vector<std::uint8_t> encode_run_description(const Firmware& firmware) {
   const planner::ObstacleMap& map = firmware.navigation().map();
   const bool has_map = firmware.navigation().state() != planner::NavigationState::kNoMap;
-  std::vector<std::uint8_t> buffer(64 * 1024 + (has_map ? map_bytes(map) : 0) +
-                                   recorder.used_bytes());
+  std::vector<std::uint8_t> buffer(64 * 1024 + (has_map ? map_bytes(map) : 0));
   ByteWriter out(buffer);
-  out.bytes({reinterpret_cast<const std::uint8_t*>(kRecordingMagic), sizeof kRecordingMagic});
-  out.u32(kRecordingVersion);
-  std::uint32_t flags = 0;
-  if (recorder.starts_at_run()) flags |= kStartsAtRun;
-  if (recorder.frames_truncated() > 0) flags |= kHasTruncatedFrame;
-  out.u32(flags);
-  out.u64(recorder.frames_dropped());
-  out.u64(recorder.unframed_events());
-
   const std::size_t count_at = out.mark();
   out.u32(0);
   Config config = firmware.config();
@@ -195,8 +197,9 @@ hal::Status write_recording(const char* path, const Firmware& firmware) {
   out.f64(map.origin_y_m());
   if (has_map) {
     for (std::uint32_t j = 0; j < map.height(); ++j) {
-      for (std::uint32_t i = 0; i < map.width(); ++i)
+      for (std::uint32_t i = 0; i < map.width(); ++i) {
         out.u8(static_cast<std::uint8_t>(map.state(i, j)));
+      }
     }
   }
 
@@ -208,17 +211,41 @@ hal::Status write_recording(const char* path, const Firmware& firmware) {
   out.u8(devices);
   out.u8(io.command == nullptr || io.command->loopback_only() ? 1 : 0);
   encode(out, io.camera != nullptr ? io.camera->intrinsics() : hal::CameraIntrinsics{});
+  buffer.resize(out.ok() ? out.size() : 0);  // 64 kB holds every configuration field
+  return buffer;
+}
 
-  out.u32(static_cast<std::uint32_t>(recorder.frames()));
-  const std::size_t frames_at = out.size();
-  if (out.ok() && buffer.size() - frames_at >= recorder.used_bytes()) {
-    recorder.copy_frames({buffer.data() + frames_at, recorder.used_bytes()});
-    buffer.resize(frames_at + recorder.used_bytes());
-  } else {
-    return hal::Error::make(hal::ErrorCode::kCapacity, "%s: the recording outgrew its buffer",
+hal::Status write_recording_file(const char* path, const RingState& ring,
+                                 std::span<const std::uint8_t> description,
+                                 std::span<const std::uint8_t> frames) {
+  if (description.empty()) {
+    return hal::Error::make(hal::ErrorCode::kCapacity, "%s: the run's description did not encode",
                             path);
   }
-  return write_all(path, buffer);
+  std::uint8_t header[sizeof kRecordingMagic + 4 + 4 + 8 + 8];
+  ByteWriter h(header);
+  h.bytes({reinterpret_cast<const std::uint8_t*>(kRecordingMagic), sizeof kRecordingMagic});
+  h.u32(kRecordingVersion);
+  h.u32(ring.flags);
+  h.u64(ring.frames_dropped);
+  h.u64(ring.unframed_events);
+  std::uint8_t count[4];
+  ByteWriter c(count);
+  c.u32(ring.frames);
+  const std::span<const std::uint8_t> parts[] = {header, description, count, frames};
+  return write_all(path, parts);
+}
+
+hal::Status write_recording(const char* path, const Firmware& firmware) {
+  const FlightRecorder& recorder = firmware.recorder();
+  if (!recorder.enabled()) {
+    return hal::Error::make(hal::ErrorCode::kUnavailable,
+                            "%s: the flight recorder is off (recorder.seconds: 0)", path);
+  }
+  const std::vector<std::uint8_t> description = encode_run_description(firmware);
+  std::vector<std::uint8_t> frames(recorder.used_bytes());
+  recorder.copy_frames(frames);
+  return write_recording_file(path, ring_state(recorder), description, frames);
 }
 
 hal::Status read_recording(const char* path, Recording& out) {

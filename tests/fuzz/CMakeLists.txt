@@ -26,3 +26,4 @@ socnav_add_fuzzer(fuzz_can_master SEEDS ${seeds}/can_master LIBS socnav::base_si
 socnav_add_fuzzer(fuzz_command SEEDS ${seeds}/command LIBS socnav::firmware)
 socnav_add_fuzzer(fuzz_config SEEDS ${PROJECT_SOURCE_DIR}/firmware/config LIBS socnav::firmware)
 socnav_add_fuzzer(fuzz_map SEEDS ${seeds}/map LIBS socnav::planner)
+socnav_add_fuzzer(fuzz_recording SEEDS ${seeds}/recording LIBS socnav::firmware)

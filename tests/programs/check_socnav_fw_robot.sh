@@ -2,14 +2,18 @@
 # The program check of the robot program: socnav_fw against a SCIP 2.0 sensor on 127.0.0.1 (the
 # stand-alone emulator, looking at the paper scenario's people), camera none and base none (a dry run), on the depot map. The loop runs, the legs and
 # track stages run every cycle, a goal sent over the channel is planned and its commands are
-# logged, and SIGTERM ends it with exit 0 and a report.
+# logged, and SIGTERM ends it with exit 0 and a report. The flight recorder writes a file for the
+# first supervisor stop, one for the `record` command and one on exit; the one on exit replays identical
+# (or, with the camera's images in the loop, is refused by name).
 # With CAMERA dummy, the camera is OpenNI2's Dummy device and the vision stages run on its frames,
 # with BlazeFace as the face finder and HOG searching the frames in slices, on the camera worker's
 # thread.
-#   check_socnav_fw_robot.sh SOCNAV_FW SOCNAV_CTL SCIP_EMULATOR LIDAR_PORT COMMAND_PORT MAP WORKDIR [CAMERA]
+#   check_socnav_fw_robot.sh SOCNAV_FW SOCNAV_CTL SCIP_EMULATOR LIDAR_PORT COMMAND_PORT MAP WORKDIR
+#                            SOCNAV_REPLAY [CAMERA]
 set -u
-fw=$1 ctl=$2 emulator=$3 lidar_port=$4 port=$5 map=$6 work=$7 camera=${8:-none}
+fw=$1 ctl=$2 emulator=$3 lidar_port=$4 port=$5 map=$6 work=$7 replay=$8 camera=${9:-none}
 mkdir -p "$work"
+rm -rf "$work/rec" && mkdir -p "$work/rec"
 fail() { echo "FAIL: $*"; echo "--- socnav_fw:"; cat "$work/fw.log"; exit 1; }
 
 if [ "$camera" = dummy ]; then
@@ -31,6 +35,7 @@ map:
 command:
   address: "127.0.0.1"
   port: $port
+recorder: {seconds: 30, directory: "$work/rec"}
 YAML
 
 "$emulator" --port "$lidar_port" --seconds 60 > "$work/emulator.log" 2>&1 &
@@ -54,12 +59,25 @@ grep -q '"action":"go"\|"action":"wait"' "$work/status.json" || fail "no action:
 sleep 0.5
 "$ctl" --connect "127.0.0.1:$port" status | grep -q '"stops":\["operator-stop"\]' || fail "stop not held"
 "$ctl" --connect "127.0.0.1:$port" resume | grep -q '"ok":true' || fail "resume"
+"$ctl" --connect "127.0.0.1:$port" record | grep -q '"ok":true' || fail "record"
+sleep 0.3
 
 kill -TERM $pid; wait $pid; rc=$?
 trap 'kill $emulator_pid 2>/dev/null' EXIT
 [ $rc -eq 0 ] || fail "socnav_fw exited $rc on SIGTERM"
 grep -q 'dry run: .* vx=0\.[0-9]*[1-9]' "$work/fw.log" || fail "no moving command logged"
 grep -q 'stopped by signal' "$work/fw.log" || fail "no orderly stop"
+# The first stop raised writes one (a stop within recorder.seconds of it writes none).
+for why in 'stop-*' command exit; do
+  ls "$work/rec/"socnav-*-$why.rec > /dev/null 2>&1 || fail "no flight recording for $why: $(ls "$work/rec")"
+done
+grep -q '3 flight recording(s) written, 0 failed' "$work/fw.log" || fail "recordings: $(grep flight "$work/fw.log")"
+"$replay" "$work/rec/"socnav-*-exit.rec > "$work/replay.log" 2>&1; replay_rc=$?
+if [ "$camera" = dummy ]; then
+  [ $replay_rc -eq 2 ] && grep -q 'camera images' "$work/replay.log" || fail "replay of a vision run: $replay_rc $(cat "$work/replay.log")"
+else
+  [ $replay_rc -eq 0 ] && grep -q '^identical' "$work/replay.log" || fail "replay: $replay_rc $(cat "$work/replay.log")"
+fi
 python3 - "$work/fw.json" "$camera" <<'PY' || fail "report: $(cat "$work/fw.json")"
 import json, sys
 r = json.load(open(sys.argv[1]))

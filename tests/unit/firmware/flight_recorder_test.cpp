@@ -9,6 +9,8 @@
 #include "socnav/firmware/byte_codec.hpp"
 #include "socnav/firmware/recorded_event.hpp"
 #include "socnav/firmware/recorded_values.hpp"
+#include "socnav/firmware/recording_triggers.hpp"
+#include "socnav/firmware/supervisor.hpp"
 #include "socnav/hal/alloc_counter.hpp"
 
 namespace socnav::firmware {
@@ -182,6 +184,36 @@ TEST(FlightRecorder, OffItRecordsNothingAndARingTooSmallIsRefused) {
   EXPECT_EQ(off.unframed_events(), 0u);
   FlightRecorder tiny;
   EXPECT_FALSE(tiny.init(1000));
+}
+
+TEST(RecordingTriggers, AStopRaisedWritesOnceASpanAndTheOperatorAlwaysWithinTheCap) {
+  RecorderConfig config;
+  config.seconds = 20;
+  config.max_files = 3;
+  RecordingTriggers t;
+  t.configure(config);
+  hal::FixedString<64> why;
+  const auto bit = [](StopReason r) { return 1u << static_cast<std::uint32_t>(r); };
+  const hal::TimeNs s = hal::ms_to_ns(1000);
+  EXPECT_FALSE(t.after_cycle(0, 0, 0, why));
+  ASSERT_TRUE(t.after_cycle(bit(StopReason::kLidarStale), 0, 1 * s, why));
+  EXPECT_EQ(why.view(), "stop-lidar-stale");
+  t.written(1 * s, true);
+  EXPECT_FALSE(t.after_cycle(bit(StopReason::kLidarStale), 0, 2 * s, why));  // still the same stop
+  EXPECT_FALSE(t.after_cycle(0, 0, 3 * s, why));
+  // Raised again 4 s later: within the 20 s the last file holds, so none.
+  EXPECT_FALSE(t.after_cycle(bit(StopReason::kBaseFault), 0, 5 * s, why));
+  EXPECT_EQ(t.skipped(), 1u);
+  // The operator's request is never too soon.
+  ASSERT_TRUE(t.after_cycle(bit(StopReason::kBaseFault), 1, 6 * s, why));
+  EXPECT_EQ(why.view(), "command");
+  t.written(6 * s, false);
+  ASSERT_TRUE(t.after_cycle(bit(StopReason::kOperatorStop), 1, 30 * s, why));
+  EXPECT_EQ(why.view(), "stop-operator-stop");
+  t.written(30 * s, true);
+  // Three files: the cap.
+  EXPECT_FALSE(t.after_cycle(bit(StopReason::kOperatorStop), 2, 31 * s, why));
+  EXPECT_EQ(t.skipped(), 2u);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "socnav/firmware/byte_codec.hpp"
 #include "socnav/firmware/recorded_event.hpp"
 #include "socnav/firmware/recording_file.hpp"
+#include "socnav/firmware/recording_writer.hpp"
 #include "socnav/firmware/replay_io.hpp"
 #include "socnav/firmware/replayer.hpp"
 #include "socnav/hal/alloc_counter.hpp"
@@ -25,18 +26,29 @@ std::string temp_path(const char* name) {
   return ::testing::TempDir() + name;
 }
 
-// Runs `cycles` cycles of `scenario` for `seed` and writes the recording to `path`.
-void record_run(const Config& config, const char* scenario, std::uint64_t seed, int cycles,
-                const std::string& path, std::uint64_t* heap_in_cycles = nullptr) {
+// A session that has run `cycles` cycles of `scenario` for `seed` (null, and a failure, when it
+// cannot start); `heap_in_cycles`, when given, gets the allocations the cycles made.
+std::unique_ptr<SimSession> run_session(const Config& config, const char* scenario,
+                                        std::uint64_t seed, int cycles,
+                                        std::uint64_t* heap_in_cycles = nullptr) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(config));
   auto drawn = test::shipped_scenario(scenario, seed);
-  ASSERT_TRUE(drawn);
-  ASSERT_TRUE(session->begin_run(drawn.value(), seed));
+  if (!session->init(config) || !drawn || !session->begin_run(drawn.value(), seed)) {
+    ADD_FAILURE() << "the run of " << scenario << " does not start";
+    return nullptr;
+  }
   SimRunResult result;
   const hal::alloc::Scope heap;
   session->run_cycles(static_cast<std::uint64_t>(cycles), result, /*stop_at_goal=*/false);
   if (heap_in_cycles != nullptr) *heap_in_cycles = heap.allocations();
+  return session;
+}
+
+// The same, with the recording written to `path`.
+void record_run(const Config& config, const char* scenario, std::uint64_t seed, int cycles,
+                const std::string& path, std::uint64_t* heap_in_cycles = nullptr) {
+  auto session = run_session(config, scenario, seed, cycles, heap_in_cycles);
+  ASSERT_NE(session, nullptr);
   EXPECT_EQ(session->firmware().recorder().frames(), static_cast<std::uint64_t>(cycles) + 1);
   ASSERT_TRUE(write_recording(path.c_str(), session->firmware()));
 }
@@ -160,18 +172,52 @@ TEST(Replay, AChangedInputOrDecisionIsNamedAtItsCycle) {
   std::remove(path.c_str());
 }
 
+// The robot program's writer: a copy handed over between cycles, written on its own thread, the
+// same bytes as a recording written at once; a hand-over while it writes is refused, not queued.
+TEST(Replay, TheWriterThreadWritesWhatTheRingHeldWhenItWasHandedOver) {
+  Config config = quick_config();
+  config.planner.social_max_trials = 10;
+  auto session = run_session(config, "paper", 6, 40);
+  ASSERT_NE(session, nullptr);
+  RecordingWriter writer;
+  ASSERT_TRUE(writer.start(session->firmware()));
+  const std::string threaded = temp_path("writer_thread.rec");
+  const std::string at_once = temp_path("writer_at_once.rec");
+  ASSERT_TRUE(write_recording(at_once.c_str(), session->firmware()));
+  {
+    const hal::alloc::Scope heap;
+    ASSERT_TRUE(writer.submit(threaded.c_str()));
+    EXPECT_EQ(heap.allocations(), 0u);  // the loop's side of the hand-over
+  }
+  SimRunResult result;
+  session->run_cycles(10, result, false);  // the loop goes on while the thread writes
+  writer.wait_idle();
+  writer.stop();
+  EXPECT_EQ(writer.written(), 1u);
+  EXPECT_EQ(writer.failed(), 0u);
+  Recording a, b;
+  ASSERT_TRUE(read_recording(threaded.c_str(), a));
+  ASSERT_TRUE(read_recording(at_once.c_str(), b));
+  EXPECT_EQ(a.bytes, b.bytes);
+  EXPECT_EQ(a.frames.size(), 41u);
+  // A directory that is not there: the failure is counted and said.
+  RecordingWriter lost;
+  ASSERT_TRUE(lost.start(session->firmware()));
+  ASSERT_TRUE(lost.submit("/nonexistent-directory/x.rec"));
+  lost.wait_idle();
+  EXPECT_EQ(lost.failed(), 1u);
+  EXPECT_NE(lost.last_error().view().find("cannot write"), std::string::npos);
+  std::remove(threaded.c_str());
+  std::remove(at_once.c_str());
+}
+
 TEST(Replay, ARecordingWhoseRingWrappedSaysWhyItCannotBeReplayed) {
   Config config = quick_config();
   config.planner.social_max_trials = 20;
   config.recorder.seconds = 1;  // ten cycles and more: the run's start is overwritten
   const std::string path = temp_path("paper_wrapped.rec");
-  auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(config));
-  auto drawn = test::shipped_scenario("paper", 2);
-  ASSERT_TRUE(drawn);
-  ASSERT_TRUE(session->begin_run(drawn.value(), 2));
-  SimRunResult result;
-  session->run_cycles(200, result, false);
+  auto session = run_session(config, "paper", 2, 200);
+  ASSERT_NE(session, nullptr);
   EXPECT_FALSE(session->firmware().recorder().starts_at_run());
   ASSERT_TRUE(write_recording(path.c_str(), session->firmware()));
   Recording recording;

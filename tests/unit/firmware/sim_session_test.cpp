@@ -722,12 +722,11 @@ namespace {
 // A short batch with the search capped by trials repeats exactly: these figures, to the last bit
 // (the paper scenario, seeds 1 to 3, 30 trials a decision), computed from the runs' traces.
 TEST(SimSession, ACappedBatchHasExactFigures) {
-#if !defined(__x86_64__)
-  // On aarch64 GCC contracts a * b + c into one fused multiply-add (fmadd), rounded once, so the
-  // same runs differ there in the last bits and then in where the robot goes (19.09 steps on
-  // aarch64 against 19.39 here, over SCIP); other targets' maths libraries may round differently
-  // too. Each target repeats its own figures exactly; these are x86-64's.
-  GTEST_SKIP() << "the exact figures are x86-64's";
+#if !defined(__x86_64__) && !defined(__aarch64__)
+  // x86-64 and aarch64 compute alike (no fused multiply-adds, Eigen's scalar code: see
+  // toolchain/cmake/warnings.cmake), and their flight recordings replay on each other. 32-bit
+  // ARM's maths library may round differently: it repeats its own figures exactly.
+  GTEST_SKIP() << "the exact figures are x86-64's and aarch64's";
 #endif
   auto session = std::make_unique<SimSession>();
   Config config = repeatable_config();

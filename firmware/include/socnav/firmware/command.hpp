@@ -2,6 +2,7 @@
 // The operator's commands, one JSON object a line (README, "The command channel"):
 //   {"cmd":"goal","x":3.5,"y":1.0,"yaw":1.57,"id":7}   yaw and id optional
 //   {"cmd":"cancel"} {"cmd":"stop"} {"cmd":"resume"} {"cmd":"status"} {"cmd":"watch"}
+//   {"cmd":"record"}   writes the flight recording (socnav_fw, between cycles)
 //   {"cmd":"set_pose","x":0,"y":1,"yaw":0}
 // plus "secret" when the channel is reachable from other machines. Parsed without the heap: the
 // object is flat, its keys are known, its values are numbers or short strings.
@@ -12,7 +13,16 @@
 
 namespace socnav::firmware {
 
-enum class CommandKind : std::uint8_t { kGoal, kCancel, kStop, kResume, kSetPose, kStatus, kWatch };
+enum class CommandKind : std::uint8_t {
+  kGoal,
+  kCancel,
+  kStop,
+  kResume,
+  kSetPose,
+  kStatus,
+  kWatch,
+  kRecord
+};
 const char* to_string(CommandKind kind);
 
 struct Command {

@@ -203,6 +203,10 @@ struct CommandConfig {
 // The flight recorder (flight_recorder.hpp): the last seconds of the loop's inputs and decisions.
 struct RecorderConfig {
   std::uint32_t seconds = 20;  // the ring holds at least this long at the loop's rate; 0: off
+  // Where socnav_fw writes it: on a supervisor stop, on the operator's `record`, and on exit.
+  // Empty: nowhere (socnav_sim writes it with --record).
+  ConfigText directory{""};
+  std::uint32_t max_files = 50;  // written by stops and commands in one run of the program
 };
 
 struct Config {

@@ -38,6 +38,8 @@ class OperatorCommands final : public CommandTarget {
   void write_status(JsonWriter& out, hal::TimeNs now_ns) const override;
 
   void set_social(bool social) { view_.social = social; }
+  // How many times the operator asked for the flight recording to be written.
+  std::uint64_t record_requests() const { return record_requests_; }
   void reset() {
     goal_yaw_rad_ = 0.0;
     goal_has_yaw_ = false;
@@ -56,6 +58,7 @@ class OperatorCommands final : public CommandTarget {
   // move and does not turn to it yet.
   double goal_yaw_rad_ = 0.0;
   bool goal_has_yaw_ = false;
+  std::uint64_t record_requests_ = 0;
 };
 
 }  // namespace socnav::firmware

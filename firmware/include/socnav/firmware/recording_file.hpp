@@ -16,10 +16,27 @@
 namespace socnav::firmware {
 
 class Firmware;
+class FlightRecorder;
 
 // The recording of `firmware`'s current run, written to `path` (mode 0600: the configuration
-// holds the command channel's secret).
+// holds the command channel's secret). It allocates: outside the cycle.
 hal::Status write_recording(const char* path, const Firmware& firmware);
+
+// The same in parts, for a writer on its own thread (recording_writer.hpp): what the header says
+// of the ring, taken with a copy of its frames; the part that stays the same through a run (the
+// configuration, the map, the devices), encoded once; and the file written from them without
+// the heap.
+struct RingState {
+  std::uint32_t flags = 0;  // RecordingFlag
+  std::uint64_t frames_dropped = 0;
+  std::uint64_t unframed_events = 0;
+  std::uint32_t frames = 0;
+};
+RingState ring_state(const FlightRecorder& recorder);
+std::vector<std::uint8_t> encode_run_description(const Firmware& firmware);
+hal::Status write_recording_file(const char* path, const RingState& ring,
+                                 std::span<const std::uint8_t> description,
+                                 std::span<const std::uint8_t> frames);
 
 struct RecordedMap {
   std::uint32_t width = 0;  // 0: the firmware had no map
