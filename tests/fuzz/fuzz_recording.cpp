@@ -10,7 +10,6 @@
 #include "socnav/firmware/byte_codec.hpp"
 #include "socnav/firmware/recorded_event.hpp"
 #include "socnav/firmware/recording_file.hpp"
-#include "socnav/firmware/replayer.hpp"
 
 namespace fw = socnav::firmware;
 
@@ -19,7 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!fw::parse_recording(std::vector<std::uint8_t>(data, data + size), recording)) return 0;
   const fw::RecordedMap& map = recording.map;
   if (map.states.size() != std::size_t{map.width} * map.height) std::abort();
-  (void)fw::check_replayable(recording);
   static socnav::hal::LidarScan scan;
   for (const fw::RecordedFrame& frame : recording.frames) {
     const std::uint8_t* begin = recording.bytes.data();
