@@ -88,6 +88,8 @@ class PersonTracker {
   void step(hal::TimeNs stamp_ns, const Detection* detections, std::size_t count);
 
   const hal::StaticVector<Track, kMaxTracks>& tracks() const { return tracks_; }
+  // The id the next new track gets: one more than the tracks born so far.
+  std::uint32_t next_id() const { return next_id_; }
   const TrackerConfig& config() const { return config_; }
   std::uint64_t dropped_detections() const { return dropped_detections_; }
   std::uint64_t births_refused() const { return births_refused_; }

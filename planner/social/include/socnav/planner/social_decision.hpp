@@ -26,6 +26,8 @@ struct SocialDecision {
   std::uint32_t people = 0;  // in the window, planned for
   bool deadline_reached = false;
   despot::SearchCut cut;  // where the deadline ended the search (for a replay)
+  // What the search's tree took of its pools (their high-water marks are the soak's check).
+  std::uint32_t tree_vnodes = 0, tree_qnodes = 0, tree_particles = 0;
   bool no_path = false;
   bool passage_go = false;         // the model's Wait made Go: the base stood in a passage
   bool walker_guard_held = false;  // the model's Go (or Slow, or a side-step) held: a walker's way

@@ -67,6 +67,9 @@ int search_action(despot::Solver<Model>& solver, std::span<const typename Model:
   d.trials = stats.trials;
   d.deadline_reached = stats.deadline_reached;
   d.cut = stats.cut();
+  d.tree_vnodes = stats.vnodes;
+  d.tree_qnodes = stats.qnodes;
+  d.tree_particles = stats.tree_particles;
   // No time for a single trial. (A search that closed its gap at once has its answer, deadline
   // or not: only the deadline's own stop counts, which a replay's cut repeats.)
   if (stats.trials == 0 && stats.deadline_reached) return -1;
