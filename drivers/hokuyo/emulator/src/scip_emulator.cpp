@@ -329,7 +329,7 @@ void ScipEmulator::queue_scan(const hal::LidarScan& scan, std::string_view echo,
     queue(std::string_view(&sum, 1));
     queue("\n");
   }
-  corrupt_next_ = false;
+  corrupt_next_ = corrupt_every_;
   queue("\n");
   ++counters_.scans_sent;
 }

@@ -59,6 +59,9 @@ class ScipEmulator {
 
   // Faults.
   void corrupt_next_scan() { corrupt_next_ = true; }
+  void set_corrupting(bool every_scan) {  // each scan's checksum, until set off
+    corrupt_every_ = corrupt_next_ = every_scan;
+  }
   void set_write_chunk(std::uint32_t bytes) { write_chunk_ = bytes; }  // 0: all at once
   void set_stalled(bool stalled) { stalled_ = stalled; }
   void fail_next_scan_with_status(std::string_view two_digits) {
@@ -114,6 +117,7 @@ class ScipEmulator {
   hal::TimeNs pending_due_ns_ = 0;
 
   bool corrupt_next_ = false;
+  bool corrupt_every_ = false;
   bool stalled_ = false;
   std::uint32_t write_chunk_ = 0;
   hal::FixedString<4> failure_status_;
