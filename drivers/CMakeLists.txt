@@ -32,6 +32,5 @@ add_subdirectory(hokuyo/emulator)
 # The base's simulated drives, beside the master and outside its library (drivers/base/sim).
 add_subdirectory(base/sim)
 
-if(SOCNAV_WITH_OPENNI2)
-  add_subdirectory(xtion)
-endif()
+# The Xtion's frame copy on every target; its OpenNI2 driver behind the option.
+add_subdirectory(xtion)

@@ -47,6 +47,7 @@ socnav_add_test(driver_tests
     unit/drivers/can_port_test.cpp
     unit/drivers/canopen_base_test.cpp
     unit/drivers/drive_pdo_test.cpp
+    unit/drivers/frame_copy_test.cpp
     unit/drivers/canopen_frames_test.cpp
     unit/drivers/cia402_test.cpp
     unit/drivers/heartbeat_monitor_test.cpp
@@ -56,7 +57,7 @@ socnav_add_test(driver_tests
     unit/drivers/hokuyo_lidar_test.cpp
     unit/drivers/ipv4_test.cpp
     unit/drivers/scip_reply_test.cpp
-  LIBS socnav::drivers socnav::scip_emulator socnav::base_sim socnav::hal_sim)
+  LIBS socnav::drivers socnav::scip_emulator socnav::base_sim socnav::hal_sim socnav::xtion_frames)
 
 socnav_add_test(perception_tests
   SOURCES

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "socnav/drivers/xtion/frame_copy.hpp"
+
 namespace socnav::drivers::xtion {
 namespace {
 
@@ -161,30 +163,31 @@ void XtionCamera::read_device() {
 
 void XtionCamera::take_frame(int stream) {
   const openni::VideoFrameRef& f = device_->frame;
-  const int w = f.getWidth(), h = f.getHeight();
-  const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  const bool fits = w == width_ && h == height_;
   const hal::TimeNs now = clock_.now_ns();
   const openni::PixelFormat format = f.getVideoMode().getPixelFormat();
-  if (stream == 0 && fits &&
-      (format == openni::PIXEL_FORMAT_DEPTH_1_MM || format == openni::PIXEL_FORMAT_DEPTH_100_UM) &&
-      static_cast<std::size_t>(f.getDataSize()) >= pixels * 2) {
-    std::memcpy(depth_.data(), f.getData(), pixels * 2);
-    if (format == openni::PIXEL_FORMAT_DEPTH_100_UM) {
-      for (std::size_t i = 0; i < pixels; ++i)
-        depth_[i] = static_cast<std::uint16_t>(depth_[i] / 10);
-    }
-    depth_stamp_ns_ = now;
-    ++depth_frames_;
-  } else if (stream == 1 && fits && format == openni::PIXEL_FORMAT_RGB888 &&
-             static_cast<std::size_t>(f.getDataSize()) >= pixels * 3) {
-    std::memcpy(colour_.data(), f.getData(), pixels * 3);
-    colour_stamp_ns_ = now;
-    ++colour_frames_;
-  } else {
-    ++errors_;  // a frame of another size or format: not ours to guess at
+  FrameView view;
+  view.width = f.getWidth();
+  view.height = f.getHeight();
+  view.stride_bytes = f.getStrideInBytes();
+  view.layout = format == openni::PIXEL_FORMAT_DEPTH_1_MM     ? PixelLayout::kDepth1mm
+                : format == openni::PIXEL_FORMAT_DEPTH_100_UM ? PixelLayout::kDepth100um
+                : format == openni::PIXEL_FORMAT_RGB888       ? PixelLayout::kRgb888
+                                                              : PixelLayout::kOther;
+  view.data = f.getData();
+  view.data_bytes = f.getDataSize() > 0 ? static_cast<std::size_t>(f.getDataSize()) : 0;
+  const FrameCopy copied = stream == 0 ? copy_depth(view, width_, height_, depth_)
+                                       : copy_colour(view, width_, height_, colour_);
+  if (copied != FrameCopy::kCopied) {
+    ++errors_;  // a frame of another size, format or layout: not ours to guess at
     last_error_code_ = static_cast<std::int32_t>(format);
     return;
+  }
+  if (stream == 0) {
+    depth_stamp_ns_ = now;
+    ++depth_frames_;
+  } else {
+    colour_stamp_ns_ = now;
+    ++colour_frames_;
   }
   last_frame_ns_ = now;
 }
