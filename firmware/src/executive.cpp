@@ -66,8 +66,9 @@ bool Executive::run_cycle(hal::TimeNs world_now_ns, hal::TimeNs scheduled_start_
   const hal::TimeNs end_ns = clock_.now_ns();
   const hal::TimeNs elapsed_ns = end_ns - start_ns;
   const bool missed = elapsed_ns > period_ns;
-  loop_.cycle.record(to_us(elapsed_ns), to_us(hal::thread_cpu_time_ns() - cpu_start_ns), missed,
-                     cycle_allocations.allocations());
+  const hal::TimeNs cpu_ns = hal::thread_cpu_time_ns() - cpu_start_ns;
+  loop_.cycle.record(to_us(elapsed_ns), to_us(cpu_ns), missed, cycle_allocations.allocations());
+  if (missed && cpu_ns > period_ns) ++loop_.deadline_misses_on_cpu;
   loop_.heap_allocations_after_init += cycle_allocations.allocations();
   const double share = static_cast<double>(elapsed_ns) / static_cast<double>(period_ns);
   std::size_t bin = 0;

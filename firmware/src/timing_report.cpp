@@ -124,6 +124,7 @@ void write_timing_json(const Executive& e, JsonWriter& json, const PlannerReport
   json.value("period_us", e.period_us());
   json.value("cycles", loop.cycles);
   json.value("deadline_misses", loop.deadline_misses);
+  json.value("deadline_misses_on_cpu", loop.deadline_misses_on_cpu);
   json.value("slips", loop.slips);
   json.value("heap_allocations", loop.heap_allocations_after_init);
   json.begin_object("cycle");

@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
               cycles_wanted, seed, config.planner.social_max_trials);
   Marks warm, after;
   Counter32 counters[] = {{"scan sequence"}, {"odometry sequence"}, {"track id"}, {"path version"}};
-  std::uint64_t cycles = 0, runs = 0, misses = 0, heap = 0, reached = 0, contacts = 0;
+  std::uint64_t cycles = 0, runs = 0, misses = 0, cpu_misses = 0, heap = 0, reached = 0,
+                contacts = 0;
   long rss_start_kb = -1, rss_max_kb = 0, rss_end_kb = 0;
   std::uint64_t report_at = 100'000;
   while (cycles < cycles_wanted) {
@@ -155,6 +156,7 @@ int main(int argc, char** argv) {
     }
     const fw::Firmware& f = g_session.firmware();
     const std::uint64_t misses_before = f.executive().loop_stats().deadline_misses;
+    const std::uint64_t cpu_misses_before = f.executive().loop_stats().deadline_misses_on_cpu;
     Marks& marks = runs < warm_up ? warm : after;
     fw::SimRunResult result;
     g_session.start_result(result);
@@ -182,6 +184,7 @@ int main(int argc, char** argv) {
     const std::array<std::uint32_t, 4> last = counter_values();
     for (std::size_t k = 0; k < last.size(); ++k) counters[k].take(first[k], last[k], run_cycles);
     misses += f.executive().loop_stats().deadline_misses - misses_before;
+    cpu_misses += f.executive().loop_stats().deadline_misses_on_cpu - cpu_misses_before;
     reached += result.metrics.reached_goal ? 1 : 0;
     contacts += result.metrics.collisions_robot;
     cycles += run_cycles;
@@ -191,9 +194,10 @@ int main(int argc, char** argv) {
     rss_max_kb = std::max(rss_max_kb, rss);
     rss_end_kb = rss;
     if (cycles >= report_at || cycles >= cycles_wanted) {
-      std::printf("%9" PRIu64 " cycles, %5" PRIu64 " runs: misses %" PRIu64 ", heap %" PRIu64
-                  ", reached %" PRIu64 ", robot-driven contacts %" PRIu64 ", RSS %ld kB\n",
-                  cycles, runs, misses, heap, reached, contacts, rss);
+      std::printf("%9" PRIu64 " cycles, %5" PRIu64 " runs: misses %" PRIu64 " (%" PRIu64
+                  " on the loop's own CPU time), heap %" PRIu64 ", reached %" PRIu64
+                  ", robot-driven contacts %" PRIu64 ", RSS %ld kB\n",
+                  cycles, runs, misses, cpu_misses, heap, reached, contacts, rss);
       std::fflush(stdout);
       report_at += 100'000;
     }
@@ -220,6 +224,12 @@ int main(int argc, char** argv) {
                 static_cast<double>(c.most_per_cycle_x1e6) * 1e-6, c.years_to_wrap(cycle_s));
     soonest_years = std::min(soonest_years, c.years_to_wrap(cycle_s));
   }
+  const fw::StageStats& cycle = g_session.firmware().executive().loop_stats().cycle;
+  std::printf("cycle: p50 %" PRIu64 " us, p99 %" PRIu64 " us, max %" PRIu64
+              " us (wall), CPU mean "
+              "%.0f us; deadline misses %" PRIu64 ", %" PRIu64 " of them over on CPU time too\n",
+              cycle.p50_us(), cycle.p99_us(), cycle.max_us(), cycle.cpu_mean_us(), misses,
+              cpu_misses);
   std::printf("RSS: %ld kB after the warm-up, %ld kB at the end, %ld kB at most\n", rss_start_kb,
               rss_end_kb, rss_max_kb);
   const bool lists_flat = runs <= warm_up || !warm.lasting_lists_exceeded_by(after);

@@ -26,6 +26,9 @@ inline constexpr std::array<double, 7> kCycleShareBinEdges = {0.01, 0.05, 0.10, 
 struct LoopStats {
   std::uint64_t cycles = 0;
   std::uint64_t deadline_misses = 0;
+  // Of those, the cycles whose own CPU time was over the period too: the others were held off
+  // the CPU by other work on the machine.
+  std::uint64_t deadline_misses_on_cpu = 0;
   std::uint64_t slips = 0;  // cycles that started a whole period or more late (real-time pacing)
   StageStats cycle;         // whole-cycle duration
   StageStats start_jitter;  // |actual - scheduled start|, real-time pacing only
