@@ -348,13 +348,14 @@ int main(int argc, char** argv) {
       return 2;
     }
     // The ring holds the whole run, so that the recording replays from its start: the run's
-    // time limit (--cycles, the scenario's, or at most the recorder's 600 s when the limit comes
-    // from the route).
+    // time limit (--cycles, the scenario's, or the route's), at most the recorder's 600 s.
     const double period_s = config.loop.period_us * 1e-6;
+    const double straight_m = std::hypot(g_scenario.goal.x_m - g_scenario.robot_start.x_m,
+                                         g_scenario.goal.y_m - g_scenario.robot_start.y_m);
     const double run_s = max_cycles > 0 ? static_cast<double>(max_cycles) * period_s
                          : g_scenario.time_limit_ns > 0
                              ? socnav::hal::ns_to_s(g_scenario.time_limit_ns)
-                             : 600.0;
+                             : fw::route_time_limit_s(straight_m, config.robot.max_speed_mps);
     config.recorder.seconds = static_cast<std::uint32_t>(
         std::clamp(std::ceil(run_s) + 1.0, static_cast<double>(config.recorder.seconds), 600.0));
   }

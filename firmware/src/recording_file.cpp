@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <string>
 
 #include "socnav/firmware/byte_codec.hpp"
 #include "socnav/firmware/config_schema.hpp"

@@ -25,6 +25,10 @@ hal::sim::WorldSettings world_settings(const Config& config) {
   return s;
 }
 
+double route_time_limit_s(double straight_m, double max_speed_mps) {
+  return 30.0 + 3.0 * straight_m / max_speed_mps;
+}
+
 SimSession::SimSession()
     : io_{&lidar_link_,    &world_.camera(), &world_.camera(), &base_link_,
           &world_.clock(), &timing_clock_,   &command_link_},
@@ -91,7 +95,7 @@ hal::Result<hal::sim::Scenario> SimSession::scenario(const hal::sim::ScenarioTem
   if (s.time_limit_ns <= 0) {
     const double straight_m =
         std::hypot(s.goal.x_m - s.robot_start.x_m, s.goal.y_m - s.robot_start.y_m);
-    const double time_s = 30.0 + 3.0 * straight_m / settings_.robot.max_speed_mps;
+    const double time_s = route_time_limit_s(straight_m, settings_.robot.max_speed_mps);
     s.time_limit_ns = static_cast<hal::TimeNs>(time_s * 1e9);
   }
   crowd_left_out_ = 0;

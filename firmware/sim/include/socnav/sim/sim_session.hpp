@@ -153,4 +153,8 @@ class SimSession {
 // The world settings a configuration asks for.
 hal::sim::WorldSettings world_settings(const Config& config);
 
+// The time a run whose scenario sets none gets: 30 s, and a detour three times the straight line
+// from start to goal at full speed.
+double route_time_limit_s(double straight_m, double max_speed_mps);
+
 }  // namespace socnav::firmware
