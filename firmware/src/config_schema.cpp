@@ -1,6 +1,9 @@
 #include "socnav/firmware/config_schema.hpp"
 
+#include <algorithm>
+
 #include "socnav/drivers/net/ipv4.hpp"
+#include "socnav/firmware/flight_recorder.hpp"
 
 namespace socnav::firmware {
 namespace {
@@ -248,13 +251,25 @@ void visit_config(Config& c, ConfigVisitor& v) {
          "simulated CiA 402 drives over a socketpair bus; direct: the simulated base in memory");
 }
 
+std::uint64_t recorder_ring_bytes(const Config& c) {
+  const std::uint64_t cycles_per_s = std::max<std::uint64_t>(1, 1'000'000 / c.loop.period_us);
+  return std::uint64_t{c.recorder.seconds} * cycles_per_s * FlightRecorder::kMaxFrameBytes;
+}
+
 hal::FixedString<256> cross_check(const Config& c) {
   hal::FixedString<256> problem;
   std::uint64_t budgets_us = 0;
   for (const StageConfig& s : c.stages) budgets_us += s.budget_us;
+  const std::uint64_t recorder_mb = recorder_ring_bytes(c) >> 20;
   if (budgets_us > c.loop.period_us) {
     problem.format("stages: the budgets add up to %llu us, more than loop.period_us = %u",
                    static_cast<unsigned long long>(budgets_us), c.loop.period_us);
+  } else if (recorder_mb > kMaxRecorderRingMb) {
+    problem.format(
+        "recorder.seconds = %u at loop.period_us = %u needs a %llu MB ring (32 kB a "
+        "cycle): at most %llu MB",
+        c.recorder.seconds, c.loop.period_us, static_cast<unsigned long long>(recorder_mb),
+        static_cast<unsigned long long>(kMaxRecorderRingMb));
   } else if (c.planner.aware_radius_m > c.planner.non_aware_radius_m) {
     problem.format(
         "planner.social.aware_radius_m = %.2f must not exceed non_aware_radius_m = %.2f "

@@ -82,10 +82,7 @@ hal::Status Firmware::init(const Config& config) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument, "%s", problem.c_str());
   }
   config_ = config;
-  const std::size_t cycles_per_s = std::max<std::size_t>(1, 1'000'000 / config.loop.period_us);
-  const std::size_t ring_bytes =
-      std::size_t{config.recorder.seconds} * cycles_per_s * FlightRecorder::kMaxFrameBytes;
-  if (auto s = recorder_.init(ring_bytes); !s) return s;
+  if (auto s = recorder_.init(static_cast<std::size_t>(recorder_ring_bytes(config))); !s) return s;
 
   supervisor_.configure(config.supervisor);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <new>
 
 namespace socnav::firmware {
 
@@ -14,7 +15,12 @@ hal::Status FlightRecorder::init(std::size_t ring_bytes) {
                               "flight recorder: a ring of %zu bytes cannot hold one frame",
                               ring_bytes);
     }
-    ring_ = std::make_unique<std::uint8_t[]>(ring_bytes);
+    ring_.reset(new (std::nothrow) std::uint8_t[ring_bytes]());
+    if (!ring_) {
+      return hal::Error::make(hal::ErrorCode::kCapacity,
+                              "flight recorder: no memory for a ring of %zu MB (recorder.seconds)",
+                              ring_bytes >> 20);
+    }
     ring_bytes_ = ring_bytes;
   }
   head_ = tail_ = used_ = 0;

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include "socnav/firmware/config_schema.hpp"
+
 namespace socnav::firmware {
 namespace {
 
@@ -85,6 +87,18 @@ TEST(ConfigFile, ASyntaxErrorGivesTheLine) {
 TEST(ConfigFile, BudgetsMustFitThePeriod) {
   const std::string m = message_of("loop:\n  period_us: 20000\n");
   EXPECT_NE(m.find("budgets add up"), std::string::npos) << m;
+}
+
+TEST(ConfigFile, TheFlightRecordersRingMustFitASmallRobotPc) {
+  // 600 s at 10 Hz: 6,000 cycles of 32 kB, 187 MB, is allowed; at 10 ms cycles (100 Hz, with
+  // the budgets shrunk to fit) 1875 MB is not.
+  EXPECT_TRUE(load_config_text("recorder:\n  seconds: 600\n", "r.yaml"));
+  Config fast;
+  fast.loop.period_us = 10'000;
+  for (StageConfig& s : fast.stages) s.budget_us = 100;
+  fast.recorder.seconds = 600;
+  const auto problem = cross_check(fast);
+  EXPECT_NE(problem.view().find("needs a 1875 MB ring"), std::string::npos) << problem.c_str();
 }
 
 TEST(ConfigFile, TheWalkerRadiusLiesBetweenTheAwarenessRadii) {

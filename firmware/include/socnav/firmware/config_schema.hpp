@@ -29,4 +29,9 @@ void visit_config(Config& config, ConfigVisitor& visitor);
 // Checks that hold between fields (the budgets fit in the period, ...). Empty when consistent.
 hal::FixedString<256> cross_check(const Config& config);
 
+// The flight recorder's ring for a configuration: recorder.seconds at the loop's rate, 32 kB a
+// cycle; at most kMaxRecorderRingMb (a 32-bit robot PC has 2 GB in all).
+std::uint64_t recorder_ring_bytes(const Config& config);
+inline constexpr std::uint64_t kMaxRecorderRingMb = 512;
+
 }  // namespace socnav::firmware
