@@ -17,7 +17,12 @@ hal::Status RecordingWriter::start(const Firmware& firmware) {
   frames_ = std::make_unique<std::uint8_t[]>(frames_capacity_);
   stopping_ = false;
   busy_ = false;
+  ready_ = false;
   thread_ = std::thread([this] { run(); });
+  // Initialisation may wait: once the thread waits for work, only a write in progress (or its
+  // last bookkeeping) can make a hand-over find the lock taken.
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return ready_; });
   return hal::Status::success();
 }
 
@@ -38,6 +43,8 @@ bool RecordingWriter::submit(const char* path) {
 
 void RecordingWriter::run() {
   std::unique_lock<std::mutex> lock(mutex_);
+  ready_ = true;
+  idle_.notify_all();
   for (;;) {
     wake_.wait(lock, [this] { return busy_ || stopping_; });
     if (busy_) {

@@ -59,6 +59,7 @@ class RecordingWriter {
   std::condition_variable idle_;
   bool busy_ = false;  // a copy is waiting or being written: the loop leaves the buffer alone
   bool stopping_ = false;
+  bool ready_ = false;  // the thread has started and waits for work
   std::uint64_t written_ = 0;
   std::uint64_t failed_ = 0;
   std::uint64_t refused_busy_ = 0;  // the loop's thread only
