@@ -204,7 +204,7 @@ class RobotSection final : public fw::ReportSection {
 fw::RecordingWriter g_recording_writer;
 fw::RecordingTriggers g_recording_triggers;
 
-bool write_recording_file(const fw::Config& config, const char* why) {
+bool hand_over_recording(const fw::Config& config, const char* why) {
   hal::FixedString<1024> path;
   path.format("%s/socnav-%06" PRIu64 "-%s.rec", config.recorder.directory.c_str(),
               g_firmware.executive().loop_stats().cycles, why);
@@ -372,7 +372,7 @@ int main(int argc, char** argv) {
         g_recording_triggers.after_cycle(g_firmware.supervisor().active_mask(),
                                          g_firmware.operator_commands().record_requests(),
                                          g_clock.now_ns(), why) &&
-        write_recording_file(config, why.c_str())) {
+        hand_over_recording(config, why.c_str())) {
       g_recording_triggers.written(g_clock.now_ns(), why.view().starts_with("stop"));
     }
   }
@@ -387,7 +387,7 @@ int main(int argc, char** argv) {
               g_stop_requested ? " by signal" : "");
   if (recording_files) {
     g_recording_writer.wait_idle();  // a file from a late stop first
-    (void)write_recording_file(config, "exit");
+    (void)hand_over_recording(config, "exit");
     g_recording_writer.stop();
     std::printf("socnav_fw: %" PRIu64 " flight recording(s) written, %" PRIu64 " failed, %" PRIu64
                 " not written (busy, too soon or past max_files)\n",
