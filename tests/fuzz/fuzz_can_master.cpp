@@ -2,7 +2,8 @@
 // simulated CiA 402 drives (SDO replies, EMCYs, PDOs, heartbeats, NMT and error frames, well
 // formed or not, among the drives' own). Each input is 16-byte frames in Linux's can_frame
 // layout; after every four the loop runs a cycle. Invariant: whenever the master has a reason
-// to stop, it commands zero.
+// to stop, it commands zero. The bus is the port's memory link: through a socketpair, the
+// bring-up's system calls took two thirds of every run.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -24,13 +25,14 @@ constexpr hal::TimeNs kStep = 5 * hal::kNsPerMs;
 
 struct Bench {
   hal::sim::VirtualClock clock;
+  base::CanMemoryLink bus;  // outlives its ends
   base::CanPort master_end, drive_end;
   base::sim::SimulatedDriveSet drives;
   base::CanopenBase master{clock};
 
   bool bring_up() {
     const base::CanopenBaseConfig config;
-    if (!base::CanPort::open_pair(master_end, drive_end)) return false;
+    base::CanPort::open_memory_pair(bus, master_end, drive_end);
     drives.power_on(drive_end, config.nodes);
     if (!master.open(master_end, config)) return false;
     hal::TimeNs reached_ns = 0;

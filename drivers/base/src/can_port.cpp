@@ -106,13 +106,28 @@ hal::Status CanPort::open_pair(CanPort& a, CanPort& b) {
   return hal::Status::success();
 }
 
+void CanPort::open_memory_pair(CanMemoryLink& link, CanPort& a, CanPort& b) {
+  a.close();
+  b.close();
+  link.a_to_b.clear();
+  link.b_to_a.clear();
+  a.outbox_ = b.inbox_ = &link.a_to_b;
+  b.outbox_ = a.inbox_ = &link.b_to_a;
+}
+
 void CanPort::close() {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
+  inbox_ = outbox_ = nullptr;
   health_ = {};
 }
 
 bool CanPort::send(const CanFrame& frame) {
+  if (outbox_ != nullptr) {
+    if (!outbox_->full()) return outbox_->push(frame);
+    ++health_.send_drops;
+    return false;
+  }
   for (int attempt = 0; fd_ >= 0 && attempt < kSendAttempts; ++attempt) {
     const ssize_t n = ::send(fd_, &frame, sizeof frame, MSG_DONTWAIT | MSG_NOSIGNAL);
     if (n == static_cast<ssize_t>(sizeof frame)) return true;
@@ -126,15 +141,27 @@ bool CanPort::send(const CanFrame& frame) {
   return false;
 }
 
+CanPort::Read CanPort::read_one(CanFrame& frame) {
+  if (inbox_ != nullptr) return inbox_->pop(frame) ? Read::kFrame : Read::kNothing;
+  if (fd_ < 0) return Read::kNothing;
+  // MSG_TRUNC: a datagram longer than a frame reports its real size and is refused whole.
+  const ssize_t n = ::recv(fd_, &frame, sizeof frame, MSG_DONTWAIT | MSG_TRUNC);
+  if (n < 0) {
+    return (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) ? Read::kNothing
+                                                                       : Read::kError;
+  }
+  return n == static_cast<ssize_t>(sizeof frame) ? Read::kFrame : Read::kMalformed;
+}
+
 bool CanPort::receive(CanFrame& frame) {
-  for (int skipped = 0; fd_ >= 0 && skipped <= kMaxSkippedPerReceive; ++skipped) {
-    // MSG_TRUNC: a datagram longer than a frame reports its real size and is refused whole.
-    const ssize_t n = ::recv(fd_, &frame, sizeof frame, MSG_DONTWAIT | MSG_TRUNC);
-    if (n < 0) {
-      if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) ++health_.receive_errors;
+  for (int skipped = 0; skipped <= kMaxSkippedPerReceive; ++skipped) {
+    const Read read = read_one(frame);
+    if (read == Read::kNothing) return false;
+    if (read == Read::kError) {
+      ++health_.receive_errors;
       return false;
     }
-    if (n != static_cast<ssize_t>(sizeof frame) || frame.dlc > 8) {
+    if (read == Read::kMalformed || frame.dlc > 8) {
       ++health_.malformed;
       continue;
     }
@@ -148,6 +175,7 @@ bool CanPort::receive(CanFrame& frame) {
 }
 
 bool CanPort::wait_readable(hal::TimeNs timeout_ns) const {
+  if (inbox_ != nullptr) return !inbox_->empty();  // nothing else can fill it meanwhile
   if (fd_ < 0) return false;
   pollfd p{fd_, POLLIN, 0};
   const int ms =

@@ -11,9 +11,27 @@
 namespace socnav::drivers::base {
 namespace {
 
-TEST(CanPort, APairCarriesWholeFramesBothWaysWithoutBlocking) {
-  CanPort master, drive;
-  ASSERT_TRUE(CanPort::open_pair(master, drive));
+// The same behaviour through either kind of pair: the socket the simulated drives use, and the
+// memory link the fuzzer uses.
+enum class PairKind { kSocket, kMemory };
+
+class CanPortPair : public ::testing::TestWithParam<PairKind> {
+ protected:
+  void SetUp() override {
+    if (GetParam() == PairKind::kSocket) {
+      ASSERT_TRUE(CanPort::open_pair(near_, far_));
+    } else {
+      CanPort::open_memory_pair(link_, near_, far_);
+    }
+  }
+
+  CanMemoryLink link_;  // outlives the ends
+  CanPort near_, far_;
+};
+
+TEST_P(CanPortPair, APairCarriesWholeFramesBothWaysWithoutBlocking) {
+  CanPort& master = near_;
+  CanPort& drive = far_;
   CanFrame got;
   EXPECT_FALSE(master.receive(got));  // nothing yet: returns at once
   ASSERT_TRUE(master.send(sdo_write_frame(1, 0x6060, 0, 3, 1)));
@@ -31,9 +49,9 @@ TEST(CanPort, APairCarriesWholeFramesBothWaysWithoutBlocking) {
   EXPECT_EQ(got.id, 0x701u);
 }
 
-TEST(CanPort, ErrorFramesSetTheBusHealthAndAreNotHandedOn) {
-  CanPort master, bus;
-  ASSERT_TRUE(CanPort::open_pair(master, bus));
+TEST_P(CanPortPair, ErrorFramesSetTheBusHealthAndAreNotHandedOn) {
+  CanPort& master = near_;
+  CanPort& bus = far_;
   CanFrame passive;
   passive.id = kCanErrorFlag | 0x004;  // controller problem
   passive.dlc = 8;
@@ -64,9 +82,9 @@ TEST(CanPort, ErrorFramesSetTheBusHealthAndAreNotHandedOn) {
   EXPECT_FALSE(master.health().error_passive);
 }
 
-TEST(CanPort, AFrameClaimingMoreThanEightBytesIsCountedAndSkipped) {
-  CanPort master, peer;
-  ASSERT_TRUE(CanPort::open_pair(master, peer));
+TEST_P(CanPortPair, AFrameClaimingMoreThanEightBytesIsCountedAndSkipped) {
+  CanPort& master = near_;
+  CanPort& peer = far_;
   CanFrame bad_dlc = sync_frame();
   bad_dlc.dlc = 9;
   ASSERT_TRUE(peer.send(bad_dlc));
@@ -77,9 +95,9 @@ TEST(CanPort, AFrameClaimingMoreThanEightBytesIsCountedAndSkipped) {
   EXPECT_EQ(master.health().malformed, 1u);
 }
 
-TEST(CanPort, AFloodOfErrorFramesCannotHoldAReceive) {
-  CanPort master, bus;
-  ASSERT_TRUE(CanPort::open_pair(master, bus));
+TEST_P(CanPortPair, AFloodOfErrorFramesCannotHoldAReceive) {
+  CanPort& master = near_;
+  CanPort& bus = far_;
   CanFrame error;
   error.id = kCanErrorFlag | 0x004;
   error.dlc = 8;
@@ -95,6 +113,12 @@ TEST(CanPort, AFloodOfErrorFramesCannotHoldAReceive) {
             static_cast<std::uint32_t>(2 * CanPort::kMaxSkippedPerReceive));
 }
 
+INSTANTIATE_TEST_SUITE_P(BothKinds, CanPortPair,
+                         ::testing::Values(PairKind::kSocket, PairKind::kMemory),
+                         [](const ::testing::TestParamInfo<PairKind>& kind) {
+                           return kind.param == PairKind::kSocket ? "Socket" : "Memory";
+                         });
+
 TEST(CanPort, AFullTransmitQueueIsRetriedThenDroppedWithoutBlocking) {
   CanPort master, drive;  // nobody reads the drive's end
   ASSERT_TRUE(CanPort::open_pair(master, drive));
@@ -107,6 +131,24 @@ TEST(CanPort, AFullTransmitQueueIsRetriedThenDroppedWithoutBlocking) {
   CanFrame got;
   ASSERT_TRUE(drive.receive(got));  // once the far end reads, there is room again
   EXPECT_TRUE(master.send(sync_frame()));
+}
+
+TEST(CanPort, AFullMemoryLinkDropsAtOnceAndTakesFramesOnceRead) {
+  CanMemoryLink link;
+  CanPort master, drive;  // nobody reads the drive's end
+  CanPort::open_memory_pair(link, master, drive);
+  EXPECT_TRUE(master.is_open());
+  for (std::size_t k = 0; k < CanMemoryLink::kFramesEachWay; ++k)
+    ASSERT_TRUE(master.send(sync_frame()));
+  EXPECT_FALSE(master.send(sync_frame()));
+  EXPECT_EQ(master.health().send_drops, 1u);
+  EXPECT_EQ(master.health().send_retries, 0u);  // nothing drains a memory queue meanwhile
+  CanFrame got;
+  ASSERT_TRUE(drive.receive(got));
+  EXPECT_TRUE(master.send(sync_frame()));
+  master.close();
+  EXPECT_FALSE(master.is_open());
+  EXPECT_FALSE(master.send(sync_frame()));
 }
 
 TEST(CanPort, AClosedPortNeitherSendsNorReceives) {

@@ -4,12 +4,15 @@
 // kernel has no AF_CAN and for the simulated drives. Only opening differs: both are a
 // non-blocking descriptor that reads and writes whole frames. Error frames (SocketCAN's, or a
 // simulated controller's over the pair) are not handed on: they update the bus health.
+// A third kind, two ends joined in memory, serves benches that pass millions of frames (the
+// fuzzer): there a socket's two system calls a frame cost more than the CANopen code under test.
 #include <cstdint>
 #include <span>
 #include <string_view>
 
 #include "socnav/drivers/base/can_frame.hpp"
 #include "socnav/hal/result.hpp"
+#include "socnav/hal/ring_buffer.hpp"
 #include "socnav/hal/time.hpp"
 
 namespace socnav::drivers::base {
@@ -22,6 +25,16 @@ struct CanBusHealth {
   std::uint32_t send_drops = 0;    // still full after kSendAttempts, or another write error
   std::uint32_t receive_errors = 0;
   std::uint32_t malformed = 0;  // a read that was not one whole frame, or a dlc above 8
+};
+
+// The frames in flight between two ends opened with CanPort::open_memory_pair, one queue each
+// way. Its owner keeps it alive while the ends are open.
+struct CanMemoryLink {
+  // About what a socketpair's default buffer holds of 16-byte datagrams.
+  static constexpr std::size_t kFramesEachWay = 256;
+  using Queue = hal::RingBuffer<CanFrame, kFramesEachWay>;
+  Queue a_to_b;
+  Queue b_to_a;
 };
 
 class CanPort {
@@ -39,8 +52,11 @@ class CanPort {
   hal::Status open_socketcan(std::string_view interface, std::span<const std::uint32_t> ids);
   // Two connected ends, each the other's bus.
   static hal::Status open_pair(CanPort& a, CanPort& b);
+  // Two ends joined through `link`'s queues, with no descriptor. A frame sent into a full queue
+  // is dropped, as a socket's full buffer drops it.
+  static void open_memory_pair(CanMemoryLink& link, CanPort& a, CanPort& b);
   void close();
-  bool is_open() const { return fd_ >= 0; }
+  bool is_open() const { return fd_ >= 0 || inbox_ != nullptr; }
 
   // Writes `frame` without blocking; false when it was dropped (counted in health()).
   bool send(const CanFrame& frame);
@@ -58,8 +74,13 @@ class CanPort {
 
  private:
   void note_error_frame(const CanFrame& frame);
+  enum class Read { kFrame, kNothing, kMalformed, kError };
+  // One frame-sized read, from the descriptor or the memory link.
+  Read read_one(CanFrame& frame);
 
   int fd_ = -1;
+  CanMemoryLink::Queue* inbox_ = nullptr;  // memory ends only
+  CanMemoryLink::Queue* outbox_ = nullptr;
   CanBusHealth health_{};
 };
 
