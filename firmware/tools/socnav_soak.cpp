@@ -1,18 +1,20 @@
 // socnav_soak: a long run of the firmware in one process, on virtual time: runs of the paper
 // scenario and of a real map with people (depot_social), back to back, until the cycles asked for
 // (a million by default). It checks what a robot running for days needs: no deadline missed, no
-// heap in any cycle, the lists that live from cycle to cycle no fuller after the first runs than
-// in them, the search's pools (emptied each search) well within their capacity, and a resident
-// set that stays flat. It also prints how fast each 32-bit counter of the loop runs and when it
-// would wrap. It exits 1 when a check fails. A program, not a CI test: a million cycles take most
-// of an hour.
+// heap in any cycle, the lists that live from cycle to cycle empty at each run's start and their
+// run peaks not climbing from run to run, the search's pools (emptied each search) well within
+// their capacity, and a resident set that stays flat. It also prints how fast each 32-bit counter
+// of the loop runs and when it would wrap. It exits 1 when a check fails. A program, not a CI test:
+// a million cycles take most of an hour.
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "cli.hpp"
 #include "socnav/firmware/config_file.hpp"
@@ -31,7 +33,7 @@ constexpr CliOption kOptions[] = {
     {"cycles", "N", "cycles in all (default 1000000)"},
     {"config", "FILE", "configuration (default: the defaults with planner.social.max_trials 50)"},
     {"seed", "S", "first run's seed (default 1)"},
-    {"warm-up", "N", "runs after which the pools' marks must not grow (default 20)"},
+    {"warm-up", "N", "runs before the lasting lists' peaks are compared (default 20)"},
 };
 
 // What the pools and lists of the loop hold at most, over a stretch of cycles.
@@ -50,17 +52,60 @@ struct Marks {
     belief_people = std::max(belief_people, d.people);
     recorder_frame_bytes = std::max(recorder_frame_bytes, f.recorder().largest_frame_bytes());
   }
-  // Whether a list that lives from cycle to cycle is fuller in `later` than here. (The search's
-  // pools are emptied by every search: their marks grow with rarer situations, not with time.)
-  bool lasting_lists_exceeded_by(const Marks& later) const {
-    return later.tracks > tracks || later.belief_people > belief_people ||
-           later.recorder_frame_bytes > recorder_frame_bytes;
-  }
   void print(const char* label) const {
     std::printf(
         "  %-10s vnodes %6u  qnodes %6u  tree particles %7u  tracks %2u  belief people %u  "
         "recorder frame %zu B\n",
         label, vnodes, qnodes, tree_particles, tracks, belief_people, recorder_frame_bytes);
+  }
+};
+
+// One lasting list's peak in each run after the warm-up. The firmware empties these lists at each
+// run's start, so a leak shows as peaks that climb from run to run. The mark over all runs climbs
+// too, but only as rarer crowds come by (a seventh track for a denser crowd), which is load: the
+// later half's mean peak is compared with the earlier half's instead.
+struct PeakTrend {
+  const char* name;
+  std::vector<double> peaks;
+
+  struct Halves {
+    double earlier = 0, later = 0, standard_error = 0;
+  };
+  Halves halves() const {
+    const std::size_t half = peaks.size() / 2;
+    const auto mean_var = [this](std::size_t from, std::size_t to, double& var) {
+      double sum = 0, sum2 = 0;
+      for (std::size_t k = from; k < to; ++k) sum += peaks[k], sum2 += peaks[k] * peaks[k];
+      const double n = static_cast<double>(to - from), mean = sum / n;
+      var = n > 1 ? std::max(0.0, (sum2 - n * mean * mean) / (n - 1)) : 0.0;
+      return mean;
+    };
+    Halves h;
+    double var_a = 0, var_b = 0;
+    h.earlier = mean_var(0, half, var_a);
+    h.later = mean_var(half, peaks.size(), var_b);
+    h.standard_error = std::sqrt(var_a / static_cast<double>(half) +
+                                 var_b / static_cast<double>(peaks.size() - half));
+    return h;
+  }
+  // Too few runs to tell (under 10 after the warm-up) counts as not climbing.
+  bool judged() const { return peaks.size() >= 10; }
+  // Climbing: the later half's mean above the earlier half's by more than three standard errors
+  // of the difference (and by anything at all when every run peaked alike).
+  bool climbs() const {
+    if (!judged()) return false;
+    const Halves h = halves();
+    return h.later > h.earlier + std::max(3.0 * h.standard_error, 1e-9);
+  }
+  void print() const {
+    if (!judged()) {
+      std::printf("  %-16s %zu runs after the warm-up: too few to compare\n", name, peaks.size());
+      return;
+    }
+    const Halves h = halves();
+    std::printf(
+        "  %-16s mean run peak %.2f in the earlier half, %.2f in the later (+/- %.2f): %s\n", name,
+        h.earlier, h.later, h.standard_error, climbs() ? "CLIMBS" : "level");
   }
 };
 
@@ -130,6 +175,8 @@ int main(int argc, char** argv) {
               ", planner.social.max_trials %u\n",
               cycles_wanted, seed, config.planner.social_max_trials);
   Marks warm, after;
+  PeakTrend trends[] = {{"tracks", {}}, {"belief people", {}}, {"recorder frame B", {}}};
+  std::uint64_t runs_not_emptied = 0;  // a lasting list not empty at a run's start
   Counter32 counters[] = {{"scan sequence"}, {"odometry sequence"}, {"track id"}, {"path version"}};
   std::uint64_t cycles = 0, runs = 0, misses = 0, cpu_misses = 0, heap = 0, reached = 0,
                 contacts = 0;
@@ -155,9 +202,11 @@ int main(int argc, char** argv) {
       return 2;
     }
     const fw::Firmware& f = g_session.firmware();
+    if (!f.people().tracker().tracks().empty()) ++runs_not_emptied;
     const std::uint64_t misses_before = f.executive().loop_stats().deadline_misses;
     const std::uint64_t cpu_misses_before = f.executive().loop_stats().deadline_misses_on_cpu;
     Marks& marks = runs < warm_up ? warm : after;
+    Marks run_marks;
     fw::SimRunResult result;
     g_session.start_result(result);
     const std::uint64_t limit = static_cast<std::uint64_t>(scenario.value().time_limit_ns /
@@ -175,12 +224,18 @@ int main(int argc, char** argv) {
              !g_session.world().stats().reached_goal) {
         g_session.run_cycle(result);
         marks.take(f);
+        run_marks.take(f);
         if (run_cycles == 0) first = counter_values();
         ++run_cycles;
       }
       heap += in_cycles.allocations();
     }
     g_session.finish_result(result);
+    if (runs >= warm_up) {
+      trends[0].peaks.push_back(run_marks.tracks);
+      trends[1].peaks.push_back(run_marks.belief_people);
+      trends[2].peaks.push_back(static_cast<double>(run_marks.recorder_frame_bytes));
+    }
     const std::array<std::uint32_t, 4> last = counter_values();
     for (std::size_t k = 0; k < last.size(); ++k) counters[k].take(first[k], last[k], run_cycles);
     misses += f.executive().loop_stats().deadline_misses - misses_before;
@@ -212,6 +267,9 @@ int main(int argc, char** argv) {
       g_session.firmware().social_planner().config().max_tree_particles,
       socnav::perception::PersonTracker::kMaxTracks, socnav::planner::PeopleBelief::kMaxPeople,
       fw::FlightRecorder::kMaxFrameBytes);
+  std::printf("lasting lists: %" PRIu64 " runs began with tracks left over; each run's peak:\n",
+              runs_not_emptied);
+  for (const PeakTrend& t : trends) t.print();
   // The loop compares each of these for equality only (a new scan, odometry, track or path),
   // never for order: a wrap passes unnoticed.
   std::printf(
@@ -232,7 +290,9 @@ int main(int argc, char** argv) {
               cpu_misses);
   std::printf("RSS: %ld kB after the warm-up, %ld kB at the end, %ld kB at most\n", rss_start_kb,
               rss_end_kb, rss_max_kb);
-  const bool lists_flat = runs <= warm_up || !warm.lasting_lists_exceeded_by(after);
+  const bool lists_flat =
+      runs_not_emptied == 0 && std::none_of(std::begin(trends), std::end(trends),
+                                            [](const PeakTrend& t) { return t.climbs(); });
   const std::uint32_t vnodes_capacity = g_session.firmware().social_planner().config().max_vnodes;
   const std::uint32_t particles_capacity =
       g_session.firmware().social_planner().config().max_tree_particles;
@@ -242,12 +302,12 @@ int main(int argc, char** argv) {
       2 * std::max(warm.tree_particles, after.tree_particles) <= particles_capacity;
   const bool rss_flat = rss_end_kb <= rss_start_kb + 1024;  // within a megabyte
   const bool ok = misses == 0 && heap == 0 && lists_flat && pools_roomy && rss_flat;
-  std::printf("socnav_soak: %s: %" PRIu64 " cycles, %" PRIu64 " runs, misses %" PRIu64
-              ", heap %" PRIu64
-              ", lasting lists %s, search pools %s, RSS %s; the first 32-bit counter wraps in %.1f "
-              "years\n",
-              ok ? "passed" : "FAILED", cycles, runs, misses, heap, lists_flat ? "flat" : "GREW",
-              pools_roomy ? "within half their capacity" : "past half their capacity",
-              rss_flat ? "flat" : "GREW", soonest_years);
+  std::printf(
+      "socnav_soak: %s: %" PRIu64 " cycles, %" PRIu64 " runs, misses %" PRIu64 ", heap %" PRIu64
+      ", lasting lists %s, search pools %s, RSS %s; the first 32-bit counter wraps in %.1f "
+      "years\n",
+      ok ? "passed" : "FAILED", cycles, runs, misses, heap, lists_flat ? "level" : "CLIMBING",
+      pools_roomy ? "within half their capacity" : "past half their capacity",
+      rss_flat ? "flat" : "GREW", soonest_years);
   return ok ? 0 : 1;
 }
