@@ -318,10 +318,12 @@ int main(int argc, char** argv) {
     }
   }
   const fw::ConfigText map = beside_config(config_path, config.map.yaml);
-  if (auto map_loaded = g_firmware.navigation().load_map_file(map.c_str()); !map_loaded) {
+  auto map_loaded = g_firmware.navigation().load_map_file(map.c_str());
+  if (!map_loaded) {
     std::fprintf(stderr, "socnav_fw: map.yaml: %s\n", map_loaded.error().message.c_str());
     return kExitConfig;
   }
+  std::printf("socnav_fw: map %s\n", socnav::planner::describe_map(map_loaded.value()).c_str());
   if (auto free =
           g_firmware.navigation().check_free(config.map.initial_x_m, config.map.initial_y_m);
       !free) {

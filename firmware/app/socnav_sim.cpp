@@ -191,9 +191,10 @@ int run_batch(const fw::Config& config, const Batch& batch, fw::PlannerReport& p
       return 2;
     }
     const auto& grid = g_session.firmware().navigation().grid();
-    std::printf("map %s: %s, %ux%u planning cells of %.2f m%s\n", path,
-                loaded.value().image_path.c_str(), grid.width(), grid.height(), grid.resolution_m(),
-                loaded.value().image_path_rewritten ? " (image found beside the YAML)" : "");
+    std::printf("map %s%s\n  %s\n  %ux%u planning cells of %.2f m\n", path,
+                loaded.value().image_path_rewritten ? " (image found beside the YAML)" : "",
+                socnav::planner::describe_map(loaded.value()).c_str(), grid.width(), grid.height(),
+                grid.resolution_m());
   }
   if (batch.print_rows) {
     std::printf("%5s %9s %-4s %7s %10s %6s %7s %8s %9s\n", "seed", "aware", "goal", "cycles",

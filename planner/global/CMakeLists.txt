@@ -2,6 +2,7 @@
 # planning grid and its regions, the MDP global planner, the clamped cubic spline, the local-window
 # replan of Avoid, the pure-pursuit follower, and Navigation, which composes them for a goal.
 socnav_add_library(planner_global
+  src/distance_field.cpp
   src/grid_path.cpp
   src/grid_regions.cpp
   src/local_replanner.cpp

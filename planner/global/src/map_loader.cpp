@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -14,6 +15,9 @@
 
 namespace socnav::planner {
 namespace {
+
+// The grey map_saver writes for unknown space (p = 50/255).
+constexpr std::uint32_t kUnknownGrey = 205;
 
 using hal::Error;
 using hal::ErrorCode;
@@ -128,9 +132,25 @@ hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& opt
   }
   std::vector<std::uint8_t> states(std::size_t{pgm.width} * pgm.height);
   classify_pixels(m, pgm.max_value, pgm.pixels.data(), pgm.width, pgm.height, states.data());
-  for (std::uint8_t s : states) {
+  loaded.width = pgm.width;
+  loaded.height = pgm.height;
+  // classify_pixels flips the rows (row 0 at the bottom): count by index, which needs no order.
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const std::uint8_t s = states[k];
     loaded.occupied_pixels += s == static_cast<std::uint8_t>(PixelState::kOccupied) ? 1 : 0;
     loaded.unknown_pixels += s == static_cast<std::uint8_t>(PixelState::kUnknown) ? 1 : 0;
+  }
+  if (pgm.max_value == 255 && m.mode != MapMode::kRaw) {
+    for (std::uint32_t row = 0; row < pgm.height; ++row) {
+      const std::size_t bottom_up = std::size_t{pgm.height - 1 - row} * pgm.width;
+      for (std::uint32_t i = 0; i < pgm.width; ++i) {
+        loaded.unknown_grey_read_free +=
+            pgm.pixels[std::size_t{row} * pgm.width + i] == kUnknownGrey &&
+                    states[bottom_up + i] == static_cast<std::uint8_t>(PixelState::kFree)
+                ? 1
+                : 0;
+      }
+    }
   }
   if (hal::Status s =
           map.assign(pgm.width, pgm.height, m.resolution_m, m.origin_x_m, m.origin_y_m, states);
@@ -140,6 +160,27 @@ hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& opt
   map.inflate(options.robot_radius_m);
   if (hal::Status s = grid.build(map, options.planning_resolution_m); !s) return s.error();
   return loaded;
+}
+
+hal::FixedString<1024> describe_map(const LoadedMap& loaded) {
+  const double pixels = static_cast<double>(loaded.width) * loaded.height;
+  const double occupied = 100.0 * loaded.occupied_pixels / pixels;
+  const double unknown = 100.0 * loaded.unknown_pixels / pixels;
+  const double r = loaded.metadata.resolution_m;
+  hal::FixedString<1024> line;
+  char warning[256] = "";
+  if (loaded.unknown_grey_read_free > 0) {
+    std::snprintf(warning, sizeof warning,
+                  "; warning: %u pixels of the unknown grey %u read as free (free_thresh %g is "
+                  "above 50/255), so unknown space is planned through",
+                  loaded.unknown_grey_read_free, kUnknownGrey, loaded.metadata.free_thresh);
+  }
+  line.format(
+      "%s: %ux%u pixels of %.3f m (%.1f x %.1f m): %.1f %% free, %.1f %% occupied, %.1f %% "
+      "unknown%s",
+      loaded.image_path.c_str(), loaded.width, loaded.height, r, loaded.width * r,
+      loaded.height * r, 100.0 - occupied - unknown, occupied, unknown, warning);
+  return line;
 }
 
 }  // namespace socnav::planner

@@ -2,51 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <vector>
 
+#include "socnav/planner/distance_field.hpp"
+
 namespace socnav::planner {
-namespace {
-
-// "No obstacle in this line": large enough to lose against any real distance, finite so that the
-// envelope arithmetic below stays defined.
-constexpr double kFar = 1e18;
-
-// One-dimensional squared distance transform of a sampled function (Felzenszwalb & Huttenlocher,
-// "Distance Transforms of Sampled Functions", 2012): d[p] = min_q (p - q)^2 + f[q], by the lower
-// envelope of the parabolas rooted at each q.
-void distance_transform_1d(const std::vector<double>& f, std::vector<double>& d,
-                           std::vector<int>& v, std::vector<double>& z) {
-  const int n = static_cast<int>(f.size());
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const auto intersection = [&](int q, int r) {
-    return ((f[q] + 1.0 * q * q) - (f[r] + 1.0 * r * r)) / (2.0 * q - 2.0 * r);
-  };
-  int k = 0;
-  v[0] = 0;
-  z[0] = -kInf;
-  z[1] = kInf;
-  for (int q = 1; q < n; ++q) {
-    double s = intersection(q, v[k]);
-    while (k > 0 && s <= z[k]) {
-      --k;
-      s = intersection(q, v[k]);
-    }
-    ++k;
-    v[k] = q;
-    z[k] = s;
-    z[k + 1] = kInf;
-  }
-  k = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[k + 1] < q) ++k;
-    const double dq = q - v[k];
-    d[q] = dq * dq + f[v[k]];
-  }
-}
-
-}  // namespace
 
 hal::Status ObstacleMap::assign(std::uint32_t width, std::uint32_t height, double resolution_m,
                                 double origin_x_m, double origin_y_m,
@@ -80,30 +41,30 @@ void ObstacleMap::inflate(double radius_m) {
   inflation_radius_m_ = radius_m;
   const std::size_t w = width_, h = height_;
   std::vector<double> grid(w * h);
-  for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & kStateMask) != 0 ? 0.0 : kFar;
-
-  const std::size_t n = std::max(w, h);
-  std::vector<double> f, d, z(n + 1);
-  std::vector<int> v(n);
-  // The squared distance separates: transform every column, then every row. A line is `length`
-  // values `step` apart, the lines `stride` apart.
-  const auto transform_lines = [&](std::size_t lines, std::size_t length, std::size_t stride,
-                                   std::size_t step) {
-    f.resize(length);
-    d.resize(length);
-    for (std::size_t line = 0; line < lines; ++line) {
-      for (std::size_t k = 0; k < length; ++k) f[k] = grid[line * stride + k * step];
-      distance_transform_1d(f, d, v, z);
-      for (std::size_t k = 0; k < length; ++k) grid[line * stride + k * step] = d[k];
-    }
-  };
-  transform_lines(w, h, 1, w);
-  transform_lines(h, w, w, 1);
+  for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & kStateMask) != 0 ? 0.0 : kNoSeed;
+  squared_distance_transform(w, h, grid);
   const double reach_px = radius_m / resolution_m_ + std::numbers::sqrt2 / 2.0;
   const double reach2 = reach_px * reach_px;
   for (std::size_t k = 0; k < w * h; ++k) {
     pixels_[k] = static_cast<std::uint8_t>((pixels_[k] & kStateMask) |
                                            (grid[k] <= reach2 ? kInflatedBit : 0));
+  }
+}
+
+void ObstacleMap::clearance_m(std::vector<float>& out) const {
+  const std::size_t w = width_, h = height_;
+  std::vector<double> grid(w * h);
+  for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & kStateMask) != 0 ? 0.0 : kNoSeed;
+  squared_distance_transform(w, h, grid);
+  out.resize(w * h);
+  for (std::size_t j = 0; j < h; ++j) {
+    for (std::size_t i = 0; i < w; ++i) {
+      // The outside is an obstacle too: the nearest pixel past the edge.
+      const double edge =
+          static_cast<double>(std::min(std::min(i + 1, w - i), std::min(j + 1, h - j)));
+      const double d = std::min(std::sqrt(grid[j * w + i]), edge);
+      out[j * w + i] = static_cast<float>(d * resolution_m_);
+    }
   }
 }
 

@@ -75,6 +75,33 @@ TEST(MapLoader, SaysWhatIsWrongWithABrokenMap) {
             std::string::npos);
 }
 
+TEST(MapLoader, DescribesTheMapsSharesAndWarnsWhenUnknownGreyIsReadFree) {
+  // 4 x 2: a row of black, white, unknown grey, white over a row of four whites.
+  write_temp("shares.pgm", std::string("P5 4 2 255\n") + std::string("\x00\xfe\xcd\xfe", 4) +
+                               std::string(4, '\xfe'));
+  const std::string head =
+      "image: shares.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 0\n"
+      "occupied_thresh: 0.65\n";
+  Loaded l;
+  auto strict = load_map(write_temp("shares.yaml", head + "free_thresh: 0.196\n").c_str(),
+                         MapLoadOptions{.planning_resolution_m = 1.0}, *l.map, *l.grid);
+  ASSERT_TRUE(strict) << strict.error().message.c_str();
+  EXPECT_EQ(strict.value().width, 4u);
+  EXPECT_EQ(strict.value().unknown_grey_read_free, 0u);
+  const std::string line(describe_map(strict.value()).view());
+  EXPECT_NE(line.find("4x2 pixels of 0.500 m (2.0 x 1.0 m): 75.0 % free, 12.5 % occupied, 12.5 % "
+                      "unknown"),
+            std::string::npos)
+      << line;
+  EXPECT_EQ(line.find("warning"), std::string::npos);
+  auto loose = load_map(write_temp("shares_loose.yaml", head + "free_thresh: 0.25\n").c_str(),
+                        MapLoadOptions{.planning_resolution_m = 1.0}, *l.map, *l.grid);
+  ASSERT_TRUE(loose);
+  EXPECT_EQ(loose.value().unknown_grey_read_free, 1u);
+  EXPECT_NE(std::string(describe_map(loose.value()).view()).find("1 pixels of the unknown grey"),
+            std::string::npos);
+}
+
 TEST(MapLoader, ClassifiesPixelsAsMapServerDoes) {
   MapMetadata m;
   const std::uint16_t pixels[] = {0, 254, 205, 100};  // one row

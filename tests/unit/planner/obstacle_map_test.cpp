@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -34,6 +35,30 @@ TEST(ObstacleMap, InflationMatchesABruteForceDistance) {
     }
   }
   EXPECT_TRUE(map->blocked_at(0.5, 2.5));  // outside the map
+}
+
+TEST(ObstacleMap, ClearanceIsTheDistanceToTheNearestObstacleOrTheEdge) {
+  constexpr std::uint32_t kW = 37, kH = 29;
+  constexpr double kRes = 0.1;
+  hal::Random rng(9);
+  std::vector<std::uint8_t> states(kW * kH, 0);
+  for (auto& s : states) s = rng.bernoulli(0.004) ? 1 : 0;
+  states[20 * kW + 5] = 2;
+  auto map = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(map->assign(kW, kH, kRes, 0.0, 0.0, states));
+  std::vector<float> clearance;
+  map->clearance_m(clearance);
+  ASSERT_EQ(clearance.size(), std::size_t{kW} * kH);
+  for (std::uint32_t j = 0; j < kH; ++j) {
+    for (std::uint32_t i = 0; i < kW; ++i) {
+      double nearest = std::min({i + 1.0, j + 1.0, double(kW - i), double(kH - j)});
+      for (std::uint32_t q = 0; q < kW * kH; ++q) {
+        if (states[q] != 0)
+          nearest = std::min(nearest, std::hypot(double(q % kW) - i, double(q / kW) - j));
+      }
+      ASSERT_NEAR(clearance[j * kW + i], nearest * kRes, 1e-5) << i << "," << j;
+    }
+  }
 }
 
 TEST(ObstacleMap, SegmentsAreCheckedAlongTheirLength) {

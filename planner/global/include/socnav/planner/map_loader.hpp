@@ -22,9 +22,19 @@ struct LoadedMap {
   MapMetadata metadata;
   hal::FixedString<512> image_path;   // the file actually read
   bool image_path_rewritten = false;  // the YAML's path did not exist; the file beside it was read
+  std::uint32_t width = 0;            // pixels
+  std::uint32_t height = 0;
   std::uint32_t occupied_pixels = 0;
   std::uint32_t unknown_pixels = 0;
+  // Pixels of 205, the grey map_saver writes for unknown space, that the thresholds made free
+  // (map_server's rule when free_thresh is above 50/255): the map's unknown space is then
+  // planned through.
+  std::uint32_t unknown_grey_read_free = 0;
 };
+
+// The map for its user in one line: the image, its size in pixels and metres, and its shares of
+// free, occupied and unknown pixels; then a warning when unknown grey was read as free.
+hal::FixedString<1024> describe_map(const LoadedMap& loaded);
 
 // Pixel states of a map_server image by its metadata (map_server's rules: p = (255 - v) / 255,
 // or v / 255 when negate; p > occupied_thresh occupied, p < free_thresh free; in between unknown

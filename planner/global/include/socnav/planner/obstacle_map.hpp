@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "socnav/hal/result.hpp"
 
@@ -24,6 +25,10 @@ class ObstacleMap {
   // pixel's extent is covered) of an occupied or unknown pixel. Exact Euclidean distance transform
   // (Felzenszwalb & Huttenlocher 2012); initialisation only: it uses heap scratch space.
   void inflate(double radius_m);
+  // Each pixel's clearance: the distance in metres from its centre to the centre of the nearest
+  // occupied or unknown pixel, or of the nearest pixel past the map's edge; row 0 at the bottom.
+  // Initialisation and tools only: it uses the heap.
+  void clearance_m(std::vector<float>& out) const;
 
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }
