@@ -6,7 +6,7 @@ target_link_libraries(socnav_scan_file PUBLIC socnav::hal PRIVATE socnav_loop_op
 target_include_directories(socnav_scan_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 foreach(tool despot_bench fault_table laser_eval leg_train trajectory_eval scip_probe scip_emulator
-             socnav_soak)
+             socnav_soak map_routes)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE socnav::sim_session socnav_cli socnav_scan_file
                         socnav_loop_options)
