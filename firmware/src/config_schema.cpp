@@ -182,6 +182,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.f64("map.initial_pose.y_m", c.map.initial_y_m, -1e5, 1e5, "where the robot starts, in the map");
   v.f64("map.initial_pose.yaw_rad", c.map.initial_yaw_rad, -3.1416, 3.1416,
         "the robot's heading at the start, in the map");
+  v.u32("map.speck_max_pixels", c.map.speck_max_pixels, 0, 10'000,
+        "occupied or unknown specks of at most this many pixels, free all round, are not "
+        "planned round (the lidar's protective field still stops for them); 0: none");
 
   v.text("command.address", c.command.address,
          "IPv4 address the command channel (UDP) binds to; other than loopback it needs a secret");

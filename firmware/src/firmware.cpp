@@ -13,6 +13,7 @@ planner::NavigationOptions navigation_options(const Config& config) {
   o.replan_window_cells = static_cast<std::int32_t>(config.planner.replan_window_cells);
   o.map.planning_resolution_m = config.planner.resolution_m;
   o.map.robot_radius_m = config.robot.radius_m;
+  o.map.speck_max_pixels = config.map.speck_max_pixels;
   o.mdp.slip_probability = config.planner.slip_probability;
   o.smoothing.step_m = config.planner.path_step_m;
   o.follower.lookahead_m = config.controller.lookahead_m;

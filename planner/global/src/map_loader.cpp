@@ -157,7 +157,10 @@ hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& opt
       !s) {
     return s.error();
   }
-  map.inflate(options.robot_radius_m);
+  map.inflate(options.robot_radius_m, options.speck_max_pixels);
+  loaded.speck_max_pixels = options.speck_max_pixels;
+  loaded.specks = map.specks();
+  loaded.speck_pixels = map.speck_pixels();
   if (hal::Status s = grid.build(map, options.planning_resolution_m); !s) return s.error();
   return loaded;
 }
@@ -175,11 +178,17 @@ hal::FixedString<1024> describe_map(const LoadedMap& loaded) {
                   "above 50/255), so unknown space is planned through",
                   loaded.unknown_grey_read_free, kUnknownGrey, loaded.metadata.free_thresh);
   }
+  char specks[128] = "";
+  if (loaded.speck_max_pixels > 0) {
+    std::snprintf(specks, sizeof specks,
+                  "; %u specks of up to %u pixels (%u in all) not planned round", loaded.specks,
+                  loaded.speck_max_pixels, loaded.speck_pixels);
+  }
   line.format(
       "%s: %ux%u pixels of %.3f m (%.1f x %.1f m): %.1f %% free, %.1f %% occupied, %.1f %% "
-      "unknown%s",
+      "unknown%s%s",
       loaded.image_path.c_str(), loaded.width, loaded.height, r, loaded.width * r,
-      loaded.height * r, 100.0 - occupied - unknown, occupied, unknown, warning);
+      loaded.height * r, 100.0 - occupied - unknown, occupied, unknown, specks, warning);
   return line;
 }
 

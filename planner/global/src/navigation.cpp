@@ -78,7 +78,7 @@ hal::Status Navigation::set_map(std::uint32_t width, std::uint32_t height, doubl
   state_ = NavigationState::kNoMap;
   hal::Status assigned = map_.assign(width, height, resolution_m, origin_x_m, origin_y_m, states);
   if (!assigned) return assigned;
-  map_.inflate(options_.map.robot_radius_m);
+  map_.inflate(options_.map.robot_radius_m, options_.map.speck_max_pixels);
   hal::Status built = grid_.build(map_, options_.map.planning_resolution_m);
   if (!built) return built;
   regions_.label(grid_);

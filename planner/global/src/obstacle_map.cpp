@@ -37,11 +37,53 @@ hal::Status ObstacleMap::assign(std::uint32_t width, std::uint32_t height, doubl
   return hal::Status::success();
 }
 
-void ObstacleMap::inflate(double radius_m) {
+std::vector<bool> ObstacleMap::find_specks(std::uint32_t max_pixels) {
+  const std::size_t w = width_, h = height_;
+  std::vector<bool> speck(w * h, false);
+  speck_pixels_ = specks_ = 0;
+  if (max_pixels == 0) return speck;
+  std::vector<bool> seen(w * h, false);
+  std::vector<std::size_t> group, stack;
+  for (std::size_t seed = 0; seed < w * h; ++seed) {
+    if ((pixels_[seed] & kStateMask) == 0 || seen[seed]) continue;
+    // The whole group, walked with an explicit stack; judged once it is known to be small.
+    group.clear();
+    stack.assign(1, seed);
+    seen[seed] = true;
+    while (!stack.empty()) {
+      const std::size_t k = stack.back();
+      stack.pop_back();
+      group.push_back(k);
+      const std::size_t i = k % w, j = k / w;
+      for (std::size_t nj = j > 0 ? j - 1 : 0; nj <= std::min(j + 1, h - 1); ++nj) {
+        for (std::size_t ni = i > 0 ? i - 1 : 0; ni <= std::min(i + 1, w - 1); ++ni) {
+          const std::size_t n = nj * w + ni;
+          if ((pixels_[n] & kStateMask) != 0 && !seen[n]) {
+            seen[n] = true;
+            stack.push_back(n);
+          }
+        }
+      }
+    }
+    // A group touching the map's edge joins the outside, which is an obstacle: never a speck.
+    const bool on_edge = std::any_of(group.begin(), group.end(), [&](std::size_t k) {
+      return k % w == 0 || k % w == w - 1 || k / w == 0 || k / w == h - 1;
+    });
+    if (group.size() > max_pixels || on_edge) continue;
+    for (std::size_t k : group) speck[k] = true;
+    speck_pixels_ += static_cast<std::uint32_t>(group.size());
+    ++specks_;
+  }
+  return speck;
+}
+
+void ObstacleMap::inflate(double radius_m, std::uint32_t speck_max_pixels) {
   inflation_radius_m_ = radius_m;
   const std::size_t w = width_, h = height_;
+  const std::vector<bool> speck = find_specks(speck_max_pixels);
   std::vector<double> grid(w * h);
-  for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & kStateMask) != 0 ? 0.0 : kNoSeed;
+  for (std::size_t k = 0; k < w * h; ++k)
+    grid[k] = (pixels_[k] & kStateMask) != 0 && !speck[k] ? 0.0 : kNoSeed;
   squared_distance_transform(w, h, grid);
   const double reach_px = radius_m / resolution_m_ + std::numbers::sqrt2 / 2.0;
   const double reach2 = reach_px * reach_px;

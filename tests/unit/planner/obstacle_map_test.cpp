@@ -61,6 +61,30 @@ TEST(ObstacleMap, ClearanceIsTheDistanceToTheNearestObstacleOrTheEdge) {
   }
 }
 
+TEST(ObstacleMap, SpecksAreNotInflatedButStayInTheMap) {
+  std::vector<std::uint8_t> states(30 * 20, 0);
+  states[10 * 30 + 10] = 1;                                        // a lone pixel
+  states[5 * 30 + 20] = states[5 * 30 + 21] = 2;                   // two unknown side by side
+  for (std::uint32_t j = 0; j < 20; ++j) states[j * 30 + 29] = 1;  // a wall on the edge
+  states[15 * 30 + 28] = 1;  // a pixel on the wall: part of it
+  auto map = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(map->assign(30, 20, 0.1, 0.0, 0.0, states));
+  map->inflate(0.2);
+  EXPECT_TRUE(map->blocked_at(1.05, 1.05));
+  EXPECT_EQ(map->specks(), 0u);
+  map->inflate(0.2, 1);
+  EXPECT_FALSE(map->blocked_at(1.05, 1.05));  // the lone pixel is passed
+  EXPECT_TRUE(map->blocked_at(2.05, 0.55));   // the pair is larger than one pixel
+  EXPECT_EQ(map->specks(), 1u);
+  map->inflate(0.2, 4);
+  EXPECT_FALSE(map->blocked_at(2.05, 0.55));
+  EXPECT_TRUE(map->blocked_at(2.85, 1.55));  // the wall, touching the edge, is never a speck
+  EXPECT_EQ(map->specks(), 2u);
+  EXPECT_EQ(map->speck_pixels(), 3u);
+  EXPECT_EQ(map->state(10, 10), PixelState::kOccupied);  // still in the map's pixels
+  EXPECT_TRUE(map->obstacle_near(1.05, 1.05, 0.05));
+}
+
 TEST(ObstacleMap, SegmentsAreCheckedAlongTheirLength) {
   std::vector<std::uint8_t> states(20 * 20, 0);
   states[10 * 20 + 10] = 1;

@@ -189,6 +189,9 @@ struct MapConfig {
   double initial_x_m = 0.0;
   double initial_y_m = 0.0;
   double initial_yaw_rad = 0.0;
+  // Groups of occupied or unknown pixels this small, free all round, are map noise to the
+  // planner (never to the protective field, which sees the lidar).
+  std::uint32_t speck_max_pixels = 4;
 };
 
 // The operator's command and telemetry channel (UDP, one JSON line a datagram).

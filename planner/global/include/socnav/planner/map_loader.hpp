@@ -16,6 +16,7 @@ namespace socnav::planner {
 struct MapLoadOptions {
   double planning_resolution_m = 0.75;  // the paper's cell: the robot fits in one
   double robot_radius_m = hal::hsr::kBaseRadiusM;
+  std::uint32_t speck_max_pixels = 0;  // see ObstacleMap::inflate
 };
 
 struct LoadedMap {
@@ -30,6 +31,10 @@ struct LoadedMap {
   // (map_server's rule when free_thresh is above 50/255): the map's unknown space is then
   // planned through.
   std::uint32_t unknown_grey_read_free = 0;
+  // The specks not planned round (MapLoadOptions::speck_max_pixels) and their pixels.
+  std::uint32_t speck_max_pixels = 0;
+  std::uint32_t specks = 0;
+  std::uint32_t speck_pixels = 0;
 };
 
 // The map for its user in one line: the image, its size in pixels and metres, and its shares of

@@ -24,7 +24,14 @@ class ObstacleMap {
   // Marks every pixel whose centre lies within radius_m (plus half a pixel diagonal, so that the
   // pixel's extent is covered) of an occupied or unknown pixel. Exact Euclidean distance transform
   // (Felzenszwalb & Huttenlocher 2012); initialisation only: it uses heap scratch space.
-  void inflate(double radius_m);
+  // Specks, 8-connected groups of occupied or unknown pixels of at most `speck_max_pixels`
+  // surrounded by free space, are not inflated: a SLAM map's single-pixel noise would otherwise
+  // close corridors to the planner. They stay in state(), so obstacle_near and everything that
+  // reads the map's pixels still sees them; only blocked_at and segment_clear pass them.
+  void inflate(double radius_m, std::uint32_t speck_max_pixels = 0);
+  // Pixels the last inflate() passed over as specks, and the specks they formed.
+  std::uint32_t speck_pixels() const { return speck_pixels_; }
+  std::uint32_t specks() const { return specks_; }
   // Each pixel's clearance: the distance in metres from its centre to the centre of the nearest
   // occupied or unknown pixel, or of the nearest pixel past the map's edge; row 0 at the bottom.
   // Initialisation and tools only: it uses the heap.
@@ -56,6 +63,8 @@ class ObstacleMap {
   static constexpr std::uint8_t kStateMask = 0x03;
   static constexpr std::uint8_t kInflatedBit = 0x80;
   std::size_t index(std::uint32_t i, std::uint32_t j) const { return std::size_t{j} * width_ + i; }
+  // Marks the pixels of every speck of at most `max_pixels` and counts them.
+  std::vector<bool> find_specks(std::uint32_t max_pixels);
 
   std::uint32_t width_ = 0;
   std::uint32_t height_ = 0;
@@ -63,6 +72,8 @@ class ObstacleMap {
   double origin_x_m_ = 0.0;
   double origin_y_m_ = 0.0;
   double inflation_radius_m_ = 0.0;
+  std::uint32_t speck_pixels_ = 0;
+  std::uint32_t specks_ = 0;
   std::array<std::uint8_t, kMaxPixels> pixels_{};
 };
 
