@@ -119,6 +119,7 @@ socnav_add_test(planner_tests
     unit/planner/path_follower_test.cpp
     unit/planner/path_smoother_test.cpp
     unit/planner/pgm_image_test.cpp
+    unit/planner/planning_grid_test.cpp
     unit/planner/people_belief_test.cpp
     unit/planner/social_model_test.cpp
     unit/planner/give_way_test.cpp

@@ -90,14 +90,14 @@ hal::Status Navigation::check_goal(double x_m, double y_m, double robot_x_m,
                                    double robot_y_m) const {
   if (hal::Status on_map = check_free(x_m, y_m); !on_map) return on_map;
   const std::uint32_t goal_region = regions_.region(grid_.cell_at(x_m, y_m));
-  // The robot's region: its own cell's, or (standing clear in a cell whose centre is too close
-  // to an obstacle) that of any neighbour it can drive to in a straight line.
+  // The robot's region: its own cell's, or (standing clear in a cell the grid calls an obstacle,
+  // as on a grid given cell by cell) that of any neighbour it can drive to in a straight line.
   const GridCell robot = grid_.cell_at(robot_x_m, robot_y_m);
   if (regions_.region(robot) == goal_region) return hal::Status::success();
   for (const Move& m : kMoves) {
     const GridCell n{robot.i + m.di, robot.j + m.dj};
     if (regions_.region(n) == goal_region &&
-        map_.segment_clear(robot_x_m, robot_y_m, grid_.centre_x_m(n), grid_.centre_y_m(n))) {
+        map_.segment_clear(robot_x_m, robot_y_m, grid_.waypoint_x_m(n), grid_.waypoint_y_m(n))) {
       return hal::Status::success();
     }
   }
@@ -212,8 +212,9 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
 }
 
 GridCell Navigation::start_cell(GridCell cell, double x_m, double y_m) const {
-  // A robot standing clear of obstacles in a cell whose centre is too close to one (a 0.75 m cell
-  // is coarse) starts from the best neighbour it can drive to in a straight line.
+  // A robot standing clear of obstacles in a cell the grid calls an obstacle (a grid given cell by
+  // cell; on one resampled from a map such a cell has a clear pixel, so is free) starts from the
+  // best neighbour it can drive to in a straight line.
   if (grid_.occupancy(cell) != CellOccupancy::kObstacle || map_.blocked_at(x_m, y_m)) {
     return cell;
   }
@@ -222,7 +223,7 @@ GridCell Navigation::start_cell(GridCell cell, double x_m, double y_m) const {
   for (const Move& m : kMoves) {
     const GridCell n{cell.i + m.di, cell.j + m.dj};
     if (!grid_.free(n) || !mdp_.reachable(n)) continue;
-    const double cx = grid_.centre_x_m(n), cy = grid_.centre_y_m(n);
+    const double cx = grid_.waypoint_x_m(n), cy = grid_.waypoint_y_m(n);
     const double cost = mdp_.value(n) + std::hypot(cx - x_m, cy - y_m) / grid_.resolution_m();
     if (cost < best_cost && map_.segment_clear(x_m, y_m, cx, cy)) {
       best_cost = cost;

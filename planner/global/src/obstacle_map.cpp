@@ -87,16 +87,23 @@ void ObstacleMap::inflate(double radius_m, std::uint32_t speck_max_pixels) {
   squared_distance_transform(w, h, grid);
   const double reach_px = radius_m / resolution_m_ + std::numbers::sqrt2 / 2.0;
   const double reach2 = reach_px * reach_px;
-  for (std::size_t k = 0; k < w * h; ++k) {
-    pixels_[k] = static_cast<std::uint8_t>((pixels_[k] & kStateMask) |
-                                           (grid[k] <= reach2 ? kInflatedBit : 0));
+  // The outside is an obstacle too (blocked_at says so): the robot keeps its body on the map.
+  for (std::size_t j = 0; j < h; ++j) {
+    for (std::size_t i = 0; i < w; ++i) {
+      const std::size_t k = j * w + i;
+      const double edge =
+          static_cast<double>(std::min(std::min(i + 1, w - i), std::min(j + 1, h - j)));
+      const bool blocked = grid[k] <= reach2 || edge * edge <= reach2;
+      pixels_[k] =
+          static_cast<std::uint8_t>((pixels_[k] & kStateMask) | (blocked ? kInflatedBit : 0));
+    }
   }
 }
 
-void ObstacleMap::clearance_m(std::vector<float>& out) const {
+void ObstacleMap::distances_m(std::uint8_t seed_bits, std::vector<float>& out) const {
   const std::size_t w = width_, h = height_;
   std::vector<double> grid(w * h);
-  for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & kStateMask) != 0 ? 0.0 : kNoSeed;
+  for (std::size_t k = 0; k < w * h; ++k) grid[k] = (pixels_[k] & seed_bits) != 0 ? 0.0 : kNoSeed;
   squared_distance_transform(w, h, grid);
   out.resize(w * h);
   for (std::size_t j = 0; j < h; ++j) {

@@ -29,8 +29,8 @@ hal::Status PathSmoother::smooth(const PlanningGrid& grid, const ObstacleMap& ma
   }
   knot_count_ = path.size();
   for (std::size_t k = 0; k < path.size(); ++k) {
-    knot_x_[k] = grid.centre_x_m(path[k]);
-    knot_y_[k] = grid.centre_y_m(path[k]);
+    knot_x_[k] = grid.waypoint_x_m(path[k]);
+    knot_y_[k] = grid.waypoint_y_m(path[k]);
   }
   if (ends != nullptr) {
     const std::size_t last = path.size() - 1;
@@ -48,8 +48,8 @@ hal::Status PathSmoother::smooth(const PlanningGrid& grid, const ObstacleMap& ma
     }
     // Replacing both ends of a two-cell path can leave two knots in one place.
     if (path.size() > 1 && std::hypot(knot_x_[1] - knot_x_[0], knot_y_[1] - knot_y_[0]) < 1e-6) {
-      knot_x_[1] = grid.centre_x_m(path[1]);
-      knot_y_[1] = grid.centre_y_m(path[1]);
+      knot_x_[1] = grid.waypoint_x_m(path[1]);
+      knot_y_[1] = grid.waypoint_y_m(path[1]);
     }
   }
   if (path.size() == 1) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace socnav::planner {
 
@@ -23,6 +24,8 @@ hal::Status PlanningGrid::set_shape(std::uint32_t width, std::uint32_t height, d
   origin_x_m_ = origin_x_m;
   origin_y_m_ = origin_y_m;
   std::fill_n(person_.begin(), cell_count(), 0);
+  std::fill_n(waypoint_dx_.begin(), cell_count(), 0.0f);
+  std::fill_n(waypoint_dy_.begin(), cell_count(), 0.0f);
   person_cells_.clear();
   return hal::Status::success();
 }
@@ -34,10 +37,32 @@ hal::Status PlanningGrid::build(const ObstacleMap& map, double resolution_m) {
   const auto h = static_cast<std::uint32_t>(std::ceil(height_m / resolution_m - 1e-9));
   hal::Status shaped = set_shape(w, h, resolution_m, map.origin_x_m(), map.origin_y_m());
   if (!shaped) return shaped;
-  for (std::uint32_t k = 0; k < cell_count(); ++k) {
-    const GridCell c = cell_of(k);
-    obstacle_[k] = map.blocked_at(centre_x_m(c), centre_y_m(c)) ? 1 : 0;
+  // Each cell's best pixel: the most room (capped), then the nearest to the cell's centre.
+  std::vector<float> room;
+  map.room_m(room);
+  std::vector<float> best_room(cell_count(), -1.0f), best_offset2(cell_count(), 0.0f);
+  const double r = map.resolution_m();
+  for (std::uint32_t j = 0; j < map.height(); ++j) {
+    for (std::uint32_t i = 0; i < map.width(); ++i) {
+      const float here = room[std::size_t{j} * map.width() + i];
+      if (here <= 0.0f) continue;  // blocked: the robot's centre may not be here
+      const double x = map.origin_x_m() + (i + 0.5) * r, y = map.origin_y_m() + (j + 0.5) * r;
+      const GridCell c = cell_at(x, y);
+      if (!contains(c)) continue;
+      const std::uint32_t k = index(c);
+      const auto capped = static_cast<float>(std::min<double>(here, kWaypointRoomM));
+      const auto dx = static_cast<float>(x - centre_x_m(c)),
+                 dy = static_cast<float>(y - centre_y_m(c));
+      const float offset2 = dx * dx + dy * dy;
+      if (capped > best_room[k] || (capped == best_room[k] && offset2 < best_offset2[k])) {
+        best_room[k] = capped;
+        best_offset2[k] = offset2;
+        waypoint_dx_[k] = dx;
+        waypoint_dy_[k] = dy;
+      }
+    }
   }
+  for (std::uint32_t k = 0; k < cell_count(); ++k) obstacle_[k] = best_room[k] < 0.0f ? 1 : 0;
   compute_moves(&map);
   return hal::Status::success();
 }
@@ -69,7 +94,7 @@ void PlanningGrid::compute_moves(const ObstacleMap* map) {
       // No corner cutting: both cells beside a diagonal move must be free.
       if (is_diagonal(m) && (blocked({n.i, c.j}) || blocked({c.i, n.j}))) continue;
       if (map != nullptr &&
-          !map->segment_clear(centre_x_m(c), centre_y_m(c), centre_x_m(n), centre_y_m(n))) {
+          !map->segment_clear(waypoint_x_m(c), waypoint_y_m(c), waypoint_x_m(n), waypoint_y_m(n))) {
         continue;
       }
       moves_[k] |= static_cast<std::uint8_t>(1u << m);

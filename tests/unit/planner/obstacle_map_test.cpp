@@ -25,7 +25,8 @@ TEST(ObstacleMap, InflationMatchesABruteForceDistance) {
   const double reach = kRadius / kRes + std::sqrt(2.0) / 2.0;
   for (std::uint32_t j = 0; j < kH; ++j) {
     for (std::uint32_t i = 0; i < kW; ++i) {
-      double nearest = 1e9;
+      // The outside is an obstacle too: the nearest pixel past the edge.
+      double nearest = std::min({i + 1.0, j + 1.0, double(kW - i), double(kH - j)});
       for (std::uint32_t q = 0; q < kW * kH; ++q) {
         if (states[q] == 0) continue;
         nearest = std::min(nearest, std::hypot(double(q % kW) - i, double(q / kW) - j));

@@ -190,8 +190,10 @@ struct MapConfig {
   double initial_y_m = 0.0;
   double initial_yaw_rad = 0.0;
   // Groups of occupied or unknown pixels this small, free all round, are map noise to the
-  // planner (never to the protective field, which sees the lidar).
-  std::uint32_t speck_max_pixels = 4;
+  // planner (never to the protective field, which sees the lidar). Off by default: a speck that
+  // is real (a post, a table leg) then holds the robot at the protective field for good, as the
+  // simulated depot, whose world keeps the map's specks, shows.
+  std::uint32_t speck_max_pixels = 0;
 };
 
 // The operator's command and telemetry channel (UDP, one JSON line a datagram).

@@ -35,7 +35,10 @@ class ObstacleMap {
   // Each pixel's clearance: the distance in metres from its centre to the centre of the nearest
   // occupied or unknown pixel, or of the nearest pixel past the map's edge; row 0 at the bottom.
   // Initialisation and tools only: it uses the heap.
-  void clearance_m(std::vector<float>& out) const;
+  void clearance_m(std::vector<float>& out) const { distances_m(kStateMask, out); }
+  // Each pixel's room: the distance in metres from its centre to the nearest blocked pixel (the
+  // inflation; 0 when blocked itself), or past the map's edge. The same terms as clearance_m.
+  void room_m(std::vector<float>& out) const { distances_m(kInflatedBit, out); }
 
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }
@@ -63,6 +66,9 @@ class ObstacleMap {
   static constexpr std::uint8_t kStateMask = 0x03;
   static constexpr std::uint8_t kInflatedBit = 0x80;
   std::size_t index(std::uint32_t i, std::uint32_t j) const { return std::size_t{j} * width_ + i; }
+  // The distances from each pixel to the nearest pixel with any of `seed_bits` set, or past the
+  // map's edge, in metres.
+  void distances_m(std::uint8_t seed_bits, std::vector<float>& out) const;
   // Marks the pixels of every speck of at most `max_pixels` and counts them.
   std::vector<bool> find_specks(std::uint32_t max_pixels);
 

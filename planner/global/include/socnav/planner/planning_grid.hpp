@@ -2,8 +2,15 @@
 // The paper's planning grid (0.75 m cells by default): each cell 0 free, 1 obstacle or 2 person,
 // and for each free cell the moves a robot may make from it. A move is allowed when the target
 // cell is free, a diagonal move does not cut the corner of an occupied orthogonal neighbour, and
-// (for grids resampled from a map) the straight line between the two centres is clear on the
-// inflated map. People are a dynamic layer over the static grid.
+// (for grids resampled from a map) the straight line between the two cells' waypoints is clear on
+// the inflated map. People are a dynamic layer over the static grid.
+//
+// A cell's waypoint is where the robot passes through it. On a grid resampled from a map it is
+// the point of the cell, among its pixels' centres, that keeps the most room beyond the robot's
+// radius (up to kWaypointRoomM; then the one nearest the cell's centre), and the cell is free
+// when the robot can stand anywhere in it. Judging a cell by its centre alone closed real
+// buildings' corridors: a 1.5 m corridor that the 0.75 m cells straddle has no centre the robot
+// can stand on, and 10 of 20 random routes on the Intel lab map had no way through.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -62,6 +69,11 @@ class PlanningGrid {
   }
   double centre_x_m(GridCell c) const { return origin_x_m_ + (c.i + 0.5) * resolution_m_; }
   double centre_y_m(GridCell c) const { return origin_y_m_ + (c.j + 0.5) * resolution_m_; }
+  // Where paths pass through cell `c` (its centre on a grid given cell by cell).
+  double waypoint_x_m(GridCell c) const { return centre_x_m(c) + waypoint_dx_[index(c)]; }
+  double waypoint_y_m(GridCell c) const { return centre_y_m(c) + waypoint_dy_[index(c)]; }
+  // Room beyond the robot's radius past which a waypoint keeps to the cell's centre.
+  static constexpr double kWaypointRoomM = 0.3;
 
   // The dynamic layer: the person's cell and the cells whose centre is within radius_m of the
   // person become kPerson (free cells only). Returns false when the layer's capacity ran out (the
@@ -84,6 +96,8 @@ class PlanningGrid {
   std::array<std::uint8_t, kMaxCells> obstacle_{};
   std::array<std::uint8_t, kMaxCells> person_{};
   std::array<std::uint8_t, kMaxCells> moves_{};
+  std::array<float, kMaxCells> waypoint_dx_{};  // from the cell's centre
+  std::array<float, kMaxCells> waypoint_dy_{};
   hal::StaticVector<std::uint32_t, kMaxPersonCells> person_cells_;
 };
 
