@@ -8,6 +8,15 @@
 #include "socnav/planner/distance_field.hpp"
 
 namespace socnav::planner {
+namespace {
+
+// The distance in pixels from pixel (i, j) of a w x h map to the centre of the nearest pixel
+// past its edge: the outside is an obstacle to the inflation and the clearances alike.
+double pixels_to_outside(std::size_t i, std::size_t j, std::size_t w, std::size_t h) {
+  return static_cast<double>(std::min(std::min(i + 1, w - i), std::min(j + 1, h - j)));
+}
+
+}  // namespace
 
 hal::Status ObstacleMap::assign(std::uint32_t width, std::uint32_t height, double resolution_m,
                                 double origin_x_m, double origin_y_m,
@@ -91,8 +100,7 @@ void ObstacleMap::inflate(double radius_m, std::uint32_t speck_max_pixels) {
   for (std::size_t j = 0; j < h; ++j) {
     for (std::size_t i = 0; i < w; ++i) {
       const std::size_t k = j * w + i;
-      const double edge =
-          static_cast<double>(std::min(std::min(i + 1, w - i), std::min(j + 1, h - j)));
+      const double edge = pixels_to_outside(i, j, w, h);
       const bool blocked = grid[k] <= reach2 || edge * edge <= reach2;
       pixels_[k] =
           static_cast<std::uint8_t>((pixels_[k] & kStateMask) | (blocked ? kInflatedBit : 0));
@@ -108,10 +116,7 @@ void ObstacleMap::distances_m(std::uint8_t seed_bits, std::vector<float>& out) c
   out.resize(w * h);
   for (std::size_t j = 0; j < h; ++j) {
     for (std::size_t i = 0; i < w; ++i) {
-      // The outside is an obstacle too: the nearest pixel past the edge.
-      const double edge =
-          static_cast<double>(std::min(std::min(i + 1, w - i), std::min(j + 1, h - j)));
-      const double d = std::min(std::sqrt(grid[j * w + i]), edge);
+      const double d = std::min(std::sqrt(grid[j * w + i]), pixels_to_outside(i, j, w, h));
       out[j * w + i] = static_cast<float>(d * resolution_m_);
     }
   }
