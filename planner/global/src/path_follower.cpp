@@ -9,6 +9,9 @@ namespace {
 
 // Farther than this from the nearest path point, the robot is off its path.
 constexpr double kOffPathM = 0.10;
+// The least distance to the point the base steers for: nearer, its direction is noise, and a base
+// standing on it turned in place for minutes (Willow Garage map, a path grazing the inflation).
+constexpr double kMinAimM = 0.10;
 
 }  // namespace
 
@@ -50,7 +53,15 @@ FollowerCommand PathFollower::follow(const SmoothPath& path, const ObstacleMap& 
            (!off_path ||
             map.segment_keeps_clear(x, y, pts[k].x_m, pts[k].y_m, o.offset_clearance_m));
   };
-  while (target > progress_ && !clear_to(target)) --target;
+  // A base whose centre is a few centimetres inside the inflation (beside a path that grazes it)
+  // has no clear line to anywhere; it follows the path, which was planned clear.
+  if (!map.blocked_at(x, y)) {
+    while (target > progress_ && !clear_to(target)) --target;
+  }
+  while (target + 1 < pts.size() &&
+         std::hypot(pts[target].x_m - x, pts[target].y_m - y) < kMinAimM) {
+    ++target;
+  }
   double tx = pts[target].x_m, ty = pts[target].y_m;
   if (goal.lateral_offset_m != 0.0) {
     // Back onto the path over the last metre: the goal is on it.

@@ -50,6 +50,29 @@ TEST(PathFollower, FollowsAnArcAndStopsAtItsEnd) {
   EXPECT_LT(worst, 0.1);  // stays within 10 cm of the arc
 }
 
+TEST(PathFollower, ABaseJustInsideTheInflationDrivesOnAlongItsPath) {
+  // A wall from y = 0.6 m up; the inflation (0.2 m and half a pixel's diagonal from the wall's
+  // pixel centres at 0.65 m) takes the pixels from 0.4 m up. The path runs along y = 0.41 m, 1 cm
+  // inside it, and the base stands on the path: no line from it is clear, yet it drives on.
+  std::vector<std::uint8_t> states(100 * 100, 0);
+  for (std::uint32_t i = 0; i < 100; ++i) states[56 * 100 + i] = 1;  // the row 0.6 to 0.7 m
+  auto map = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(map->assign(100, 100, 0.1, -5.0, -5.0, states));
+  map->inflate(0.2);
+  const double y = 0.41;
+  ASSERT_TRUE(map->blocked_at(0.0, y));
+  auto path = std::make_unique<SmoothPath>();
+  for (int k = 0; k <= 40; ++k) {
+    ASSERT_TRUE(path->points.try_push_back(PathPoint{0.05 * k, y, 0.0, 0.05 * k}));
+  }
+  PathFollower follower;
+  // Heading a little off the path, it steers back along an arc (not for a point under itself).
+  const FollowerCommand c = follower.follow(*path, *map, 0.0, y, 0.3, FollowerOptions{});
+  EXPECT_GT(c.v_mps, 0.1);
+  EXPECT_LT(c.w_radps, -0.05);
+  EXPECT_GT(c.w_radps, -0.5);
+}
+
 TEST(PathFollower, TurnsOnTheSpotWhenThePathIsBehind) {
   std::vector<std::uint8_t> states(100 * 100, 0);
   auto map = std::make_unique<ObstacleMap>();
