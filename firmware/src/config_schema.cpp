@@ -62,7 +62,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "camera's optical centre above the floor (level: the image's rows to heights)");
 
   v.f64("planner.resolution_m", c.planner.resolution_m, 0.05, 5.0,
-        "planning cell size (the paper: 0.75 m, one robot per cell)");
+        "the social model's cell (the paper: 0.75 m, one robot per cell)");
+  v.f64("planner.global_resolution_m", c.planner.global_resolution_m, 0.05, 5.0,
+        "the global planning grid's cell (the map's pixels when those are coarser)");
   v.f64("planner.slip_probability", c.planner.slip_probability, 0.0, 0.5,
         "chance that a move ends one direction to either side");
   v.f64("planner.path_step_m", c.planner.path_step_m, 0.01, 0.5,

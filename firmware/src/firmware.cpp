@@ -11,7 +11,8 @@ planner::NavigationOptions navigation_options(const Config& config) {
   planner::NavigationOptions o;
   o.person_radius_m = config.planner.person_radius_m;
   o.replan_window_cells = static_cast<std::int32_t>(config.planner.replan_window_cells);
-  o.map.planning_resolution_m = config.planner.resolution_m;
+  o.social_cell_m = config.planner.resolution_m;
+  o.map.planning_resolution_m = config.planner.global_resolution_m;
   o.map.robot_radius_m = config.robot.radius_m;
   o.map.speck_max_pixels = config.map.speck_max_pixels;
   o.mdp.slip_probability = config.planner.slip_probability;

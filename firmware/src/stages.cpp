@@ -86,8 +86,8 @@ void BeliefStage::run(const CycleContext& ctx) {
   // The belief follows the people whether or not the robot has somewhere to go.
   const bool following = navigation_.state() == planner::NavigationState::kFollowing;
   social_.build_belief(
-      navigation_.grid(),
-      following ? navigation_.grid_path().span() : std::span<const planner::GridCell>{},
+      navigation_.social_frame(),
+      following ? navigation_.social_path().span() : std::span<const planner::GridCell>{},
       navigation_.path_version(), snapshot_.odometry,
       std::span<const planner::PersonReport>(reports_.data(), n), ctx.world_now_ns);
 }

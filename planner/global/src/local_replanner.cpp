@@ -55,7 +55,7 @@ hal::Status LocalReplanner::replan(const PlanningGrid& grid, const GridPath& pat
       const GridCell n{c.i - kMoves[m].di, c.j - kMoves[m].dj};
       if (!in_window(n) || !grid.move_allowed(n, m)) continue;
       const std::uint32_t nk = local(n);
-      const double candidate = v + kMoves[m].cost;
+      const double candidate = v + grid.move_cost(n, m);
       if (candidate < value_[nk]) {
         value_[nk] = candidate;
         next_move_[nk] = static_cast<std::uint8_t>(m);

@@ -94,11 +94,6 @@ hal::Result<LoadedMap> load_map(const char* yaml_path, const MapLoadOptions& opt
                        "%s: origin yaw %g: rotated maps are not supported (yaw must be 0)",
                        yaml_path, m.origin_yaw_rad);
   }
-  if (!(options.planning_resolution_m >= m.resolution_m)) {
-    return Error::make(ErrorCode::kInvalidArgument,
-                       "%s: planning cells of %g m are finer than the map's %g m pixels", yaml_path,
-                       options.planning_resolution_m, m.resolution_m);
-  }
 
   // The image path is relative to the YAML file. Map files written on another machine often
   // carry that machine's absolute path: then the file of that name beside the YAML is used.

@@ -52,7 +52,7 @@ void MdpPlanner::backup_in_dijkstra_order(const PlanningGrid& grid) {
       const GridCell n{c.i - kMoves[m].di, c.j - kMoves[m].dj};
       if (!grid.contains(n) || !grid.move_allowed(n, m)) continue;
       const std::uint32_t nk = index(n);
-      const double candidate = v + kMoves[m].cost;
+      const double candidate = v + grid.move_cost(n, m);
       if (candidate < value_[nk]) {
         value_[nk] = candidate;
         heap_.push_or_decrease(nk, candidate);
@@ -64,7 +64,8 @@ void MdpPlanner::backup_in_dijkstra_order(const PlanningGrid& grid) {
 double MdpPlanner::action_cost(const PlanningGrid& grid, GridCell c, std::size_t m) const {
   if (!grid.move_allowed(c, m)) return kUnreachable;
   const double p = options_.slip_probability;
-  if (p == 0.0) return kMoves[m].cost + value_[index({c.i + kMoves[m].di, c.j + kMoves[m].dj})];
+  if (p == 0.0)
+    return grid.move_cost(c, m) + value_[index({c.i + kMoves[m].di, c.j + kMoves[m].dj})];
   // Outcomes: the intended move, or one direction to either side; blocked ones stay put.
   const std::size_t outcomes[3] = {m, (m + 1) % kMoveCount, (m + kMoveCount - 1) % kMoveCount};
   const double probability[3] = {1.0 - p, 0.5 * p, 0.5 * p};
@@ -79,7 +80,7 @@ double MdpPlanner::action_cost(const PlanningGrid& grid, GridCell c, std::size_t
     }
   }
   // V(s) = c + p_stay V(s) + sum p V(s'), solved for V(s).
-  return (kMoves[m].cost + expected) / (1.0 - p_stay);
+  return (grid.move_cost(c, m) + expected) / (1.0 - p_stay);
 }
 
 double MdpPlanner::backup(const PlanningGrid& grid, std::uint32_t k,

@@ -1,5 +1,6 @@
 #include "socnav/planner/navigation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "socnav/hal/alloc_counter.hpp"
@@ -167,9 +168,27 @@ hal::Status Navigation::smooth_and_follow(double x_m, double y_m) {
     state_ = NavigationState::kFailed;
     return smoothed;
   }
+  if (hal::Status resampled = resample_path(grid_, grid_path_, social_frame(), social_path_);
+      !resampled) {
+    state_ = NavigationState::kFailed;
+    return resampled;
+  }
   follower_.reset();
   state_ = NavigationState::kFollowing;
   return hal::Status::success();
+}
+
+CellFrame Navigation::social_frame() const {
+  if (state_ == NavigationState::kNoMap) return {0.0, 0.0, 0.0};
+  CellFrame frame = grid_.frame();
+  if (options_.social_cell_m > 0.0) frame.cell_m = options_.social_cell_m;
+  return frame;
+}
+
+std::int32_t Navigation::replan_window_side() const {
+  const double side_m = options_.replan_window_cells * social_frame().cell_m;
+  const auto cells = static_cast<std::int32_t>(std::ceil(side_m / grid_.resolution_m() - 1e-9));
+  return std::clamp(cells, std::int32_t{3}, LocalReplanner::kMaxWindowSide);
 }
 
 hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m, double y_m) {
@@ -191,7 +210,7 @@ hal::Status Navigation::avoid(std::span<const PersonPosition> people, double x_m
   last_avoid_local_ = false;
   for (std::size_t k = 0; k < grid_path_.size(); ++k) {
     if (grid_path_[k] != robot) continue;
-    if (local_.replan(grid_, grid_path_, k, options_.replan_window_cells, replanned_)) {
+    if (local_.replan(grid_, grid_path_, k, replan_window_side(), replanned_)) {
       grid_path_ = replanned_;
       last_avoid_local_ = true;
       return smooth_and_follow(x_m, y_m);

@@ -20,17 +20,18 @@ hal::Status PlanningGrid::set_shape(std::uint32_t width, std::uint32_t height, d
   }
   width_ = width;
   height_ = height;
-  resolution_m_ = resolution_m;
-  origin_x_m_ = origin_x_m;
-  origin_y_m_ = origin_y_m;
+  frame_ = {origin_x_m, origin_y_m, resolution_m};
   std::fill_n(person_.begin(), cell_count(), 0);
+  std::fill_n(narrow_.begin(), cell_count(), 0);
   std::fill_n(waypoint_dx_.begin(), cell_count(), 0.0f);
   std::fill_n(waypoint_dy_.begin(), cell_count(), 0.0f);
   person_cells_.clear();
   return hal::Status::success();
 }
 
-hal::Status PlanningGrid::build(const ObstacleMap& map, double resolution_m) {
+hal::Status PlanningGrid::build(const ObstacleMap& map, double requested_m) {
+  // Cells finer than the map's pixels would hold no pixel to judge them by.
+  const double resolution_m = std::max(requested_m, map.resolution_m());
   const double width_m = map.width() * map.resolution_m();
   const double height_m = map.height() * map.resolution_m();
   const auto w = static_cast<std::uint32_t>(std::ceil(width_m / resolution_m - 1e-9));
@@ -62,7 +63,13 @@ hal::Status PlanningGrid::build(const ObstacleMap& map, double resolution_m) {
       }
     }
   }
-  for (std::uint32_t k = 0; k < cell_count(); ++k) obstacle_[k] = best_room[k] < 0.0f ? 1 : 0;
+  for (std::uint32_t k = 0; k < cell_count(); ++k) {
+    obstacle_[k] = best_room[k] < 0.0f ? 1 : 0;
+    if (best_room[k] >= 0.0f) {
+      narrow_[k] =
+          static_cast<std::uint8_t>(std::lround(255.0 * (1.0 - best_room[k] / kWaypointRoomM)));
+    }
+  }
   compute_moves(&map);
   return hal::Status::success();
 }

@@ -80,7 +80,7 @@ void ContinuousSocialStrategy::prepare_path(const SmoothPath& smooth, const Obst
   }
 }
 
-bool ContinuousSocialStrategy::build_scenarios(const PlanningGrid&, std::span<const GridCell>,
+bool ContinuousSocialStrategy::build_scenarios(const CellFrame&, std::span<const GridCell>,
                                                std::uint32_t plan_id, const hal::Odometry& pose,
                                                std::span<const PeopleBelief::Hypothesis> drawn) {
   // Samples of another path than this one (the plan stage prepares them with the path): nothing

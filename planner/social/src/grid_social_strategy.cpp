@@ -27,10 +27,10 @@ void GridSocialStrategy::reset() {
   path_index_ = 0;
 }
 
-bool GridSocialStrategy::build_scenarios(const PlanningGrid& grid, std::span<const GridCell> path,
+bool GridSocialStrategy::build_scenarios(const CellFrame& frame, std::span<const GridCell> path,
                                          std::uint32_t plan_id, const hal::Odometry& pose,
                                          std::span<const PeopleBelief::Hypothesis> drawn) {
-  const GridCell robot = grid.cell_at(pose.x_m, pose.y_m);
+  const GridCell robot = frame.cell_at(pose.x_m, pose.y_m);
   const auto distance = [&](std::size_t k) {
     return std::hypot(path[k].i - robot.i, path[k].j - robot.j);
   };
@@ -58,7 +58,7 @@ bool GridSocialStrategy::build_scenarios(const PlanningGrid& grid, std::span<con
     return false;
   }
   // The scenarios: draws from the belief, in the model's cells.
-  const double cell = grid.resolution_m();
+  const double cell = frame.cell_m;
   const double step_s = cell / std::max(0.05, config_.robot_speed_mps);
   const auto course = [&](double v) {
     return static_cast<std::int8_t>(std::clamp<long>(std::lround(v * step_s / cell), -3, 3));
@@ -73,7 +73,7 @@ bool GridSocialStrategy::build_scenarios(const PlanningGrid& grid, std::span<con
     int m = 0;
     for (const PersonHypothesis& h : drawn[k]) {
       if (!h.present) continue;
-      const GridCell c = grid.cell_at(h.x_m, h.y_m);
+      const GridCell c = frame.cell_at(h.x_m, h.y_m);
       const bool walking = h.vx_mps * h.vx_mps + h.vy_mps * h.vy_mps >= standing2;
       s.people[static_cast<std::size_t>(m++)] = {static_cast<std::int16_t>(c.i),
                                                  static_cast<std::int16_t>(c.j),

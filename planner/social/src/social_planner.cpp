@@ -63,14 +63,14 @@ void SocialPlanner::reset() {
   if (belief_ != nullptr) belief_->reset();
 }
 
-void SocialPlanner::build_belief(const PlanningGrid& grid, std::span<const GridCell> path,
+void SocialPlanner::build_belief(const CellFrame& frame, std::span<const GridCell> path,
                                  std::uint32_t plan_id, const hal::Odometry& pose,
                                  std::span<const PersonReport> people, hal::TimeNs world_now_ns) {
   scenario_count_ = 0;
   people_ = 0;
   have_path_ = false;
-  if (strategy_ == nullptr || grid.cell_count() == 0) return;
-  const GridCell robot = grid.cell_at(pose.x_m, pose.y_m);
+  if (strategy_ == nullptr || !(frame.cell_m > 0.0)) return;  // no map yet
+  const GridCell robot = frame.cell_at(pose.x_m, pose.y_m);
 
   // The nearest tracked people in the window, nearest first.
   struct Near {
@@ -81,7 +81,7 @@ void SocialPlanner::build_belief(const PlanningGrid& grid, std::span<const GridC
   std::size_t n = 0;
   for (const PersonReport& p : people) {
     if (n == near.size()) break;
-    const GridCell c = grid.cell_at(p.x_m, p.y_m);
+    const GridCell c = frame.cell_at(p.x_m, p.y_m);
     if (std::abs(c.i - robot.i) > SocialModel::kWindowHalf ||
         std::abs(c.j - robot.j) > SocialModel::kWindowHalf) {
       continue;
@@ -104,7 +104,7 @@ void SocialPlanner::build_belief(const PlanningGrid& grid, std::span<const GridC
   if (path.size() < 2) return;
   belief_->sample(std::span<PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios), rng_);
   have_path_ = strategy_->build_scenarios(
-      grid, path, plan_id, pose,
+      frame, path, plan_id, pose,
       std::span<const PeopleBelief::Hypothesis>(drawn_.get(), config_.scenarios));
   scenario_count_ = have_path_ ? config_.scenarios : 0;
 }

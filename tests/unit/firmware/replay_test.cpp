@@ -94,6 +94,16 @@ TEST(Replay, ATimeCappedRunThroughScipAndCanopenRepeatsBitForBit) {
   std::remove(path.c_str());
 }
 
+TEST(Replay, TheFuzzSeedRecordingsAreThisBuildsAndReplayIdentical) {
+  // The recordings are written with every configuration field, so a new field makes the seeds
+  // another version's: the reader would refuse them and the fuzzer would start from nothing.
+  // Written again by tests/fuzz/corpus/SOURCE.md's command.
+  for (const char* name : {"paper_3_cycles.rec", "paper_3_cycles_trials_10.rec"}) {
+    SCOPED_TRACE(name);
+    expect_identical(std::string(SOCNAV_SOURCE_DIR "/tests/fuzz/corpus/recording/") + name, 3);
+  }
+}
+
 TEST(Replay, RunsWithFaultsAndStopsRepeatToo) {
   Config config = quick_config();
   config.planner.social_max_trials = 40;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "socnav/planner/obstacle_map.hpp"
@@ -67,6 +68,37 @@ TEST(PlanningGrid, AGridGivenCellByCellPassesThroughItsCentres) {
   ASSERT_TRUE(grid->assign(3, 2, 0.75, 1.0, 2.0, cells));
   EXPECT_DOUBLE_EQ(grid->waypoint_x_m({2, 1}), grid->centre_x_m({2, 1}));
   EXPECT_DOUBLE_EQ(grid->waypoint_y_m({2, 1}), grid->centre_y_m({2, 1}));
+}
+
+TEST(PlanningGrid, MovesCostMoreWhereTheRobotHasLittleRoom) {
+  Corridor c;  // 0.7 m wide: a tenth of a metre of room beside the robot
+  const double along = c.grid->move_cost({3, 1}, 0);
+  EXPECT_GT(along, 1.5);
+  EXPECT_LT(along, 1.0 + PlanningGrid::kNearObstacleCost);
+  std::vector<std::uint8_t> states(60 * 60, 0);
+  auto map = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(map->assign(60, 60, 0.05, 0.0, 0.0, states));
+  map->inflate(0.215);
+  auto open = std::make_unique<PlanningGrid>();
+  ASSERT_TRUE(open->build(*map, 0.75));
+  EXPECT_DOUBLE_EQ(open->move_cost({1, 2}, 0), 1.0);  // into the middle cell: room to spare
+  EXPECT_DOUBLE_EQ(open->move_cost({1, 1}, 1), std::numbers::sqrt2);
+  const std::vector<std::uint8_t> cells(9, 0);
+  ASSERT_TRUE(open->assign(3, 3, 0.75, 0.0, 0.0, cells));
+  EXPECT_DOUBLE_EQ(open->move_cost({0, 0}, 0), 1.0);  // the paper's grid: lengths alone
+}
+
+TEST(PlanningGrid, CellsFinerThanTheMapsPixelsAreThePixels) {
+  // A grid given as 0.75 m pixels (a scenario's rows) asked for 0.5 m cells keeps its own.
+  const std::vector<std::uint8_t> states(4 * 3, 0);
+  auto map = std::make_unique<ObstacleMap>();
+  ASSERT_TRUE(map->assign(4, 3, 0.75, 0.0, 0.0, states));
+  map->inflate(0.215);
+  auto grid = std::make_unique<PlanningGrid>();
+  ASSERT_TRUE(grid->build(*map, 0.5));
+  EXPECT_DOUBLE_EQ(grid->resolution_m(), 0.75);
+  EXPECT_EQ(grid->width(), 4u);
+  EXPECT_EQ(grid->height(), 3u);
 }
 
 }  // namespace

@@ -48,7 +48,11 @@ struct RobotConfig {
 };
 
 struct PlannerConfig {
-  double resolution_m = 0.75;     // the paper's cell: the robot fits in one
+  double resolution_m = 0.75;  // the social model's cell, the paper's: the robot fits in one
+  // The global MDP grid's cell. On real maps the paper's 0.75 m cells close doorways the robot
+  // passes: on the Willow Garage map 2 of 20 random routes were not reached at 0.75 m, none at
+  // 0.5 m (map_routes). A grid given cell by cell (a scenario's rows) is planned on its own cells.
+  double global_resolution_m = 0.5;
   double slip_probability = 0.0;  // 0: deterministic moves (the MDP is then a shortest path)
   double path_step_m = 0.05;      // spacing of the smoothed path's samples
   double person_radius_m = 0.5;   // cells within this of a tracked person are marked 2

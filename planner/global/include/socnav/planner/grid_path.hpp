@@ -6,6 +6,7 @@
 
 #include "socnav/hal/result.hpp"
 #include "socnav/hal/static_vector.hpp"
+#include "socnav/planner/cell_frame.hpp"
 #include "socnav/planner/grid_cell.hpp"
 
 namespace socnav::planner {
@@ -42,5 +43,12 @@ struct SmoothPath {
 // with no way to the goal, or a path longer than the capacity.
 hal::Status extract_path(const MdpPlanner& mdp, const PlanningGrid& grid, GridCell start,
                          GridPath& out);
+
+// The grid path in the cells of another frame over the same map (the social model's): the cells
+// that the line through the path's waypoints crosses, in order, each move to an 8-neighbour, with
+// no excursion into a cell and straight back. A frame equal to the grid's gets the path itself.
+// Errors: a path longer than the capacity in the new cells.
+hal::Status resample_path(const PlanningGrid& grid, const GridPath& path, const CellFrame& frame,
+                          GridPath& out);
 
 }  // namespace socnav::planner

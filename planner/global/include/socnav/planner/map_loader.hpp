@@ -14,7 +14,8 @@
 namespace socnav::planner {
 
 struct MapLoadOptions {
-  double planning_resolution_m = 0.75;  // the paper's cell: the robot fits in one
+  // The global planning grid's cells (the map's pixels when those are coarser).
+  double planning_resolution_m = 0.75;
   double robot_radius_m = hal::hsr::kBaseRadiusM;
   std::uint32_t speck_max_pixels = 0;  // see ObstacleMap::inflate
 };

@@ -43,8 +43,11 @@ struct PersonPosition {
 };
 
 struct NavigationOptions {
-  double person_radius_m = 0.5;           // cells within this of a person are taken (value 2)
-  std::int32_t replan_window_cells = 10;  // the local window of the Avoid replan
+  double person_radius_m = 0.5;  // cells within this of a person are taken (value 2)
+  // The social model's cell (the paper's 0.75 m); 0: the planning grid's own. The Avoid replan's
+  // local window is `replan_window_cells` of these (the paper's 10 x 10), on the planning grid.
+  double social_cell_m = 0.0;
+  std::int32_t replan_window_cells = 10;
   MapLoadOptions map;
   MdpOptions mdp;
   SmoothingOptions smoothing;
@@ -88,6 +91,10 @@ class Navigation {
   const ObstacleMap& map() const { return map_; }
   const MdpPlanner& mdp() const { return mdp_; }
   const GridPath& grid_path() const { return grid_path_; }
+  // The social model's cells over the map (of 0 m before a map), and the grid path in them
+  // (changes with the path).
+  CellFrame social_frame() const;
+  const GridPath& social_path() const { return social_path_; }
   const SmoothPath& path() const { return path_; }
   double goal_x_m() const { return goal_x_m_; }
   double goal_y_m() const { return goal_y_m_; }
@@ -101,6 +108,8 @@ class Navigation {
  private:
   GridCell start_cell(GridCell cell, double x_m, double y_m) const;
   hal::Status smooth_and_follow(double x_m, double y_m);
+  // The Avoid replan's window side in planning cells.
+  std::int32_t replan_window_side() const;
 
   NavigationOptions options_;
   NavigationState state_ = NavigationState::kNoMap;
@@ -115,6 +124,7 @@ class Navigation {
   PathSmoother smoother_;
   GridPath grid_path_;
   GridPath replanned_;
+  GridPath social_path_;
   SmoothPath path_;
   PathFollower follower_;
   LocalReplanner local_;

@@ -12,12 +12,12 @@
 // buildings' corridors: a 1.5 m corridor that the 0.75 m cells straddle has no centre the robot
 // can stand on, and 10 of 20 random routes on the Intel lab map had no way through.
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <span>
 
 #include "socnav/hal/result.hpp"
 #include "socnav/hal/static_vector.hpp"
+#include "socnav/planner/cell_frame.hpp"
 #include "socnav/planner/grid_cell.hpp"
 #include "socnav/planner/obstacle_map.hpp"
 
@@ -31,9 +31,9 @@ class PlanningGrid {
   static constexpr std::uint32_t kMaxCells = kMaxSide * kMaxSide;
   static constexpr std::size_t kMaxPersonCells = 4096;
 
-  // Resamples `map` to cells of `resolution_m` over the same area. A cell is free when a robot
-  // centred in it is clear of the inflated map.
-  hal::Status build(const ObstacleMap& map, double resolution_m);
+  // Resamples `map` to cells of `requested_m` (or of the map's pixels, when those are coarser)
+  // over the same area. A cell is free when the robot can stand somewhere in it.
+  hal::Status build(const ObstacleMap& map, double requested_m);
   // A grid given cell by cell (non-zero = obstacle), row 0 at the bottom; moves by the grid rule.
   hal::Status assign(std::uint32_t width, std::uint32_t height, double resolution_m,
                      double origin_x_m, double origin_y_m, std::span<const std::uint8_t> obstacles);
@@ -41,9 +41,10 @@ class PlanningGrid {
   std::uint32_t width() const { return width_; }
   std::uint32_t height() const { return height_; }
   std::uint32_t cell_count() const { return width_ * height_; }
-  double resolution_m() const { return resolution_m_; }
-  double origin_x_m() const { return origin_x_m_; }
-  double origin_y_m() const { return origin_y_m_; }
+  double resolution_m() const { return frame_.cell_m; }
+  double origin_x_m() const { return frame_.origin_x_m; }
+  double origin_y_m() const { return frame_.origin_y_m; }
+  const CellFrame& frame() const { return frame_; }
 
   bool contains(GridCell c) const {
     return c.i >= 0 && c.j >= 0 && c.i < static_cast<std::int32_t>(width_) &&
@@ -63,17 +64,24 @@ class PlanningGrid {
   // (in the target cell or, for a diagonal, in a corner cell).
   bool move_allowed(GridCell c, std::size_t m) const;
 
-  GridCell cell_at(double x_m, double y_m) const {
-    return {static_cast<std::int32_t>(std::floor((x_m - origin_x_m_) / resolution_m_)),
-            static_cast<std::int32_t>(std::floor((y_m - origin_y_m_) / resolution_m_))};
-  }
-  double centre_x_m(GridCell c) const { return origin_x_m_ + (c.i + 0.5) * resolution_m_; }
-  double centre_y_m(GridCell c) const { return origin_y_m_ + (c.j + 0.5) * resolution_m_; }
+  GridCell cell_at(double x_m, double y_m) const { return frame_.cell_at(x_m, y_m); }
+  double centre_x_m(GridCell c) const { return frame_.centre_x_m(c); }
+  double centre_y_m(GridCell c) const { return frame_.centre_y_m(c); }
   // Where paths pass through cell `c` (its centre on a grid given cell by cell).
   double waypoint_x_m(GridCell c) const { return centre_x_m(c) + waypoint_dx_[index(c)]; }
   double waypoint_y_m(GridCell c) const { return centre_y_m(c) + waypoint_dy_[index(c)]; }
   // Room beyond the robot's radius past which a waypoint keeps to the cell's centre.
   static constexpr double kWaypointRoomM = 0.3;
+  // The cost of a move, in cells: its length, raised by up to kNearObstacleCost times where the
+  // target cell's waypoint has less room than kWaypointRoomM. Paths that hug a corner by a few
+  // centimetres trip the protective field (on the Willow Garage map a robot held at a corner for
+  // two minutes); the extra cost keeps them in the middle of passages where there is a middle.
+  // A grid given cell by cell has no such cost.
+  static constexpr double kNearObstacleCost = 1.0;
+  double move_cost(GridCell c, std::size_t m) const {
+    const GridCell to{c.i + kMoves[m].di, c.j + kMoves[m].dj};
+    return kMoves[m].cost * (1.0 + kNearObstacleCost * narrow_[index(to)] / 255.0);
+  }
 
   // The dynamic layer: the person's cell and the cells whose centre is within radius_m of the
   // person become kPerson (free cells only). Returns false when the layer's capacity ran out (the
@@ -90,13 +98,12 @@ class PlanningGrid {
 
   std::uint32_t width_ = 0;
   std::uint32_t height_ = 0;
-  double resolution_m_ = 0.75;
-  double origin_x_m_ = 0.0;
-  double origin_y_m_ = 0.0;
+  CellFrame frame_;
   std::array<std::uint8_t, kMaxCells> obstacle_{};
   std::array<std::uint8_t, kMaxCells> person_{};
   std::array<std::uint8_t, kMaxCells> moves_{};
-  std::array<float, kMaxCells> waypoint_dx_{};  // from the cell's centre
+  std::array<std::uint8_t, kMaxCells> narrow_{};  // 255 (1 - room / kWaypointRoomM)
+  std::array<float, kMaxCells> waypoint_dx_{};    // from the cell's centre
   std::array<float, kMaxCells> waypoint_dy_{};
   hal::StaticVector<std::uint32_t, kMaxPersonCells> person_cells_;
 };

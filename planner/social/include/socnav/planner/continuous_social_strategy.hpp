@@ -18,7 +18,7 @@ class ContinuousSocialStrategy final : public SocialStrategy {
   void reset() override;
   void prepare_path(const SmoothPath& smooth, const ObstacleMap& map,
                     std::uint32_t path_version) override;
-  bool build_scenarios(const PlanningGrid& grid, std::span<const GridCell> path,
+  bool build_scenarios(const CellFrame& frame, std::span<const GridCell> path,
                        std::uint32_t plan_id, const hal::Odometry& pose,
                        std::span<const PeopleBelief::Hypothesis> drawn) override;
   bool decide(const SearchBudget& budget, hal::Random& rng, SocialDecision& d) override;

@@ -14,7 +14,7 @@ class GridSocialStrategy final : public SocialStrategy {
   hal::Status init(const SocialPlannerConfig& config, const despot::SolverConfig& solver);
   void reset() override;
   void prepare_path(const SmoothPath&, const ObstacleMap&, std::uint32_t) override {}
-  bool build_scenarios(const PlanningGrid& grid, std::span<const GridCell> path,
+  bool build_scenarios(const CellFrame& frame, std::span<const GridCell> path,
                        std::uint32_t plan_id, const hal::Odometry& pose,
                        std::span<const PeopleBelief::Hypothesis> drawn) override;
   bool decide(const SearchBudget& budget, hal::Random& rng, SocialDecision& d) override;

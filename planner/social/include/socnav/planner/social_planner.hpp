@@ -18,13 +18,13 @@
 #include "socnav/hal/hsr.hpp"
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/result.hpp"
+#include "socnav/planner/cell_frame.hpp"
 #include "socnav/planner/continuous_social_strategy.hpp"
 #include "socnav/planner/give_way.hpp"
 #include "socnav/planner/grid_path.hpp"
 #include "socnav/planner/grid_social_strategy.hpp"
 #include "socnav/planner/obstacle_map.hpp"
 #include "socnav/planner/people_belief.hpp"
-#include "socnav/planner/planning_grid.hpp"
 #include "socnav/planner/social_decision.hpp"
 #include "socnav/planner/social_planner_config.hpp"
 #include "socnav/planner/walker_guard.hpp"
@@ -40,9 +40,10 @@ class SocialPlanner {
   void reset();
 
   // belief: the scenarios from the tracked people (the tracker's confirmed tracks, in its
-  // order, with their awareness), for the robot at `pose` on `path` (`path_version` changes when
-  // the path does). `world_now_ns` is the cycle's time, for the belief's prediction.
-  void build_belief(const PlanningGrid& grid, std::span<const GridCell> path,
+  // order, with their awareness), for the robot at `pose` on `path`, in the model's cells of
+  // `frame` (`path_version` changes when the path does; a frame of 0 m cells: no map).
+  // `world_now_ns` is the cycle's time, for the belief's prediction.
+  void build_belief(const CellFrame& frame, std::span<const GridCell> path,
                     std::uint32_t path_version, const hal::Odometry& pose,
                     std::span<const PersonReport> people, hal::TimeNs world_now_ns);
   // A new smoothed path (`path_version`), for the continuous variant: sampled every 0.1 m with the

@@ -11,12 +11,12 @@
 #include "socnav/hal/clock.hpp"
 #include "socnav/hal/random.hpp"
 #include "socnav/hal/result.hpp"
+#include "socnav/planner/cell_frame.hpp"
 #include "socnav/planner/despot/despot_solver.hpp"
 #include "socnav/planner/grid_cell.hpp"
 #include "socnav/planner/obstacle_map.hpp"
 #include "socnav/planner/path_smoother.hpp"
 #include "socnav/planner/people_belief.hpp"
-#include "socnav/planner/planning_grid.hpp"
 #include "socnav/planner/social_decision.hpp"
 
 namespace socnav::planner {
@@ -40,7 +40,7 @@ class SocialStrategy {
                             std::uint32_t path_version) = 0;
   // The scenarios for the robot at `pose` on the grid `path` (`plan_id` changes with it), from
   // the belief's draws. False when the model has no path to plan on (the decision is then Wait).
-  virtual bool build_scenarios(const PlanningGrid& grid, std::span<const GridCell> path,
+  virtual bool build_scenarios(const CellFrame& frame, std::span<const GridCell> path,
                                std::uint32_t plan_id, const hal::Odometry& pose,
                                std::span<const PeopleBelief::Hypothesis> drawn) = 0;
   // Searches the built scenarios and fills `d`'s action (and speed and offset). False when there
