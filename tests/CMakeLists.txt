@@ -186,6 +186,9 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/socnav_sim_map
             -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim_map.cmake)
+  add_test(NAME map_routes_on_real_maps
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:map_routes> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_map_routes.cmake)
   add_test(NAME socnav_replay_repeats_a_recorded_run
     COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:socnav_sim> -DREPLAY=$<TARGET_FILE:socnav_replay>
             -DMAP=${PROJECT_SOURCE_DIR}/tests/data/maps/depot.yaml

@@ -19,6 +19,7 @@
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/hal/random.hpp"
 #include "socnav/sim/sim_session.hpp"
+#include "socnav/sim/trace_file.hpp"
 
 namespace {
 
@@ -38,6 +39,8 @@ constexpr CliOption kOptions[] = {
      "metres (default 0.3)"},
     {"min-distance", "M", "least straight-line distance between the ends, in metres (default 3)"},
     {"config", "FILE", "configuration (default: the built-in defaults)"},
+    {"trace", "FILE",
+     "write every cycle of every pair to FILE as JSON lines (run: the pair's index on its map)"},
 };
 
 // The map's pixels with their clearance, and the routes through those that keep a clearance.
@@ -157,6 +160,7 @@ std::vector<Pair> pick_pairs(const planner::ObstacleMap& map, const ClearRoutes&
 }
 
 fw::SimSession g_session;
+fw::TraceFile g_trace;
 
 }  // namespace
 
@@ -189,6 +193,13 @@ int main(int argc, char** argv) {
   if (auto s = g_session.init(config); !s) {
     std::fprintf(stderr, "map_routes: %s\n", s.error().message.c_str());
     return 2;
+  }
+  const char* trace_path = cli.text("trace", nullptr);
+  if (trace_path != nullptr) {
+    if (auto opened = g_trace.open(trace_path, config.stage_table()); !opened) {
+      std::fprintf(stderr, "map_routes: %s\n", opened.error().message.c_str());
+      return 2;
+    }
   }
   std::printf("map_routes: %" PRIu64
               " pairs a map, ends %.2f m clear, joined by a route %.2f m clear, at least %.1f m "
@@ -230,8 +241,13 @@ int main(int argc, char** argv) {
       t.robot_start = {p.start_x, p.start_y,
                        std::atan2(p.goal_y - p.start_y, p.goal_x - p.start_x)};
       t.goal = {p.goal_x, p.goal_y};
-      t.time_limit_ns = 0;  // the session's detour allowance
+      // The session's allowance, but over the shortest route rather than the straight line: a
+      // pair on either side of a wall has a long way round (Willow Garage: 7.9 m apart, 30.4 m
+      // by the corridors, cut off a metre short by a limit set by the straight line).
+      t.time_limit_ns = static_cast<hal::TimeNs>(
+          fw::route_time_limit_s(p.shortest_m, config.robot.max_speed_mps) * 1e9);
       auto scenario = g_session.scenario(t, seed + k);
+      if (trace_path != nullptr) g_session.set_trace_sink(&g_trace, static_cast<std::uint32_t>(k));
       fw::SimRunResult result;
       char start[40], goal[40];
       std::snprintf(start, sizeof start, "(%.2f, %.2f)", p.start_x, p.start_y);
@@ -263,6 +279,10 @@ int main(int argc, char** argv) {
     all_pairs += pairs.size();
     all_reached += reached;
     all_walls += walls;
+  }
+  if (auto closed = g_trace.close(); !closed) {
+    std::fprintf(stderr, "map_routes: %s\n", closed.error().message.c_str());
+    return 2;
   }
   std::printf("\nmap_routes: reached %" PRIu64 "/%" PRIu64 ", wall contacts %" PRIu64 "\n",
               all_reached, all_pairs, all_walls);
