@@ -110,6 +110,7 @@ socnav_add_test(planner_tests
   SOURCES
     unit/planner/continuous_social_model_test.cpp
     unit/planner/despot_test.cpp
+    unit/planner/free_space_regions_test.cpp
     unit/planner/grid_path_test.cpp
     unit/planner/laser_tag_test.cpp
     unit/planner/local_replanner_test.cpp

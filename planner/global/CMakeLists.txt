@@ -3,6 +3,7 @@
 # replan of Avoid, the pure-pursuit follower, and Navigation, which composes them for a goal.
 socnav_add_library(planner_global
   src/distance_field.cpp
+  src/free_space_regions.cpp
   src/grid_path.cpp
   src/grid_regions.cpp
   src/local_replanner.cpp

@@ -68,6 +68,7 @@ hal::Result<LoadedMap> Navigation::load_map_file(const char* yaml_path) {
   map_heap_bytes_ = heap.bytes();
   if (loaded) {
     regions_.label(grid_);
+    free_space_.label(map_);
     state_ = NavigationState::kIdle;
   }
   return loaded;
@@ -83,6 +84,7 @@ hal::Status Navigation::set_map(std::uint32_t width, std::uint32_t height, doubl
   hal::Status built = grid_.build(map_, options_.map.planning_resolution_m);
   if (!built) return built;
   regions_.label(grid_);
+  free_space_.label(map_);
   state_ = NavigationState::kIdle;
   return hal::Status::success();
 }
@@ -102,10 +104,15 @@ hal::Status Navigation::check_goal(double x_m, double y_m, double robot_x_m,
       return hal::Status::success();
     }
   }
-  return hal::Error::make(hal::ErrorCode::kInvalidArgument,
-                          "the goal (%.2f, %.2f) m cannot be reached from the robot at (%.2f, "
-                          "%.2f) m: no way through the map",
-                          x_m, y_m, robot_x_m, robot_y_m);
+  return unreachable(x_m, y_m, robot_x_m, robot_y_m);
+}
+
+hal::Error Navigation::unreachable(double x_m, double y_m, double robot_x_m,
+                                   double robot_y_m) const {
+  return hal::Error::make(
+      hal::ErrorCode::kInvalidArgument,
+      "the goal (%.2f, %.2f) m cannot be reached from the robot at (%.2f, %.2f) m: %s", x_m, y_m,
+      robot_x_m, robot_y_m, to_string(free_space_.separation(robot_x_m, robot_y_m, x_m, y_m)));
 }
 
 void Navigation::cancel() {
@@ -154,8 +161,17 @@ hal::Status Navigation::plan(double x_m, double y_m) {
   }
   hal::Status solved = mdp_.solve(grid_, grid_.cell_at(goal_x_m_, goal_y_m_), options_.mdp);
   if (!solved) return solved;
-  hal::Status extracted = extract_path(mdp_, grid_, start_cell(start, x_m, y_m), grid_path_);
-  if (!extracted) return extracted;
+  const GridCell from = start_cell(start, x_m, y_m);
+  hal::Status extracted = extract_path(mdp_, grid_, from, grid_path_);
+  if (!extracted) {
+    // Apart on the static grid: say why in the map's terms (else people are in the way).
+    const bool apart =
+        regions_.region(from) != regions_.region(grid_.cell_at(goal_x_m_, goal_y_m_));
+    if (extracted.error().code == hal::ErrorCode::kNotFound && apart) {
+      return unreachable(goal_x_m_, goal_y_m_, x_m, y_m);
+    }
+    return extracted;
+  }
   return smooth_and_follow(x_m, y_m);
 }
 

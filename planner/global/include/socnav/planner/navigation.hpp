@@ -7,6 +7,7 @@
 #include <span>
 
 #include "socnav/hal/result.hpp"
+#include "socnav/planner/free_space_regions.hpp"
 #include "socnav/planner/grid_path.hpp"
 #include "socnav/planner/grid_regions.hpp"
 #include "socnav/planner/local_replanner.hpp"
@@ -108,6 +109,8 @@ class Navigation {
  private:
   GridCell start_cell(GridCell cell, double x_m, double y_m) const;
   hal::Status smooth_and_follow(double x_m, double y_m);
+  // The goal (x, y) cannot be reached from the robot: the error, with what separates them.
+  hal::Error unreachable(double x_m, double y_m, double robot_x_m, double robot_y_m) const;
   // The Avoid replan's window side in planning cells.
   std::int32_t replan_window_side() const;
 
@@ -120,6 +123,7 @@ class Navigation {
   ObstacleMap map_;
   PlanningGrid grid_;
   GridRegions regions_;
+  FreeSpaceRegions free_space_;
   MdpPlanner mdp_;
   PathSmoother smoother_;
   GridPath grid_path_;

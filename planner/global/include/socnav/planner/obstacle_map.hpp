@@ -52,6 +52,10 @@ class ObstacleMap {
   }
   // Whether the robot's centre may not be at (x, y): inflated, or outside the map.
   bool blocked_at(double x_m, double y_m) const;
+  // The same for pixel (i, j) of the map.
+  bool blocked(std::uint32_t i, std::uint32_t j) const {
+    return (pixels_[index(i, j)] & kInflatedBit) != 0;
+  }
   // Whether the map has an obstacle (occupied or unknown pixel, or the outside) within
   // `tolerance_m` of (x, y): a sensor return there is the map's own wall, not something new.
   bool obstacle_near(double x_m, double y_m, double tolerance_m) const;
