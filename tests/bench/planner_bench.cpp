@@ -77,7 +77,8 @@ Fixture& shared_map(const std::string& name, double resolution_m) {
   return *cache.back().second;
 }
 
-// Baseline: a textbook Dijkstra with std::priority_queue and lazy deletion, over the same moves.
+// Baseline: a textbook Dijkstra with std::priority_queue and lazy deletion, over the same moves
+// and costs.
 void plain_dijkstra(const PlanningGrid& grid, GridCell goal, std::vector<double>& dist) {
   dist.assign(grid.cell_count(), std::numeric_limits<double>::infinity());
   using Entry = std::pair<double, std::uint32_t>;
@@ -92,7 +93,7 @@ void plain_dijkstra(const PlanningGrid& grid, GridCell goal, std::vector<double>
     for (std::size_t m = 0; m < kMoveCount; ++m) {
       const GridCell n{c.i - kMoves[m].di, c.j - kMoves[m].dj};
       if (!grid.contains(n) || !grid.move_allowed(n, m)) continue;
-      const double nd = d + kMoves[m].cost;
+      const double nd = d + grid.move_cost(n, m);
       if (nd < dist[grid.index(n)]) {
         dist[grid.index(n)] = nd;
         queue.push({nd, grid.index(n)});
@@ -143,10 +144,13 @@ void BM_Mdp_SharedMap(benchmark::State& s) {
   run_mdp(s, shared_map(kMapNames[s.range(0)], s.range(1) / 100.0), 0.0);
   s.SetLabel(kMapNames[s.range(0)]);
 }
+// 50 cm: the global grid's default (planner.global_resolution_m); 75 cm: the paper's.
 BENCHMARK(BM_Dijkstra_SharedMap)
-    ->ArgsProduct({{0, 1, 2, 3}, {75, 10}})
+    ->ArgsProduct({{0, 1, 2, 3}, {75, 50, 10}})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Mdp_SharedMap)->ArgsProduct({{0, 1, 2, 3}, {75, 10}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Mdp_SharedMap)
+    ->ArgsProduct({{0, 1, 2, 3}, {75, 50, 10}})
+    ->Unit(benchmark::kMicrosecond);
 
 // The Avoid replan on the paper's 10 x 10 local window: a person two cells ahead on a straight
 // 40-cell corridor path.

@@ -66,13 +66,20 @@ bool same_frame(const CellFrame& a, const CellFrame& b) {
          std::abs(a.origin_y_m - b.origin_y_m) < kTolerance;
 }
 
-// Appends `c` unless it is the last cell; a return to the cell before the last drops the last.
+bool neighbours_or_same(GridCell a, GridCell b) {
+  return std::abs(a.i - b.i) <= 1 && std::abs(a.j - b.j) <= 1;
+}
+
+// Appends `c` unless it is the last cell. When the cell before the last is `c` or one of its
+// neighbours, the last was a detour (a line crossing a cell's corner steps through a side cell):
+// it is dropped, so that a diagonal line is diagonal moves, each one step of the model.
 bool append_cell(GridPath& out, GridCell c) {
-  const std::size_t n = out.size();
+  std::size_t n = out.size();
   if (n > 0 && out[n - 1] == c) return true;
-  if (n > 1 && out[n - 2] == c) {
+  if (n > 1 && neighbours_or_same(out[n - 2], c)) {
     out.pop_back();
-    return true;
+    --n;
+    if (out[n - 1] == c) return true;
   }
   return out.try_push_back(c);
 }

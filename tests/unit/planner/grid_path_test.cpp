@@ -58,15 +58,17 @@ TEST(ResamplePath, CoarserCellsFollowTheWaypointsOneNeighbourAtATime) {
   for (std::size_t k = 1; k < out.size(); ++k) {
     EXPECT_TRUE(neighbours(out[k - 1], out[k])) << k;
     if (k > 1) {
-      EXPECT_FALSE(out[k - 2] == out[k]) << k;  // no cell left and straight re-entered
+      EXPECT_FALSE(neighbours(out[k - 2], out[k]) || out[k - 2] == out[k]) << k;  // no detour
     }
   }
-  // Every coarse cell a fine waypoint lies in is on the path.
-  for (const GridCell& c : path) {
-    bool found = false;
-    for (const GridCell& o : out) found = found || o == social_cell(c);
-    EXPECT_TRUE(found) << c.i << "," << c.j;
+  // The diagonal stays diagonal: 8 fine cells of 0.5 m along it are 5.3 coarse cells of 0.75 m,
+  // not twice that in a staircase.
+  std::size_t diagonal_moves = 0;
+  for (std::size_t k = 1; k < out.size(); ++k) {
+    diagonal_moves += out[k].i != out[k - 1].i && out[k].j != out[k - 1].j ? 1 : 0;
   }
+  EXPECT_GE(diagonal_moves, 4u);
+  EXPECT_LE(out.size(), 9u);
 }
 
 TEST(ResamplePath, APathThatDoesNotFitIsAnError) {

@@ -45,9 +45,10 @@ hal::Status extract_path(const MdpPlanner& mdp, const PlanningGrid& grid, GridCe
                          GridPath& out);
 
 // The grid path in the cells of another frame over the same map (the social model's): the cells
-// that the line through the path's waypoints crosses, in order, each move to an 8-neighbour, with
-// no excursion into a cell and straight back. A frame equal to the grid's gets the path itself.
-// Errors: a path longer than the capacity in the new cells.
+// that the line through the path's waypoints crosses, in order, each move to an 8-neighbour,
+// leaving out any cell whose neighbours on the path are neighbours themselves (a corner crossed,
+// or a cell entered and straight left): a diagonal line is diagonal moves. A frame equal to the
+// grid's gets the path itself. Errors: a path longer than the capacity in the new cells.
 hal::Status resample_path(const PlanningGrid& grid, const GridPath& path, const CellFrame& frame,
                           GridPath& out);
 
