@@ -48,13 +48,22 @@ TEST(PlanningGrid, ACellIsFreeWhereTheRobotCanStandAnywhereInIt) {
   }
 }
 
+// An empty 3 x 3 m room on 5 cm pixels, in 0.75 m cells.
+struct OpenRoom {
+  std::unique_ptr<ObstacleMap> map = std::make_unique<ObstacleMap>();
+  std::unique_ptr<PlanningGrid> grid = std::make_unique<PlanningGrid>();
+
+  OpenRoom() {
+    const std::vector<std::uint8_t> states(60 * 60, 0);
+    EXPECT_TRUE(map->assign(60, 60, 0.05, 0.0, 0.0, states));
+    map->inflate(0.215);
+    EXPECT_TRUE(grid->build(*map, 0.75));
+  }
+};
+
 TEST(PlanningGrid, InOpenSpaceTheWaypointIsTheCentre) {
-  std::vector<std::uint8_t> states(60 * 60, 0);
-  auto map = std::make_unique<ObstacleMap>();
-  ASSERT_TRUE(map->assign(60, 60, 0.05, 0.0, 0.0, states));
-  map->inflate(0.215);
-  auto grid = std::make_unique<PlanningGrid>();
-  ASSERT_TRUE(grid->build(*map, 0.75));
+  OpenRoom room;
+  const PlanningGrid* grid = room.grid.get();
   const GridCell middle{2, 2};
   ASSERT_TRUE(grid->free(middle));
   // The centre (1.875 m) falls between pixel centres: the nearest of them, half a pixel off.
@@ -75,12 +84,8 @@ TEST(PlanningGrid, MovesCostMoreWhereTheRobotHasLittleRoom) {
   const double along = c.grid->move_cost({3, 1}, 0);
   EXPECT_GT(along, 1.5);
   EXPECT_LT(along, 1.0 + PlanningGrid::kNearObstacleCost);
-  std::vector<std::uint8_t> states(60 * 60, 0);
-  auto map = std::make_unique<ObstacleMap>();
-  ASSERT_TRUE(map->assign(60, 60, 0.05, 0.0, 0.0, states));
-  map->inflate(0.215);
-  auto open = std::make_unique<PlanningGrid>();
-  ASSERT_TRUE(open->build(*map, 0.75));
+  OpenRoom room;
+  PlanningGrid* open = room.grid.get();
   EXPECT_DOUBLE_EQ(open->move_cost({1, 2}, 0), 1.0);  // into the middle cell: room to spare
   EXPECT_DOUBLE_EQ(open->move_cost({1, 1}, 1), std::numbers::sqrt2);
   const std::vector<std::uint8_t> cells(9, 0);
