@@ -18,6 +18,7 @@
 #include "cli.hpp"
 #include "socnav/firmware/config_file.hpp"
 #include "socnav/hal/random.hpp"
+#include "socnav/planner/pixel_regions.hpp"
 #include "socnav/sim/sim_session.hpp"
 #include "socnav/sim/trace_file.hpp"
 
@@ -101,24 +102,9 @@ class ClearRoutes {
   }
 
   void label_regions() {
-    region_.assign(pixels(), 0);
-    std::vector<std::size_t> queue;
-    std::uint32_t next = 0;
-    for (std::size_t seed = 0; seed < pixels(); ++seed) {
-      if (!passable_[seed] || region_[seed] != 0) continue;
-      region_[seed] = ++next;
-      queue.assign(1, seed);
-      while (!queue.empty()) {
-        const std::size_t k = queue.back();
-        queue.pop_back();
-        for_each_neighbour(k, [&](std::size_t n, double) {
-          if (passable_[n] && region_[n] == 0) {
-            region_[n] = next;
-            queue.push_back(n);
-          }
-        });
-      }
-    }
+    std::vector<std::uint32_t> queue;
+    (void)planner::label_pixel_regions(
+        width_, height_, [this](std::size_t k) { return passable_[k]; }, region_, queue);
   }
 
   std::uint32_t width_, height_;

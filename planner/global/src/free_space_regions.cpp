@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "socnav/planner/pixel_regions.hpp"
+
 namespace socnav::planner {
 namespace {
 
@@ -29,49 +31,17 @@ void FreeSpaceRegions::label(const ObstacleMap& map) {
   resolution_m_ = map.resolution_m();
   origin_x_m_ = map.origin_x_m();
   origin_y_m_ = map.origin_y_m();
+  const auto i = [&](std::size_t k) { return static_cast<std::uint32_t>(k % width_); };
+  const auto j = [&](std::size_t k) { return static_cast<std::uint32_t>(k / width_); };
   // A speck the planner passes is not inflated, and counts as free space.
-  label_regions(
-      [&](std::uint32_t i, std::uint32_t j) {
-        return map.state(i, j) == PixelState::kFree || !map.blocked(i, j);
+  (void)label_pixel_regions(
+      width_, height_,
+      [&](std::size_t k) {
+        return map.state(i(k), j(k)) == PixelState::kFree || !map.blocked(i(k), j(k));
       },
-      free_);
-  label_regions([&](std::uint32_t i, std::uint32_t j) { return !map.blocked(i, j); }, robot_);
-}
-
-template <typename Passable>
-void FreeSpaceRegions::label_regions(Passable passable, std::vector<std::uint32_t>& label) {
-  const std::size_t pixels = std::size_t{width_} * height_;
-  label.assign(pixels, kNone);
-  queue_.resize(pixels);
-  std::uint32_t regions = 0;
-  for (std::size_t seed = 0; seed < pixels; ++seed) {
-    if (label[seed] != kNone) continue;
-    if (!passable(static_cast<std::uint32_t>(seed % width_),
-                  static_cast<std::uint32_t>(seed / width_))) {
-      continue;
-    }
-    const std::uint32_t id = ++regions;
-    // Each pixel enters the queue once (labelled as it enters): the queue holds the map.
-    std::size_t head = 0, tail = 0;
-    label[seed] = id;
-    queue_[tail++] = static_cast<std::uint32_t>(seed);
-    while (head < tail) {
-      const std::uint32_t k = queue_[head++];
-      const auto i = static_cast<std::int64_t>(k % width_),
-                 j = static_cast<std::int64_t>(k / width_);
-      for (std::int64_t dj = -1; dj <= 1; ++dj) {
-        for (std::int64_t di = -1; di <= 1; ++di) {
-          const std::int64_t ni = i + di, nj = j + dj;
-          if (ni < 0 || nj < 0 || ni >= width_ || nj >= height_) continue;
-          const auto nk = static_cast<std::size_t>(nj * width_ + ni);
-          if (label[nk] != kNone) continue;
-          if (!passable(static_cast<std::uint32_t>(ni), static_cast<std::uint32_t>(nj))) continue;
-          label[nk] = id;
-          queue_[tail++] = static_cast<std::uint32_t>(nk);
-        }
-      }
-    }
-  }
+      free_, queue_);
+  (void)label_pixel_regions(
+      width_, height_, [&](std::size_t k) { return !map.blocked(i(k), j(k)); }, robot_, queue_);
 }
 
 std::uint32_t FreeSpaceRegions::label_near(const std::vector<std::uint32_t>& label, double x_m,

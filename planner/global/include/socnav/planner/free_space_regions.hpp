@@ -29,9 +29,6 @@ class FreeSpaceRegions {
 
  private:
   static constexpr std::uint32_t kNone = 0;
-  // The regions of the pixels `passable` says may be walked, 8-connected, into `label`.
-  template <typename Passable>
-  void label_regions(Passable passable, std::vector<std::uint32_t>& label);
   // The label of the pixel under (x, y), or of the nearest labelled pixel within a few pixels
   // (a robot a centimetre inside the inflation still belongs where it stands); kNone if none.
   std::uint32_t label_near(const std::vector<std::uint32_t>& label, double x_m, double y_m) const;
