@@ -35,6 +35,7 @@ void FlightRecorder::begin_run(const MapPose& initial_pose) {
   if (!enabled()) return;
   head_ = tail_ = used_ = 0;
   frames_ = frames_dropped_ = 0;
+  largest_frame_ = 0;
   run_start_kept_ = true;
   open(FrameKind::kRunStart);
   writer_.f64(initial_pose.x_m);

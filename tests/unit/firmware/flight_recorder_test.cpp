@@ -174,6 +174,18 @@ TEST(FlightRecorder, AFrameTooLargeIsCutAndMarkedAndEventsBetweenCyclesAreCounte
   EXPECT_EQ(recorder.unframed_events(), 1u);
 }
 
+TEST(FlightRecorder, TheLargestFrameIsTheRunsOwn) {
+  FlightRecorder recorder;
+  ASSERT_TRUE(recorder.init(4 * FlightRecorder::kMaxFrameBytes));
+  recorder.begin_run({});
+  record_cycle(recorder, 0, 200);
+  const std::size_t large = recorder.largest_frame_bytes();
+  recorder.begin_run({});
+  record_cycle(recorder, 0, 2);
+  EXPECT_GT(large, recorder.largest_frame_bytes());
+  EXPECT_GT(recorder.largest_frame_bytes(), 0u);
+}
+
 TEST(FlightRecorder, OffItRecordsNothingAndARingTooSmallIsRefused) {
   FlightRecorder off;
   ASSERT_TRUE(off.init(0));

@@ -33,7 +33,8 @@ class FlightRecorder {
   bool enabled() const { return ring_bytes_ > 0; }
   std::size_t ring_bytes() const { return ring_bytes_; }
 
-  // A new run: the ring is emptied and the run-start frame opened (committed by begin_cycle).
+  // A new run: the ring and its figures are emptied and the run-start frame opened (committed by
+  // begin_cycle).
   void begin_run(const MapPose& initial_pose);
   // Commits the open frame and opens the frame of cycle `cycle`.
   void begin_cycle(std::uint64_t cycle, hal::TimeNs scheduled_start_ns);
@@ -56,7 +57,9 @@ class FlightRecorder {
   std::uint64_t frames_dropped() const { return frames_dropped_; }
   std::uint64_t frames_truncated() const { return frames_truncated_; }
   std::uint64_t unframed_events() const { return unframed_events_; }
-  // The largest frame so far: how close the cycles come to kMaxFrameBytes.
+  // The run's largest frame: how close its cycles come to kMaxFrameBytes. Per run, like the
+  // ring, so that a long process can tell a frame that grows from run to run from one rare
+  // crowd's large frame long ago.
   std::size_t largest_frame_bytes() const { return largest_frame_; }
 
  private:
