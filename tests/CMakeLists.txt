@@ -117,7 +117,9 @@ socnav_add_test(planner_tests
     unit/planner/map_loader_test.cpp
     unit/planner/map_metadata_test.cpp
     unit/planner/mdp_planner_test.cpp
+    unit/planner/monte_carlo_localiser_test.cpp
     unit/planner/obstacle_map_test.cpp
+    unit/planner/odometry_motion_model_test.cpp
     unit/planner/path_follower_test.cpp
     unit/planner/path_smoother_test.cpp
     unit/planner/pgm_image_test.cpp

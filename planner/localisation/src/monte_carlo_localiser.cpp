@@ -1,0 +1,308 @@
+#include "socnav/planner/monte_carlo_localiser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace socnav::planner {
+
+const char* to_string(LocaliserHealth health) {
+  switch (health) {
+    case LocaliserHealth::kNone:
+      return "none";
+    case LocaliserHealth::kLocalised:
+      return "localised";
+    case LocaliserHealth::kUncertain:
+      return "uncertain";
+    case LocaliserHealth::kLost:
+      return "lost";
+  }
+  return "?";
+}
+
+double PoseCovariance::position_std_m() const {
+  // The larger eigenvalue of [[xx, xy], [xy, yy]].
+  const double mean = 0.5 * (xx + yy), half_gap = std::hypot(0.5 * (xx - yy), xy);
+  return std::sqrt(std::max(0.0, mean + half_gap));
+}
+
+hal::Status MonteCarloLocaliser::configure(const LocaliserConfig& c) {
+  if (c.min_particles < 1 || c.min_particles > c.max_particles || c.max_particles > kMaxParticles) {
+    return hal::Error::make(
+        hal::ErrorCode::kInvalidArgument,
+        "localisation: need 1 <= min_particles (%u) <= max_particles (%u) <= %u", c.min_particles,
+        c.max_particles, kMaxParticles);
+  }
+  const bool positive =
+      c.kld_epsilon > 0.0 && c.kld_z > 0.0 && c.bin_xy_m > 0.0 && c.bin_yaw_rad > 0.0 &&
+      c.beams > 0 && c.update_distance_m >= 0.0 && c.update_angle_rad >= 0.0 &&
+      c.stationary_update_s > 0.0 && c.stationary_jitter_m >= 0.0 &&
+      c.stationary_jitter_rad >= 0.0 && c.alpha_slow > 0.0 && c.alpha_fast > c.alpha_slow &&
+      c.alpha_fast <= 1.0 && c.uncertain_std_m > 0.0 && c.lost_std_m > c.uncertain_std_m &&
+      c.uncertain_std_rad > 0.0 && c.lost_fit_ratio >= 0.0 && c.lost_fit_ratio < 1.0 &&
+      c.match_distance_m > 0.0 && c.lost_match >= 0.0 && c.lost_match <= c.localised_match &&
+      c.localised_match <= 1.0 && c.unmatched_random_share >= 0.0 &&
+      c.unmatched_random_share <= 1.0 && c.motion.alpha1 >= 0.0 && c.motion.alpha2 >= 0.0 &&
+      c.motion.alpha3 >= 0.0 && c.motion.alpha4 >= 0.0;
+  if (!positive) {
+    return hal::Error::make(hal::ErrorCode::kInvalidArgument,
+                            "localisation: the bins, thresholds and noise terms must be positive, "
+                            "alpha_slow < alpha_fast <= 1 and uncertain_std_m < lost_std_m");
+  }
+  config_ = c;
+  return hal::Status::success();
+}
+
+hal::Status MonteCarloLocaliser::set_map(const ObstacleMap& map) {
+  map_ = nullptr;
+  if (auto built = field_.build(map, config_.beam); !built) return built;
+  map_ = &map;
+  initialised_ = false;
+  health_ = LocaliserHealth::kNone;
+  return hal::Status::success();
+}
+
+void MonteCarloLocaliser::set_pose(const PlanarPose& pose, double std_xy_m, double std_yaw_rad) {
+  count_ = config_.max_particles;
+  for (std::uint32_t k = 0; k < count_; ++k) {
+    particles_[k] = {pose.x_m + std_xy_m * random_.normal(), pose.y_m + std_xy_m * random_.normal(),
+                     wrap_angle(pose.yaw_rad + std_yaw_rad * random_.normal()), 0.0};
+    weights_[k] = 1.0 / count_;
+  }
+  estimate_ = pose;
+  covariance_ = {std_xy_m * std_xy_m, 0.0, std_xy_m * std_xy_m, std_yaw_rad * std_yaw_rad};
+  w_slow_ = w_fast_ = 0.0;
+  initialised_ = true;
+  weigh_next_scan_ = true;
+  estimate_and_judge(0);
+}
+
+void MonteCarloLocaliser::spread() {
+  count_ = config_.max_particles;
+  std::uint32_t n = 0;
+  for (std::uint32_t k = 0; k < count_; ++k) {
+    if (random_free_pose(particles_[n])) ++n;
+  }
+  count_ = std::max<std::uint32_t>(n, 1);
+  for (std::uint32_t k = 0; k < count_; ++k) weights_[k] = 1.0 / count_;
+  w_slow_ = w_fast_ = 0.0;
+  initialised_ = true;
+  weigh_next_scan_ = true;
+  estimate_and_judge(0);
+}
+
+bool MonteCarloLocaliser::random_free_pose(Particle& p) {
+  if (map_ == nullptr) return false;
+  // Rejection over the map's rectangle: a bounded number of tries, enough for any map whose free
+  // space is a tenth of it (a miss then is under 1e-4).
+  const double w = map_->width() * map_->resolution_m(), h = map_->height() * map_->resolution_m();
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const double x = map_->origin_x_m() + random_.uniform() * w;
+    const double y = map_->origin_y_m() + random_.uniform() * h;
+    if (!map_->blocked_at(x, y)) {
+      p = {x, y, random_.uniform(-std::numbers::pi, std::numbers::pi), 0.0};
+      return true;
+    }
+  }
+  return false;
+}
+
+bool MonteCarloLocaliser::moved_enough(const PlanarPose& odometry) const {
+  return std::hypot(odometry.x_m - odometry_at_update_.x_m,
+                    odometry.y_m - odometry_at_update_.y_m) >= config_.update_distance_m ||
+         std::fabs(wrap_angle(odometry.yaw_rad - odometry_at_update_.yaw_rad)) >=
+             config_.update_angle_rad;
+}
+
+bool MonteCarloLocaliser::update(const PlanarPose& odometry, hal::TimeNs now_ns,
+                                 const hal::LidarScan& scan, bool scan_is_new,
+                                 const PlanarPose& lidar_mount) {
+  if (!initialised_ || map_ == nullptr) {
+    odometry_at_update_ = odometry;
+    return false;
+  }
+  const bool moved = moved_enough(odometry);
+  const bool stationary_due =
+      health_ != LocaliserHealth::kLocalised &&
+      now_ns - last_update_ns_ >= static_cast<hal::TimeNs>(config_.stationary_update_s * 1e9);
+  if (!scan_is_new || !(moved || weigh_next_scan_ || stationary_due)) return false;
+  move(odometry, !moved && !weigh_next_scan_);
+  const std::uint32_t beams = select_beams(scan, lidar_mount);
+  if (beams == 0) return false;  // the motion stays; nothing to weigh it by
+  weigh(beams);
+  estimate_and_judge(beams);
+  resample();
+  weigh_next_scan_ = false;
+  last_update_ns_ = now_ns;
+  ++updates_;
+  return true;
+}
+
+void MonteCarloLocaliser::move(const PlanarPose& odometry, bool stationary) {
+  const OdometryStep step = OdometryStep::between(odometry_at_update_, odometry);
+  const StepVariances v = step_variances(step, config_.motion);
+  for (std::uint32_t k = 0; k < count_; ++k) {
+    Particle& p = particles_[k];
+    PlanarPose moved = sample_motion({p.x_m, p.y_m, p.yaw_rad}, step, v, random_);
+    if (stationary) {
+      moved.x_m += config_.stationary_jitter_m * random_.normal();
+      moved.y_m += config_.stationary_jitter_m * random_.normal();
+      moved.yaw_rad = wrap_angle(moved.yaw_rad + config_.stationary_jitter_rad * random_.normal());
+    }
+    p.x_m = moved.x_m;
+    p.y_m = moved.y_m;
+    p.yaw_rad = moved.yaw_rad;
+  }
+  odometry_at_update_ = odometry;
+}
+
+std::uint32_t MonteCarloLocaliser::select_beams(const hal::LidarScan& scan,
+                                                const PlanarPose& mount) {
+  // Beams at max range say nothing in this model (as in AMCL's likelihood field): only returns.
+  std::uint32_t returns = 0;
+  const float far = std::min(scan.range_max_m, static_cast<float>(config_.beam.max_range_m));
+  for (std::uint32_t b = 0; b < scan.beam_count; ++b) {
+    if (scan.has_return(b) && scan.ranges_m[b] < far) ++returns;
+  }
+  if (returns == 0) return 0;
+  // Every stride-th return, evenly over the scan.
+  const std::uint32_t stride = std::max<std::uint32_t>(1, returns / config_.beams);
+  const double c = std::cos(mount.yaw_rad), s = std::sin(mount.yaw_rad);
+  std::uint32_t seen = 0, kept = 0;
+  for (std::uint32_t b = 0; b < scan.beam_count && kept < config_.beams; ++b) {
+    if (!scan.has_return(b) || !(scan.ranges_m[b] < far)) continue;
+    if (seen++ % stride != 0) continue;
+    const double a = scan.angle_rad(b), r = scan.ranges_m[b];
+    const double lx = r * std::cos(a), ly = r * std::sin(a);
+    beam_x_[kept] = static_cast<float>(mount.x_m + c * lx - s * ly);
+    beam_y_[kept] = static_cast<float>(mount.y_m + s * lx + c * ly);
+    ++kept;
+  }
+  return kept;
+}
+
+void MonteCarloLocaliser::weigh(std::uint32_t beams) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::uint32_t k = 0; k < count_; ++k) {
+    Particle& p = particles_[k];
+    const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+    double log_w = 0.0;
+    for (std::uint32_t b = 0; b < beams; ++b) {
+      log_w += field_.log_likelihood(p.x_m + c * beam_x_[b] - s * beam_y_[b],
+                                     p.y_m + s * beam_x_[b] + c * beam_y_[b]);
+    }
+    p.log_weight = log_w;
+    best = std::max(best, log_w);
+  }
+  // The weights are the product of the beams' likelihoods, normalised from the best particle
+  // down so that none underflows. The fit that drives recovery is the per-beam likelihood (the
+  // product's geometric mean) averaged over the particles: comparable between updates whatever
+  // the number of beams, and only its short and long averages' ratio matters.
+  double total = 0.0, fit = 0.0;
+  const double inverse_beams = 1.0 / beams;
+  for (std::uint32_t k = 0; k < count_; ++k) {
+    weights_[k] = std::exp(particles_[k].log_weight - best);
+    total += weights_[k];
+    fit += std::exp(particles_[k].log_weight * inverse_beams);
+  }
+  for (std::uint32_t k = 0; k < count_; ++k) weights_[k] /= total;
+  fit_ = fit / count_;
+  if (w_slow_ == 0.0) {
+    w_slow_ = w_fast_ = fit_;
+  } else {
+    w_slow_ += config_.alpha_slow * (fit_ - w_slow_);
+    w_fast_ += config_.alpha_fast * (fit_ - w_fast_);
+  }
+}
+
+void MonteCarloLocaliser::estimate_and_judge(std::uint32_t beams) {
+  double x = 0, y = 0, c = 0, s = 0;
+  for (std::uint32_t k = 0; k < count_; ++k) {
+    const Particle& p = particles_[k];
+    x += weights_[k] * p.x_m;
+    y += weights_[k] * p.y_m;
+    c += weights_[k] * std::cos(p.yaw_rad);
+    s += weights_[k] * std::sin(p.yaw_rad);
+  }
+  const double yaw = std::atan2(s, c);
+  PoseCovariance cov;
+  for (std::uint32_t k = 0; k < count_; ++k) {
+    const Particle& p = particles_[k];
+    const double dx = p.x_m - x, dy = p.y_m - y, dyaw = wrap_angle(p.yaw_rad - yaw);
+    cov.xx += weights_[k] * dx * dx;
+    cov.xy += weights_[k] * dx * dy;
+    cov.yy += weights_[k] * dy * dy;
+    cov.yawyaw += weights_[k] * dyaw * dyaw;
+  }
+  estimate_ = {x, y, yaw};
+  covariance_ = cov;
+  // No scan weighed yet (a pose just set, or spread): no match to speak of.
+  std::uint32_t matched = 0;
+  const double ce = std::cos(yaw), se = std::sin(yaw);
+  for (std::uint32_t b = 0; b < beams; ++b) {
+    const double bx = x + ce * beam_x_[b] - se * beam_y_[b];
+    const double by = y + se * beam_x_[b] + ce * beam_y_[b];
+    if (field_.distance_m(bx, by) <= config_.match_distance_m) ++matched;
+  }
+  match_share_ = beams > 0 ? static_cast<double>(matched) / beams : 0.0;
+  const double std_m = cov.position_std_m(), std_rad = std::sqrt(cov.yawyaw);
+  const bool fit_fell = w_slow_ > 0.0 && w_fast_ < config_.lost_fit_ratio * w_slow_;
+  if (std_m > config_.lost_std_m || fit_fell || match_share_ < config_.lost_match) {
+    health_ = LocaliserHealth::kLost;
+  } else if (std_m > config_.uncertain_std_m || std_rad > config_.uncertain_std_rad ||
+             match_share_ < config_.localised_match) {
+    health_ = LocaliserHealth::kUncertain;
+  } else {
+    health_ = LocaliserHealth::kLocalised;
+  }
+}
+
+std::uint32_t MonteCarloLocaliser::kld_count() {
+  // Fox's sampling loop, counting only: samples drawn by weight until the bound for the bins
+  // they occupy is met. Low-variance resampling then draws that many (it needs the count first).
+  bins_.clear();
+  std::uint32_t n = 0;
+  double bound = config_.min_particles;
+  while (n < config_.max_particles && (n < config_.min_particles || n < bound)) {
+    // A draw by weight: the first particle whose cumulative weight passes u (a linear walk from
+    // a random start would do no better; the set is at most a few thousand).
+    double u = random_.uniform();
+    std::uint32_t k = 0;
+    while (k + 1 < count_ && u >= weights_[k]) u -= weights_[k++];
+    const Particle& p = particles_[k];
+    if (bins_.insert(p.x_m, p.y_m, p.yaw_rad, config_.bin_xy_m, config_.bin_yaw_rad)) {
+      bound = kld_sample_bound(bins_.occupied(), config_.kld_epsilon, config_.kld_z);
+    }
+    ++n;
+  }
+  return n;
+}
+
+void MonteCarloLocaliser::resample() {
+  const std::uint32_t m = kld_count();
+  // Augmented MCL (Table 8.3): random poses in the measure that the recent fit fell below the
+  // long-run one.
+  double p_random = std::max(0.0, 1.0 - w_fast_ / w_slow_);
+  if (match_share_ < config_.localised_match) {
+    p_random = std::max(p_random, config_.unmatched_random_share);
+  }
+  // Low-variance resampling (Table 4.4): one random offset, m evenly spaced pointers.
+  const double step = 1.0 / m;
+  double pointer = random_.uniform() * step, cumulative = weights_[0];
+  std::uint32_t k = 0;
+  for (std::uint32_t n = 0; n < m; ++n) {
+    const double target = pointer + n * step;
+    while (target > cumulative && k + 1 < count_) cumulative += weights_[++k];
+    next_[n] = particles_[k];
+    if (p_random > 0.0 && random_.bernoulli(p_random) && random_free_pose(next_[n])) {
+      ++random_particles_;
+    }
+  }
+  count_ = m;
+  for (std::uint32_t n = 0; n < m; ++n) {
+    particles_[n] = next_[n];
+    weights_[n] = 1.0 / m;
+  }
+}
+
+}  // namespace socnav::planner
