@@ -15,6 +15,7 @@ socnav_add_library(firmware
   src/flight_recorder.cpp
   src/json_writer.cpp
   src/latency_histogram.cpp
+  src/localise_stage.cpp
   src/map_frame.cpp
   src/memory_report.cpp
   src/operator_commands.cpp

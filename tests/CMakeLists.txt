@@ -151,6 +151,7 @@ socnav_add_test(firmware_tests
 
 socnav_add_test(sim_session_tests
   SOURCES
+    unit/firmware/localisation_loop_test.cpp
     unit/firmware/navigation_summary_test.cpp
     unit/firmware/planner_comparison_test.cpp
     unit/firmware/recorded_crowd_test.cpp

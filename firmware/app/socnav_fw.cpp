@@ -324,6 +324,10 @@ int main(int argc, char** argv) {
     return kExitConfig;
   }
   std::printf("socnav_fw: map %s\n", socnav::planner::describe_map(map_loaded.value()).c_str());
+  if (auto prepared = g_firmware.map_changed(); !prepared) {
+    std::fprintf(stderr, "socnav_fw: localisation: %s\n", prepared.error().message.c_str());
+    return kExitConfig;
+  }
   if (auto free =
           g_firmware.navigation().check_free(config.map.initial_x_m, config.map.initial_y_m);
       !free) {
@@ -360,7 +364,9 @@ int main(int argc, char** argv) {
       config.loop.period_us, map.c_str(), devices.lidar_host.c_str(), devices.lidar_port,
       fw::name_of(devices.camera_driver).data(), fw::name_of(devices.base_driver).data(),
       config.command.port != 0 ? config.command.address.c_str() : "(none)", g_command_link.port(),
-      "odometry from the configured initial pose (no localiser yet)",
+      config.localisation.enabled
+          ? "Monte Carlo localisation on the map, from the configured initial pose"
+          : "odometry from the configured initial pose (localisation off)",
       max_cycles ? "" : " (SIGINT or SIGTERM stops)");
   std::fflush(stdout);
   fw::RealTimePacer pacer(g_clock, hal::us_to_ns(config.loop.period_us));

@@ -488,6 +488,24 @@ int main(int argc, char** argv) {
   } else {
     std::printf("\n");
   }
+  {
+    const fw::PoseError& e = nav.estimate_error;
+    const fw::PoseError& o = nav.odometry_error;
+    std::printf(
+        "pose against the truth: mean %s m, p95 %s m, max %s m, heading p95 %s deg, max %s deg; "
+        "lost %" PRIu64
+        " cycles (raw odometry: mean %s m, p95 %s m, max %s m, heading p95 %s "
+        "deg)\n",
+        fw::FigureText("%.3f", e.position_m.mean()).text,
+        fw::FigureText("%.3f", e.position_m.percentile(0.95)).text,
+        fw::FigureText("%.3f", e.position_m.max()).text,
+        fw::FigureText("%.2f", e.heading_deg.percentile(0.95)).text,
+        fw::FigureText("%.2f", e.heading_deg.max()).text, nav.lost_cycles,
+        fw::FigureText("%.3f", o.position_m.mean()).text,
+        fw::FigureText("%.3f", o.position_m.percentile(0.95)).text,
+        fw::FigureText("%.3f", o.position_m.max()).text,
+        fw::FigureText("%.2f", o.heading_deg.percentile(0.95)).text);
+  }
   if (!g_scenario.faults.empty()) {
     std::printf("faults: on for %.1f s; meanwhile %" PRIu64
                 " contacts, the robot moving %.1f s; "

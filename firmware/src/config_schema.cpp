@@ -241,6 +241,48 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.text("perception.people_search.yolo_weights", c.perception.yolo_weights,
          "yolo: the Darknet weights for a .cfg; empty for ONNX");
 
+  v.boolean("localisation.enabled", c.localisation.enabled,
+            "Monte Carlo localisation on the map: the scan keeps the odometry on the map (off: "
+            "odometry alone, from the initial pose)");
+  v.u32("localisation.min_particles", c.localisation.min_particles, 10, 5'000,
+        "the fewest particles KLD-sampling keeps");
+  v.u32("localisation.max_particles", c.localisation.max_particles, 10, 5'000,
+        "the most particles (and how many a set pose or global localisation spreads)");
+  v.u32("localisation.beams", c.localisation.beams, 4, 1'081, "beams weighed per update");
+  v.f64("localisation.initial_std_m", c.localisation.initial_std_m, 0.0, 10.0,
+        "the particles' spread round the initial or a set pose");
+  v.f64("localisation.initial_std_rad", c.localisation.initial_std_rad, 0.0, 3.1416,
+        "their heading's spread");
+  v.f64("localisation.update_distance_m", c.localisation.update_distance_m, 0.0, 5.0,
+        "the base moves this far, or turns update_angle_rad, between updates");
+  v.f64("localisation.update_angle_rad", c.localisation.update_angle_rad, 0.0, 3.1416,
+        "see update_distance_m");
+  v.f64("localisation.sigma_hit_m", c.localisation.sigma_hit_m, 0.01, 2.0,
+        "the likelihood field's spread of a beam's end round the nearest wall");
+  v.f64("localisation.odometry_alpha1", c.localisation.odometry_alpha[0], 0.0, 10.0,
+        "odometry motion model: turn noise from turning");
+  v.f64("localisation.odometry_alpha2", c.localisation.odometry_alpha[1], 0.0, 10.0,
+        "turn noise from driving");
+  v.f64("localisation.odometry_alpha3", c.localisation.odometry_alpha[2], 0.0, 10.0,
+        "distance noise from driving");
+  v.f64("localisation.odometry_alpha4", c.localisation.odometry_alpha[3], 0.0, 10.0,
+        "distance noise from turning");
+  v.f64("localisation.uncertain_std_m", c.localisation.uncertain_std_m, 0.01, 10.0,
+        "a position standard deviation above this is uncertain");
+  v.f64("localisation.lost_std_m", c.localisation.lost_std_m, 0.02, 100.0,
+        "above this lost: the base stops and no goal is taken");
+  v.f64("localisation.localised_match", c.localisation.localised_match, 0.0, 1.0,
+        "the share of beams that must end at a wall of the map for the pose to be localised");
+  v.f64("localisation.lost_match", c.localisation.lost_match, 0.0, 1.0,
+        "below this share the robot is lost");
+
+  v.f64("sim.odometry_drift.right_scale_error", c.sim.odometry_right_scale_error, -0.5, 0.5,
+        "the right wheel's odometry reads this share too far (0.02: 2 %)");
+  v.f64("sim.odometry_drift.left_scale_error", c.sim.odometry_left_scale_error, -0.5, 0.5,
+        "the left wheel's");
+  v.f64("sim.odometry_drift.noise", c.sim.odometry_noise, 0.0, 1.0,
+        "each wheel's random slip in a physics step, as a share of its travel (standard "
+        "deviation)");
   v.u32("sim.physics_step_us", c.sim.physics_step_us, 1'000, 50'000,
         "integration step of the simulated world");
   v.boolean("sim.render_camera", c.sim.render_camera,
@@ -286,6 +328,16 @@ hal::FixedString<256> cross_check(const Config& c) {
         "planner.social.walker_radius_m = %.2f must lie between aware_radius_m = %.2f and "
         "non_aware_radius_m = %.2f",
         c.planner.walker_radius_m, c.planner.aware_radius_m, c.planner.non_aware_radius_m);
+  } else if (c.localisation.min_particles > c.localisation.max_particles) {
+    problem.format("localisation.min_particles = %u must not exceed max_particles = %u",
+                   c.localisation.min_particles, c.localisation.max_particles);
+  } else if (c.localisation.uncertain_std_m >= c.localisation.lost_std_m ||
+             c.localisation.lost_match > c.localisation.localised_match) {
+    problem.format(
+        "localisation: uncertain_std_m = %.2f must be below lost_std_m = %.2f, and lost_match "
+        "= %.2f at most localised_match = %.2f",
+        c.localisation.uncertain_std_m, c.localisation.lost_std_m, c.localisation.lost_match,
+        c.localisation.localised_match);
   } else if (c.loop.plan_margin_us >= c.loop.period_us) {
     problem.format("loop.plan_margin_us = %u must be less than loop.period_us = %u",
                    c.loop.plan_margin_us, c.loop.period_us);

@@ -6,6 +6,11 @@
 #include "socnav/hal/alloc_counter.hpp"
 
 namespace socnav::firmware {
+namespace {
+
+constexpr std::uint16_t kEventLocaliserMap = 400;
+
+}  // namespace
 
 planner::NavigationOptions navigation_options(const Config& config) {
   planner::NavigationOptions o;
@@ -43,6 +48,7 @@ Firmware::Firmware(const RobotIo& io)
       gaze_(snapshot_, persons_),
       track_(snapshot_, frame_, people_),
       awareness_(snapshot_, frame_, people_, track_),
+      localise_(snapshot_, frame_, navigation_, people_),
       belief_(snapshot_, navigation_, people_, awareness_, social_),
       plan_(snapshot_, control_status_, navigation_, motion_target_, events_, social_, people_,
             awareness_),
@@ -50,7 +56,7 @@ Firmware::Firmware(const RobotIo& io)
       report_(snapshot_, control_status_, telemetry_, channel_, operator_),
       operator_(navigation_, supervisor_, frame_,
                 OperatorView{&snapshot_, &plan_, &control_status_, &people_, &awareness_,
-                             &executive_, &channel_, false}) {}
+                             &executive_, &channel_, false, &localise_}) {}
 
 // The stage table's slots (stage_table.hpp: order, rates, budgets) and what runs in each: the
 // whole schedule, read together. A slot without a handler is reported as not wired.
@@ -64,12 +70,13 @@ std::array<StageBinding, kStageCount> Firmware::stage_bindings() {
       {StageId::kGaze, vision ? &gaze_ : nullptr},        // eye centres and p_gaze per head
       {StageId::kTrack, &track_},          // fusion with the camera's people, Kalman tracks
       {StageId::kAwareness, &awareness_},  // G(t) of each track
+      {StageId::kLocalise, config_.localisation.enabled ? &localise_ : nullptr},  // map pose
       {StageId::kBelief, social ? &belief_ : nullptr},  // the social planner's particles
       {StageId::kPlan, &plan_},                         // global path; Go / Wait / Avoid
       {StageId::kControl, &control_},  // supervisor, follower, protective field, base command
       {StageId::kReport, &report_},    // telemetry history and the channel's telemetry
   }};
-  static_assert(kStageCount == 10, "a new stage needs its row here");
+  static_assert(kStageCount == 11, "a new stage needs its row here");
   return bindings;
 }
 
@@ -105,6 +112,7 @@ hal::Status Firmware::init(const Config& config) {
   operator_.set_social(config.planner.social);
   people_.configure(tracker_config(config));
   track_.set_lidar_mount(lidar_mount);
+  if (auto s = localise_.configure(config.localisation, lidar_mount); !s) return s;
   VisionConfig vision;
   vision.camera_mount = sense.camera_mount;
   vision.lidar_mount = lidar_mount;
@@ -194,6 +202,10 @@ void Firmware::begin_run() {
   begin_run({config_.map.initial_x_m, config_.map.initial_y_m, config_.map.initial_yaw_rad});
 }
 
+hal::Status Firmware::map_changed() {
+  return localise_.prepare_map();
+}
+
 void Firmware::begin_run(const MapPose& initial_pose) {
   recorder_.begin_run(initial_pose);
   supervisor_.reset(io_.world_clock->now_ns());
@@ -212,11 +224,16 @@ void Firmware::begin_run(const MapPose& initial_pose) {
   gaze_.reset();
   track_.reset();
   awareness_.reset();
+  localise_.reset();
   social_.reset();
   plan_.reset();
   control_.reset();
   telemetry_.clear();
   events_.clear();
+  if (hal::Status prepared = map_changed(); !prepared) {
+    events_.record(io_.world_clock->now_ns(), hal::Severity::kError, kEventLocaliserMap,
+                   "localisation off for this map: %s", prepared.error().message.c_str());
+  }
 }
 
 void Firmware::replay_search(const planner::despot::SearchCut& cut) {

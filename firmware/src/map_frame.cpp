@@ -13,6 +13,8 @@ const char* to_string(PoseSource source) {
       return "odometry from the configured initial pose";
     case PoseSource::kCommand:
       return "odometry from a set_pose command";
+    case PoseSource::kLocaliser:
+      return "odometry from the localiser's estimate";
   }
   return "?";
 }
@@ -25,6 +27,18 @@ void MapFrame::anchor(const MapPose& pose, const hal::Odometry& odometry, PoseSo
   y_m_ = pose.y_m - (sin_ * odometry.x_m + cos_ * odometry.y_m);
   source_ = source;
   ++version_;
+}
+
+void MapFrame::correct(const MapPose& pose, const hal::Odometry& odometry,
+                       const hal::Odometry& now) {
+  const hal::Odometry before = to_map(now);
+  const std::uint32_t version = version_;
+  anchor(pose, odometry, PoseSource::kLocaliser);
+  const hal::Odometry after = to_map(now);
+  const bool jump =
+      std::hypot(after.x_m - before.x_m, after.y_m - before.y_m) > kJumpM ||
+      std::fabs(std::remainder(after.yaw_rad - before.yaw_rad, 2.0 * std::numbers::pi)) > kJumpRad;
+  if (!jump) version_ = version;
 }
 
 hal::Odometry MapFrame::to_map(const hal::Odometry& odometry) const {

@@ -41,6 +41,11 @@ bool OperatorCommands::set_goal(const Command& command, hal::FixedString<256>& r
     refusal.assign("no pose yet: the base has sent no odometry");
     return false;
   }
+  if (view_.localise != nullptr &&
+      view_.localise->status().health == planner::LocaliserHealth::kLost) {
+    refusal.assign("localisation lost: the robot does not know where it is on the map (set_pose)");
+    return false;
+  }
   const hal::Odometry& pose = view_.snapshot->odometry;
   hal::Status checked = navigation_.check_goal(command.x_m, command.y_m, pose.x_m, pose.y_m);
   if (checked) checked = navigation_.set_goal(command.x_m, command.y_m);
@@ -83,6 +88,16 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
   out.end_object();
   out.value("frame", "map");
   out.value("pose_source", to_string(frame_.source()));
+  if (view_.localise != nullptr && view_.localise->status().active) {
+    const LocalisationStatus& l = view_.localise->status();
+    out.begin_object("localisation");
+    out.value("health", planner::to_string(l.health));
+    out.value("position_std_m", l.position_std_m);
+    out.value("heading_std_rad", l.heading_std_rad);
+    out.value("scan_match", l.match_share);
+    out.value("particles", l.particles);
+    out.end_object();
+  }
   out.value("goal_state", to_string(planner::goal_state(navigation_.state())));
   if (navigation_.state() == planner::NavigationState::kNoMap ||
       navigation_.state() == planner::NavigationState::kIdle) {

@@ -41,6 +41,8 @@ const char* to_string(StopReason reason) {
       return "command-rejected";
     case StopReason::kOperatorStop:
       return "operator-stop";
+    case StopReason::kLocalisationLost:
+      return "localisation-lost";
     case StopReason::kCount:
       break;
   }
@@ -111,6 +113,8 @@ bool Supervisor::evaluate(const SensorStatus& status, hal::TimeNs now_ns) {
                      age_ns(status.last_odometry_ns, started_ns_, now_ns) >
                          hal::ms_to_ns(config_.odometry_timeout_ms),
                      now_ns, "no odometry within the timeout");
+  clear_if_recovered(StopReason::kLocalisationLost, status.localisation_lost, now_ns,
+                     "the scan no longer places the robot on its map");
   if (active_mask_ != 0) ++stopped_cycles_;
   return active_mask_ == 0;
 }

@@ -2,6 +2,7 @@
 add_library(socnav_hal_sim STATIC
   src/scenario.cpp
   src/eye_renderer.cpp
+  src/odometry_drift.cpp
   src/sim_base.cpp
   src/sim_camera.cpp
   src/sim_lidar.cpp

@@ -36,6 +36,9 @@ command:
   address: "127.0.0.1"
   port: $port
 recorder: {seconds: 30, directory: "$work/rec"}
+# The emulator's scans are of the paper's room, not of the depot: a localiser would rightly call
+# the robot lost there and refuse the goal.
+localisation: {enabled: false}
 YAML
 
 "$emulator" --port "$lidar_port" --seconds 60 > "$work/emulator.log" 2>&1 &

@@ -19,15 +19,17 @@ foreach(path "navigation;runs" "navigation;reached_goal" "navigation;collisions"
              "navigation;proxemic_share;intimate" "navigation;proxemic_share;personal"
              "navigation;proxemic_share;social" "navigation;time_to_goal_mean_s"
              "timing;period_us" "timing;cycles"
-             "timing;deadline_misses" "memory;static_bytes")
+             "timing;deadline_misses" "memory;static_bytes"
+             "localisation;position_error_mean_m" "localisation;position_error_p95_m"
+             "localisation;heading_error_p95_deg" "localisation;lost_cycles")
   string(JSON value ERROR_VARIABLE missing GET "${json}" ${path})
   if(missing)
     message(FATAL_ERROR "report lacks ${path}: ${missing}")
   endif()
 endforeach()
 string(JSON stage_count LENGTH "${json}" timing stages)
-if(NOT stage_count EQUAL 10)
-  message(FATAL_ERROR "report has ${stage_count} stages, expected 10")
+if(NOT stage_count EQUAL 11)
+  message(FATAL_ERROR "report has ${stage_count} stages, expected 11")
 endif()
 foreach(key name budget_us count p50_us p99_us max_us overruns)
   string(JSON value ERROR_VARIABLE missing GET "${json}" timing stages 0 ${key})

@@ -61,6 +61,9 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
     s.collisions_driven += m.collisions_robot;
     s.collisions_walker += m.collisions_walker;
     s.wall_contacts += m.wall_contacts;
+    s.estimate_error.merge(m.estimate_error);
+    s.odometry_error.merge(m.odometry_error);
+    s.lost_cycles += m.lost_cycles;
     wait_time.add(m.wait_time_s);
     aware.add(m.wait_aware);
     non_aware.add(m.wait_non_aware);
@@ -161,6 +164,25 @@ void write_navigation_members(const NavigationSummary& s, JsonWriter& json) {
       json.value(to_string(static_cast<StopReason>(k)), (*counts)[k]);
     json.end_object();
   }
+  json.end_object();
+}
+
+void write_localisation_json(const NavigationSummary& s, JsonWriter& json) {
+  const auto errors = [&json](const PoseError& e) {
+    json.value("position_error_mean_m", e.position_m.mean());
+    json.value("position_error_p95_m", e.position_m.percentile(0.95));
+    json.value("position_error_max_m", e.position_m.max());
+    json.value("heading_error_mean_deg", e.heading_deg.mean());
+    json.value("heading_error_p95_deg", e.heading_deg.percentile(0.95));
+    json.value("heading_error_max_deg", e.heading_deg.max());
+  };
+  json.begin_object("localisation");
+  errors(s.estimate_error);
+  json.value("lost_cycles", s.lost_cycles);
+  json.value("cycles", s.estimate_error.position_m.count());
+  json.begin_object("raw_odometry");
+  errors(s.odometry_error);
+  json.end_object();
   json.end_object();
 }
 

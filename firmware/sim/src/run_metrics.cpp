@@ -47,6 +47,13 @@ void RunMeter::add(const TraceCycle& c) {
   m_.collisions_robot += c.contacts_robot;
   m_.collisions_walker += c.contacts_walker;
   m_.wall_contacts += c.wall_contacts;
+  if (c.pose_known) {
+    m_.estimate_error.add(c.estimate_x_m - c.cycle_truth_x_m, c.estimate_y_m - c.cycle_truth_y_m,
+                          c.estimate_yaw_rad - c.cycle_truth_yaw_rad);
+    m_.odometry_error.add(c.odometry_x_m - c.cycle_truth_x_m, c.odometry_y_m - c.cycle_truth_y_m,
+                          c.odometry_yaw_rad - c.cycle_truth_yaw_rad);
+  }
+  if (c.localisation_lost) ++m_.lost_cycles;
   const bool standing = std::abs(c.robot_speed_mps) < settings_.standing_mps;
   if (standing && !c.reached_goal) m_.wait_time_s += dt_s;
   if (c.fault_active) {

@@ -56,8 +56,14 @@ void SimBaseLink::actuate(hal::TimeNs now_ns, hal::TimeNs dt_ns, hal::sim::SimRo
   drives_.service(now_ns);
   drives_.advance(dt_ns);
   const double per = config_.counts_per_rad;
-  const drivers::base::JointRates rates{drives_.drive(0).velocity() / per,
-                                        drives_.drive(1).velocity() / per,
+  // The encoders count what each wheel turned; the ground it covered is that over the wheel's
+  // reading (odometry_drift.hpp), so the master's odometry strays as the drift says.
+  const hal::sim::OdometryDrift& drift = world_.settings().odometry_drift;
+  hal::Random& slip = world_.slip_random();
+  const double right = drift.any() ? 1.0 / drift.right_reading(slip) : 1.0;
+  const double left = drift.any() ? 1.0 / drift.left_reading(slip) : 1.0;
+  const drivers::base::JointRates rates{drives_.drive(0).velocity() / per * right,
+                                        drives_.drive(1).velocity() / per * left,
                                         drives_.drive(2).velocity() / per};
   const double phi = drives_.drive(2).position() / per;
   const drivers::base::BodyTwist twist = drivers::base::body_twist(config_.geometry, rates, phi);

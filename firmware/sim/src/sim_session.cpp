@@ -22,6 +22,9 @@ hal::sim::WorldSettings world_settings(const Config& config) {
   // The people's truth uses the robot's epsilon, so that a robot that judges gaze right learns
   // awareness when it truly arises.
   s.aware_after_s = config.perception.awareness_epsilon_s;
+  s.odometry_drift.right_scale_error = config.sim.odometry_right_scale_error;
+  s.odometry_drift.left_scale_error = config.sim.odometry_left_scale_error;
+  s.odometry_drift.noise = config.sim.odometry_noise;
   return s;
 }
 
@@ -156,6 +159,7 @@ hal::Status SimSession::begin_run(const hal::sim::Scenario& scenario, std::uint6
   if (!scenario.faults.empty()) (void)apply_faults(0.0);
   fault_on_ = false;
   firmware_.begin_run(MapPose{start.x_m, start.y_m, start.yaw_rad});
+  raw_frame_.reset();
   command_link_.clear();
   if (io_.command == &command_link_) {
     // The goal as an operator sends it; the first cycle's sense stage carries it out. %.17g: the
@@ -237,13 +241,14 @@ void SimSession::run_cycle(SimRunResult& result, hal::TimeNs scheduled_start_ns)
   firmware_.run_cycle(scheduled_start_ns);
   const TraceAction action = planned_action();
   const hal::sim::WorldStats before = world_.stats();
+  const hal::sim::RobotPose cycle_truth = world_.robot().pose();
   const auto people = world_.people();
   for (std::size_t k = 0; k < people.size(); ++k)
     (void)trails_[k].points.push(people[k].position());
   const hal::alloc::Scope step_allocations;
   lidar_link_.step_world(period_ns);
   world_allocations_ += step_allocations.allocations();
-  record_trace(action, before);
+  record_trace(action, before, cycle_truth);
   meter_.add(trace_);
   if (trace_sink_ != nullptr) trace_sink_->write(trace_);
   ++result.cycles;
@@ -268,7 +273,8 @@ TraceAction SimSession::planned_action() const {
   return d.action;
 }
 
-void SimSession::record_trace(TraceAction action, const hal::sim::WorldStats& before) {
+void SimSession::record_trace(TraceAction action, const hal::sim::WorldStats& before,
+                              const hal::sim::RobotPose& cycle_truth) {
   const hal::sim::WorldStats& after = world_.stats();
   const hal::sim::SimRobot& robot = world_.robot();
   trace_.run = run_index_;
@@ -279,6 +285,26 @@ void SimSession::record_trace(TraceAction action, const hal::sim::WorldStats& be
   trace_.robot_y_m = robot.pose().y_m;
   trace_.robot_yaw_rad = robot.pose().yaw_rad;
   trace_.robot_speed_mps = robot.speed_mps();
+  trace_.cycle_truth_x_m = cycle_truth.x_m;
+  trace_.cycle_truth_y_m = cycle_truth.y_m;
+  trace_.cycle_truth_yaw_rad = cycle_truth.yaw_rad;
+  const SensorSnapshot& snapshot = firmware_.snapshot();
+  trace_.estimate_x_m = snapshot.odometry.x_m;
+  trace_.estimate_y_m = snapshot.odometry.y_m;
+  trace_.estimate_yaw_rad = snapshot.odometry.yaw_rad;
+  // The raw odometry carried from where the run started, as the robot without a localiser would.
+  if (!raw_frame_.anchored() && snapshot.status.last_odometry_ns >= 0) {
+    const hal::sim::RobotPose& start = scenario_.robot_start;
+    raw_frame_.anchor({start.x_m, start.y_m, start.yaw_rad}, snapshot.odometry_raw,
+                      PoseSource::kConfiguration);
+  }
+  const hal::Odometry raw =
+      raw_frame_.anchored() ? raw_frame_.to_map(snapshot.odometry_raw) : snapshot.odometry;
+  trace_.odometry_x_m = raw.x_m;
+  trace_.odometry_y_m = raw.y_m;
+  trace_.odometry_yaw_rad = raw.yaw_rad;
+  trace_.localisation_lost = snapshot.status.localisation_lost;
+  trace_.pose_known = raw_frame_.anchored();
   trace_.action = action;
   trace_.motion_allowed = firmware_.control_status().motion_allowed;
   trace_.held_by_field = firmware_.control_status().held_by_field;

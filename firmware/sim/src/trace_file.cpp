@@ -18,6 +18,24 @@ void write_trace_cycle(const TraceCycle& c, const StageTable& stages, JsonWriter
   json.value("yaw", c.robot_yaw_rad);
   json.value("v", c.robot_speed_mps);
   json.end_object();
+  // The pose at the cycle's start, as the world had it, as the loop used it, and as raw odometry
+  // from the start would have put it (null before the base's first odometry).
+  const auto pose = [&json](const char* key, double x, double y, double yaw) {
+    json.begin_object(key);
+    json.value("x", x);
+    json.value("y", y);
+    json.value("yaw", yaw);
+    json.end_object();
+  };
+  pose("cycle_truth", c.cycle_truth_x_m, c.cycle_truth_y_m, c.cycle_truth_yaw_rad);
+  if (c.pose_known) {
+    pose("estimate", c.estimate_x_m, c.estimate_y_m, c.estimate_yaw_rad);
+    pose("raw_odometry", c.odometry_x_m, c.odometry_y_m, c.odometry_yaw_rad);
+  } else {
+    json.null("estimate");
+    json.null("raw_odometry");
+  }
+  json.value("localisation_lost", c.localisation_lost);
   json.value("action", to_string(c.action));
   json.value("motion_allowed", c.motion_allowed);
   json.value("held_by_field", c.held_by_field);

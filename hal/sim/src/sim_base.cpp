@@ -2,7 +2,10 @@
 
 namespace socnav::hal::sim {
 
-void SimBase::reset(TimeNs command_timeout_ns) {
+void SimBase::reset(TimeNs command_timeout_ns, const OdometryDrift& drift, std::uint64_t seed) {
+  drift_ = drift;
+  slip_.reseed(seed);
+  odometry_ = robot_.pose();
   command_timeout_ns_ = command_timeout_ns;
   last_command_ = VelocityCommand{};
   has_command_ = false;
@@ -41,9 +44,13 @@ CommandResult SimBase::stop(TimeNs now_ns) {
   return result;
 }
 
+void SimBase::roll(const RobotPose& from, const RobotPose& to) {
+  odometry_ = drift_.any() ? drifted_odometry(odometry_, from, to, drift_, slip_) : to;
+}
+
 ReadResult SimBase::read_odometry(Odometry& out) {
   if (dead_) return ReadResult::kUnavailable;
-  const RobotPose& pose = robot_.pose();
+  const RobotPose& pose = odometry_;
   out.stamp_ns = clock_.now_ns();
   out.sequence = ++odometry_sequence_;
   out.x_m = pose.x_m;

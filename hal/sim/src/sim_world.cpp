@@ -18,6 +18,7 @@ constexpr double kDrivenSpeedMps = 0.02;
 // Sub-seeds, so that adding a person does not change what the lidar noise draws.
 constexpr std::uint64_t kLidarSeedSalt = 0x6C696461;   // "lida"
 constexpr std::uint64_t kPersonSeedSalt = 0x70657273;  // "pers"
+constexpr std::uint64_t kSlipSeedSalt = 0x736C6970;    // "slip"
 
 // The last multiple of `period` in (from, to], or -1 when there is none.
 TimeNs last_tick_in(TimeNs from_ns, TimeNs to_ns, TimeNs period_ns) {
@@ -51,7 +52,8 @@ Status SimWorld::load(const Scenario& scenario, const WorldSettings& settings, s
   touching_mask_ = 0;
   clock_.reset(0);
   robot_.reset(scenario.robot_start, settings.robot);
-  base_.reset(settings.base_command_timeout_ns);
+  base_.reset(settings.base_command_timeout_ns, settings.odometry_drift, seed ^ kSlipSeedSalt);
+  slip_.reseed(seed ^ kSlipSeedSalt);
   lidar_.reset(settings.lidar, seed ^ kLidarSeedSalt);
   camera_.reset(settings.camera, seed * 31 + 7);  // the detector's error, drawn per frame
   people_.clear();
@@ -178,7 +180,9 @@ void SimWorld::move_robot(TimeNs dt_ns) {
     robot_.halt();  // the bumper stops the base; it does not pass through walls
     ++stats_.wall_contacts;
   } else {
+    const RobotPose from = robot_.pose();
     robot_.accept(next);
+    base_.roll(from, next);
   }
   const RobotPose& pose = robot_.pose();
   std::uint32_t touching = 0;

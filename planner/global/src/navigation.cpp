@@ -70,6 +70,7 @@ hal::Result<LoadedMap> Navigation::load_map_file(const char* yaml_path) {
     regions_.label(grid_);
     free_space_.label(map_);
     state_ = NavigationState::kIdle;
+    ++map_version_;
   }
   return loaded;
 }
@@ -86,6 +87,7 @@ hal::Status Navigation::set_map(std::uint32_t width, std::uint32_t height, doubl
   regions_.label(grid_);
   free_space_.label(map_);
   state_ = NavigationState::kIdle;
+  ++map_version_;
   return hal::Status::success();
 }
 

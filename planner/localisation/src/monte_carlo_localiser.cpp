@@ -62,7 +62,9 @@ hal::Status MonteCarloLocaliser::set_map(const ObstacleMap& map) {
   return hal::Status::success();
 }
 
-void MonteCarloLocaliser::set_pose(const PlanarPose& pose, double std_xy_m, double std_yaw_rad) {
+void MonteCarloLocaliser::set_pose(const PlanarPose& pose, double std_xy_m, double std_yaw_rad,
+                                   const PlanarPose& odometry) {
+  odometry_at_update_ = odometry;
   count_ = config_.max_particles;
   for (std::uint32_t k = 0; k < count_; ++k) {
     particles_[k] = {pose.x_m + std_xy_m * random_.normal(), pose.y_m + std_xy_m * random_.normal(),
@@ -77,7 +79,8 @@ void MonteCarloLocaliser::set_pose(const PlanarPose& pose, double std_xy_m, doub
   estimate_and_judge(0);
 }
 
-void MonteCarloLocaliser::spread() {
+void MonteCarloLocaliser::spread(const PlanarPose& odometry) {
+  odometry_at_update_ = odometry;
   count_ = config_.max_particles;
   std::uint32_t n = 0;
   for (std::uint32_t k = 0; k < count_; ++k) {
@@ -116,7 +119,7 @@ bool MonteCarloLocaliser::moved_enough(const PlanarPose& odometry) const {
 
 bool MonteCarloLocaliser::update(const PlanarPose& odometry, hal::TimeNs now_ns,
                                  const hal::LidarScan& scan, bool scan_is_new,
-                                 const PlanarPose& lidar_mount) {
+                                 const PlanarPose& lidar_mount, std::span<const ScanPoint> people) {
   if (!initialised_ || map_ == nullptr) {
     odometry_at_update_ = odometry;
     return false;
@@ -126,12 +129,13 @@ bool MonteCarloLocaliser::update(const PlanarPose& odometry, hal::TimeNs now_ns,
       health_ != LocaliserHealth::kLocalised &&
       now_ns - last_update_ns_ >= static_cast<hal::TimeNs>(config_.stationary_update_s * 1e9);
   if (!scan_is_new || !(moved || weigh_next_scan_ || stationary_due)) return false;
-  move(odometry, !moved && !weigh_next_scan_);
-  const std::uint32_t beams = select_beams(scan, lidar_mount);
+  const bool stationary = !moved && !weigh_next_scan_;
+  move(odometry, stationary);
+  const std::uint32_t beams = select_beams(scan, lidar_mount, people);
   if (beams == 0) return false;  // the motion stays; nothing to weigh it by
   weigh(beams);
   estimate_and_judge(beams);
-  resample();
+  resample(stationary);
   weigh_next_scan_ = false;
   last_update_ns_ = now_ns;
   ++updates_;
@@ -156,13 +160,25 @@ void MonteCarloLocaliser::move(const PlanarPose& odometry, bool stationary) {
   odometry_at_update_ = odometry;
 }
 
-std::uint32_t MonteCarloLocaliser::select_beams(const hal::LidarScan& scan,
-                                                const PlanarPose& mount) {
-  // Beams at max range say nothing in this model (as in AMCL's likelihood field): only returns.
-  std::uint32_t returns = 0;
+std::uint32_t MonteCarloLocaliser::select_beams(const hal::LidarScan& scan, const PlanarPose& mount,
+                                                std::span<const ScanPoint> people) {
+  // Beams at max range say nothing in this model (as in AMCL's likelihood field): only returns,
+  // and none on a person.
   const float far = std::min(scan.range_max_m, static_cast<float>(config_.beam.max_range_m));
+  const double person2 = kPersonM * kPersonM;
+  const auto usable = [&](std::uint32_t b) {
+    if (!scan.has_return(b) || !(scan.ranges_m[b] < far)) return false;
+    const double a = scan.angle_rad(b), r = scan.ranges_m[b];
+    const double x = r * std::cos(a), y = r * std::sin(a);
+    for (const ScanPoint& p : people) {
+      const double dx = x - p.x_m, dy = y - p.y_m;
+      if (dx * dx + dy * dy < person2) return false;
+    }
+    return true;
+  };
+  std::uint32_t returns = 0;
   for (std::uint32_t b = 0; b < scan.beam_count; ++b) {
-    if (scan.has_return(b) && scan.ranges_m[b] < far) ++returns;
+    if (usable(b)) ++returns;
   }
   if (returns == 0) return 0;
   // Every stride-th return, evenly over the scan.
@@ -170,7 +186,7 @@ std::uint32_t MonteCarloLocaliser::select_beams(const hal::LidarScan& scan,
   const double c = std::cos(mount.yaw_rad), s = std::sin(mount.yaw_rad);
   std::uint32_t seen = 0, kept = 0;
   for (std::uint32_t b = 0; b < scan.beam_count && kept < config_.beams; ++b) {
-    if (!scan.has_return(b) || !(scan.ranges_m[b] < far)) continue;
+    if (!usable(b)) continue;
     if (seen++ % stride != 0) continue;
     const double a = scan.angle_rad(b), r = scan.ranges_m[b];
     const double lx = r * std::cos(a), ly = r * std::sin(a);
@@ -247,10 +263,12 @@ void MonteCarloLocaliser::estimate_and_judge(std::uint32_t beams) {
   match_share_ = beams > 0 ? static_cast<double>(matched) / beams : 0.0;
   const double std_m = cov.position_std_m(), std_rad = std::sqrt(cov.yawyaw);
   const bool fit_fell = w_slow_ > 0.0 && w_fast_ < config_.lost_fit_ratio * w_slow_;
-  if (std_m > config_.lost_std_m || fit_fell || match_share_ < config_.lost_match) {
+  // Before any scan (a pose just set) the spread alone judges.
+  const bool weighed = beams > 0;
+  if (std_m > config_.lost_std_m || fit_fell || (weighed && match_share_ < config_.lost_match)) {
     health_ = LocaliserHealth::kLost;
   } else if (std_m > config_.uncertain_std_m || std_rad > config_.uncertain_std_rad ||
-             match_share_ < config_.localised_match) {
+             (weighed && match_share_ < config_.localised_match)) {
     health_ = LocaliserHealth::kUncertain;
   } else {
     health_ = LocaliserHealth::kLocalised;
@@ -278,12 +296,12 @@ std::uint32_t MonteCarloLocaliser::kld_count() {
   return n;
 }
 
-void MonteCarloLocaliser::resample() {
+void MonteCarloLocaliser::resample(bool stationary) {
   const std::uint32_t m = kld_count();
   // Augmented MCL (Table 8.3): random poses in the measure that the recent fit fell below the
   // long-run one.
   double p_random = std::max(0.0, 1.0 - w_fast_ / w_slow_);
-  if (match_share_ < config_.localised_match) {
+  if (stationary && match_share_ < config_.localised_match) {
     p_random = std::max(p_random, config_.unmatched_random_share);
   }
   // Low-variance resampling (Table 4.4): one random offset, m evenly spaced pointers.

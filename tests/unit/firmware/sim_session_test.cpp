@@ -759,13 +759,14 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   const NavigationSummary s = summarise(runs);
   EXPECT_EQ(s.reached_goal, 3u);
   EXPECT_EQ(s.collisions, 0u);
-  // Through the CANopen base (the default link): the loop's pose is the master's odometry.
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.066666666666666);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.2705092592254887);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8033379359888044);
-  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6833695238114106);
-  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1894752562576976);
-  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.4755639076599964);
+  // Through the CANopen base (the default link): the loop's pose is the master's odometry, kept
+  // on the map by the localiser.
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.565333333333331);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.7784807499036481);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.788857355415064);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6407523059878715);
+  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1726540149584039);
+  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.44958906045201735);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ using testing::position_error_m;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-TEST(LikelihoodField, ABeamIsLikelyByItsDistanceToTheNearestOccupiedPixelOnly) {
+TEST(LikelihoodField, ABeamIsLikelyByItsDistanceToTheNearestFaceOfWhatIsNotFree) {
   // A 2 m x 1 m map at 5 cm: one occupied pixel at (0.525, 0.525), unknown right of x = 1.5 m.
   std::vector<std::uint8_t> states(40 * 20, 0);
   states[10 * 40 + 10] = static_cast<std::uint8_t>(PixelState::kOccupied);
@@ -32,20 +32,33 @@ TEST(LikelihoodField, ABeamIsLikelyByItsDistanceToTheNearestOccupiedPixelOnly) {
   auto field = std::make_unique<LikelihoodField>();
   const BeamModel model{0.2, 0.9, 0.1, 20.0, 2.0};
   ASSERT_TRUE(field->build(*map, model));
+  // Distances run to the pixel's face, half a pixel short of its centre.
   EXPECT_NEAR(field->distance_m(0.525, 0.525), 0.0, 1e-9);
-  EXPECT_NEAR(field->distance_m(1.025, 0.525), 0.5, 0.005);
-  EXPECT_NEAR(field->distance_m(0.825, 0.925), 0.5, 0.005);  // 0.3 across, 0.4 up
-  // Unknown pixels are no hits: the distance there is to the one occupied pixel.
-  EXPECT_NEAR(field->distance_m(1.775, 0.525), 1.25, 0.005);
+  EXPECT_NEAR(field->distance_m(1.025, 0.525), 0.475, 0.006);
+  EXPECT_NEAR(field->distance_m(0.825, 0.925), 0.475, 0.006);  // 0.3 across, 0.4 up
+  // Unknown space bordering free space is a face: inside it, the distance is to its edge.
+  EXPECT_NEAR(field->distance_m(1.775, 0.525), 0.225, 0.006);
+  EXPECT_NEAR(field->distance_m(1.525, 0.525), 0.0, 1e-9);
   const auto expected = [&](double d) {
     const double hit = std::exp(-0.5 * d * d / 0.04) / (std::sqrt(2.0 * std::acos(-1.0)) * 0.2);
     return std::log(0.9 * hit + 0.1 / 20.0);
   };
-  EXPECT_NEAR(field->log_likelihood(1.025, 0.525), expected(0.5), 1e-9);
+  EXPECT_NEAR(field->log_likelihood(1.025, 0.525), expected(0.48), 1e-9);  // stored in whole cm
   EXPECT_NEAR(field->log_likelihood(0.525, 0.525), expected(0.0), 1e-9);
   // Off the map: the farthest distance's, the floor.
   EXPECT_NEAR(field->log_likelihood(-3.0, 0.5), expected(2.0), 1e-9);
   EXPECT_EQ(field->floor_log_likelihood(), field->log_likelihood(50.0, 50.0));
+  // A wall three pixels thick: its middle is a pixel from either face, not on the wall.
+  std::vector<std::uint8_t> thick(40 * 20, 0);
+  for (std::uint32_t j = 0; j < 20; ++j) {
+    for (std::uint32_t i = 10; i < 13; ++i) {
+      thick[j * 40 + i] = static_cast<std::uint8_t>(PixelState::kOccupied);
+    }
+  }
+  ASSERT_TRUE(map->assign(40, 20, 0.05, 0.0, 0.0, thick));
+  ASSERT_TRUE(field->build(*map, model));
+  EXPECT_NEAR(field->distance_m(0.575, 0.5), 0.025, 0.006);
+  EXPECT_NEAR(field->distance_m(0.525, 0.5), 0.0, 1e-9);
   EXPECT_FALSE(field->build(*map, {0.0, 0.9, 0.1, 20.0, 2.0}));  // no sigma
   EXPECT_FALSE(field->build(*map, {0.2, 0.9, 0.1, 20.0, 3.0}));  // past the stored range
 }
@@ -141,7 +154,7 @@ TEST_F(Localiser, ConvergesFromAKnownOffsetAndStaysWithinTenCentimetres) {
   Drive drive;
   drive.truth = {2.5, 2.0, 0.0};
   mcl_->reseed(11);
-  mcl_->set_pose({2.8, 1.75, 0.15}, 0.3, 0.15);  // 39 cm and 8.6 degrees off
+  mcl_->set_pose({2.8, 1.75, 0.15}, 0.3, 0.15, drive.odometry);  // 39 cm and 8.6 degrees off
   double worst_m = 0, worst_rad = 0;
   run(drive, 300, 250, worst_m, worst_rad);
   EXPECT_LT(worst_m, 0.10);
@@ -157,7 +170,7 @@ TEST_F(Localiser, FindsItselfAgainAfterAKidnapping) {
   Drive drive;
   drive.truth = {2.5, 2.0, 0.0};
   mcl_->reseed(12);
-  mcl_->set_pose(drive.truth, 0.1, 0.05);
+  mcl_->set_pose(drive.truth, 0.1, 0.05, drive.odometry);
   double worst_m = 0, worst_rad = 0;
   run(drive, 100, 50, worst_m, worst_rad);
   ASSERT_LT(worst_m, 0.10);
@@ -181,7 +194,7 @@ TEST_F(Localiser, GlobalLocalisationFindsARobotStandingStill) {
   Drive drive;
   drive.truth = {3.0, 2.5, 0.7};
   mcl_->reseed(13);
-  mcl_->spread();
+  mcl_->spread(drive.odometry);
   EXPECT_EQ(mcl_->health(), LocaliserHealth::kLost);
   int updates = 0;
   for (int s = 0; s < 120 && mcl_->health() != LocaliserHealth::kLocalised; ++s) {
@@ -202,14 +215,14 @@ TEST_F(Localiser, GlobalLocalisationFindsARobotStandingStill) {
 TEST_F(Localiser, UpdatesTouchNoHeap) {
   Drive drive;
   drive.truth = {2.5, 2.0, 0.0};
-  mcl_->set_pose(drive.truth, 0.2, 0.1);
+  mcl_->set_pose(drive.truth, 0.2, 0.1, drive.odometry);
   std::uint64_t allocations = 0;
   for (int c = 0; c < 200; ++c) {
     drive.step();
     cast_scan(*map_, drive.lidar(), 0.01, drive.scan_noise, *scan_);
     const hal::alloc::Scope scope;
     mcl_->update(drive.odometry, drive.now_ns, *scan_, true, drive.mount);
-    if (c == 100) mcl_->spread();
+    if (c == 100) mcl_->spread(drive.odometry);
     allocations += scope.allocations();
   }
   EXPECT_EQ(allocations, 0u);

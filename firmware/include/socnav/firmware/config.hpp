@@ -184,6 +184,33 @@ struct SimConfig {
   // canopen: commands and odometry go through the CANopen master and three simulated CiA 402
   // drives over a socketpair bus; direct: the simulated base in memory.
   SimBaseLinkKind base_link = SimBaseLinkKind::kCanopen;
+  // How the base's odometry strays from the truth (hal/sim/odometry_drift.hpp): each wheel's
+  // scale error, and its random slip in each physics step. None by default.
+  double odometry_right_scale_error = 0.0;
+  double odometry_left_scale_error = 0.0;
+  double odometry_noise = 0.0;
+};
+
+// Monte Carlo localisation on the map (planner/localisation): the pose the planner and the
+// follower use is the odometry carried from the localiser's last estimate.
+struct LocalisationConfig {
+  bool enabled = true;
+  std::uint32_t min_particles = 500;
+  std::uint32_t max_particles = 2000;
+  std::uint32_t beams = 60;
+  // The spread round the initial pose (configured or set_pose).
+  double initial_std_m = 0.2;
+  double initial_std_rad = 0.1;
+  double update_distance_m = 0.1;
+  double update_angle_rad = 0.1;
+  double sigma_hit_m = 0.2;
+  // The odometry motion model's noise (alpha1-alpha4): a calibrated base's. AMCL's defaults
+  // (0.2 each) suit any base; on the simulated HSR they double the estimate's largest error.
+  double odometry_alpha[4] = {0.05, 0.05, 0.05, 0.05};
+  double uncertain_std_m = 0.25;
+  double lost_std_m = 1.0;
+  double localised_match = 0.8;
+  double lost_match = 0.5;
 };
 
 // The map the robot navigates on, and where it starts on it. Until a localiser runs, the pose is
@@ -230,6 +257,7 @@ struct Config {
   MapConfig map;
   CommandConfig command;
   RecorderConfig recorder;
+  LocalisationConfig localisation;
   SimConfig sim;
 
   static std::array<StageConfig, kStageCount> default_stage_configs(const StageTable& table) {

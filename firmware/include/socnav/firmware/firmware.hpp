@@ -10,6 +10,7 @@
 #include "socnav/firmware/cycle_decision.hpp"
 #include "socnav/firmware/executive.hpp"
 #include "socnav/firmware/flight_recorder.hpp"
+#include "socnav/firmware/localise_stage.hpp"
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/motion_target.hpp"
 #include "socnav/firmware/operator_commands.hpp"
@@ -61,6 +62,10 @@ class Firmware {
   // the configured map.initial_pose.
   void begin_run();
   void begin_run(const MapPose& initial_pose);
+  // After a map is loaded or set on navigation() outside begin_run (socnav_fw loads its map
+  // after init): builds what is derived from it, the localiser's likelihood field. begin_run
+  // does it too. Initialisation only.
+  hal::Status map_changed();
   // One cycle of the loop. `scheduled_start_ns` as for Executive::run_cycle.
   bool run_cycle(hal::TimeNs scheduled_start_ns = -1);
   // A replay (replayer.hpp): the next cycle's search stops where the recorded one did.
@@ -77,6 +82,7 @@ class Firmware {
   const GazeStage& gaze_stage() const { return gaze_; }
   const perception::AwarenessIntegrator& awareness() const { return awareness_.integrator(); }
   const PlanStage& plan_stage() const { return plan_; }
+  const LocaliseStage& localise_stage() const { return localise_; }
   const ControlStage& control_stage() const { return control_; }
   const ControlStatus& control_status() const { return control_status_; }
   const planner::SocialPlanner& social_planner() const { return social_; }
@@ -128,6 +134,7 @@ class Firmware {
   GazeStage gaze_;
   TrackStage track_;
   AwarenessStage awareness_;
+  LocaliseStage localise_;
   BeliefStage belief_;
   PlanStage plan_;
   ControlStage control_;

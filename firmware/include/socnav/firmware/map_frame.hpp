@@ -1,7 +1,8 @@
 #pragma once
-// Where the robot is on its map. Until a localiser runs, the pose is the base's odometry carried
-// from an anchor: the configured initial pose at the first odometry reading, or a pose the
-// operator sets over the command channel. Odometry drifts, so the status says which it is.
+// Where the robot is on its map: the base's odometry carried from an anchor. The anchor is the
+// configured initial pose at the first odometry reading, or a pose the operator sets over the
+// command channel, and then the localiser's estimate at each of its updates. Odometry drifts,
+// so the status says which it is.
 #include <cstdint>
 
 #include "socnav/hal/base.hpp"
@@ -16,6 +17,7 @@ enum class PoseSource : std::uint8_t {
   kNone,           // no odometry yet
   kConfiguration,  // odometry from the configured initial pose
   kCommand,        // odometry from a set_pose command
+  kLocaliser,      // odometry from the localiser's last estimate
 };
 const char* to_string(PoseSource source);
 
@@ -23,6 +25,12 @@ class MapFrame {
  public:
   // The robot stands at `pose` (map frame) while its odometry reads `odometry`.
   void anchor(const MapPose& pose, const hal::Odometry& odometry, PoseSource source);
+  // The localiser's estimate `pose` at `odometry`: a new anchor that keeps the version (what
+  // was kept in the map frame stays) unless it moves the robot's pose at `now` by more than
+  // kJumpM or kJumpRad, as finding itself again after being lost does.
+  static constexpr double kJumpM = 0.5;
+  static constexpr double kJumpRad = 0.35;
+  void correct(const MapPose& pose, const hal::Odometry& odometry, const hal::Odometry& now);
   void reset() { *this = MapFrame{}; }
   bool anchored() const { return source_ != PoseSource::kNone; }
   PoseSource source() const { return source_; }

@@ -5,6 +5,7 @@
 // resume; set_pose re-anchors the map frame. Runs inside the sense stage: fixed memory.
 #include "socnav/firmware/command_channel.hpp"
 #include "socnav/firmware/executive.hpp"
+#include "socnav/firmware/localise_stage.hpp"
 #include "socnav/firmware/map_frame.hpp"
 #include "socnav/firmware/sensor_snapshot.hpp"
 #include "socnav/firmware/stages.hpp"
@@ -22,6 +23,7 @@ struct OperatorView {
   const Executive* executive = nullptr;
   const CommandChannel* channel = nullptr;
   bool social = false;
+  const LocaliseStage* localise = nullptr;  // none: no localisation to report or wait for
 };
 
 class OperatorCommands final : public CommandTarget {

@@ -1,6 +1,7 @@
 #pragma once
 // What the sense stage read this cycle: the latest scan, frame, camera people and odometry, and
-// their freshness. Later stages read it; only the sense stage writes it.
+// their freshness. Later stages read it; only the sense stage writes it, but for the map pose
+// and the lost flag, which the localise stage moves when it corrects the map frame.
 #include "socnav/firmware/camera_people.hpp"
 #include "socnav/firmware/supervisor.hpp"
 #include "socnav/hal/base.hpp"

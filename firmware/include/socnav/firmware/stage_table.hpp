@@ -16,6 +16,7 @@ enum class StageId : std::uint8_t {
   kGaze,       // eye contact per visible face
   kTrack,      // fusion and Kalman tracks
   kAwareness,  // G(t) per track
+  kLocalise,   // Monte Carlo localisation: the pose on the map
   kBelief,     // particle belief from the tracks
   kPlan,       // DESPOT: Go / Wait / Avoid in the time left
   kControl,    // path follower, limits, supervisor gate, base command
@@ -53,6 +54,7 @@ inline constexpr StageTable kX86StageTable = {{
     {StageId::kGaze, "gaze", 1, 5'000, StageKind::kSkippable},
     {StageId::kTrack, "track", 1, 1'000, StageKind::kSkippable},
     {StageId::kAwareness, "awareness", 1, 200, StageKind::kSkippable},
+    {StageId::kLocalise, "localise", 1, 5'000, StageKind::kSkippable},
     {StageId::kBelief, "belief", 1, 5'000, StageKind::kSkippable},
     {StageId::kPlan, "plan", 1, 60'000, StageKind::kAnytime},
     {StageId::kControl, "control", 1, 1'000, StageKind::kEssential},
@@ -67,8 +69,9 @@ inline constexpr StageTable kJetsonStageTable = {{
     {StageId::kGaze, "gaze", 2, 8'000, StageKind::kSkippable},
     {StageId::kTrack, "track", 1, 2'000, StageKind::kSkippable},
     {StageId::kAwareness, "awareness", 1, 300, StageKind::kSkippable},
+    {StageId::kLocalise, "localise", 1, 8'000, StageKind::kSkippable},
     {StageId::kBelief, "belief", 1, 8'000, StageKind::kSkippable},
-    {StageId::kPlan, "plan", 1, 45'000, StageKind::kAnytime},
+    {StageId::kPlan, "plan", 1, 37'000, StageKind::kAnytime},
     {StageId::kControl, "control", 1, 1'500, StageKind::kEssential},
     {StageId::kReport, "report", 1, 700, StageKind::kSkippable},
 }};
@@ -81,8 +84,9 @@ inline constexpr StageTable kTk1StageTable = {{
     {StageId::kGaze, "gaze", 3, 10'000, StageKind::kSkippable},
     {StageId::kTrack, "track", 1, 3'000, StageKind::kSkippable},
     {StageId::kAwareness, "awareness", 1, 500, StageKind::kSkippable},
+    {StageId::kLocalise, "localise", 1, 10'000, StageKind::kSkippable},
     {StageId::kBelief, "belief", 1, 10'000, StageKind::kSkippable},
-    {StageId::kPlan, "plan", 1, 35'000, StageKind::kAnytime},
+    {StageId::kPlan, "plan", 1, 26'000, StageKind::kAnytime},
     {StageId::kControl, "control", 1, 2'000, StageKind::kEssential},
     {StageId::kReport, "report", 1, 1'000, StageKind::kSkippable},
 }};

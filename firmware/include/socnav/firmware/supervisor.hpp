@@ -22,6 +22,7 @@ enum class StopReason : std::uint8_t {
   kBaseFault,
   kCommandRejected,
   kOperatorStop,  // the command channel's stop, until its resume
+  kLocalisationLost,
   kCount,
 };
 inline constexpr std::size_t kStopReasonCount = static_cast<std::size_t>(StopReason::kCount);
@@ -36,6 +37,9 @@ struct SensorStatus {
   hal::DeviceHealth camera;
   hal::DeviceHealth base;
   bool has_camera = false;
+  // The localiser has lost the robot on its map: the pose the planner and the follower use is
+  // not to be driven on (never set while localisation is off).
+  bool localisation_lost = false;
 };
 
 class Supervisor final : public DeadlineHandler {

@@ -59,6 +59,11 @@ struct NavigationSummary {
   double fault_moving_s = 0.0;
   std::array<std::uint64_t, kStopReasonCount> stops{};
   std::array<std::uint64_t, kStopReasonCount> recoveries{};
+  // The pose the robot used against the truth over every cycle of every run, the raw odometry's
+  // beside it, and the cycles the localiser had lost the robot.
+  PoseError estimate_error;
+  PoseError odometry_error;
+  std::uint64_t lost_cycles = 0;
 };
 
 NavigationSummary summarise(std::span<const SimRunResult> runs);
@@ -66,12 +71,17 @@ NavigationSummary summarise(std::span<const SimRunResult> runs);
 // comparison's).
 void write_navigation_members(const NavigationSummary& s, JsonWriter& json);
 void write_navigation_json(const NavigationSummary& s, JsonWriter& json);
+// The top-level "localisation" block: the pose's error and the raw odometry's.
+void write_localisation_json(const NavigationSummary& s, JsonWriter& json);
 
 // The navigation block as a section of the report file.
 class NavigationSection final : public ReportSection {
  public:
   explicit NavigationSection(const NavigationSummary& summary) : summary_(summary) {}
-  void write(JsonWriter& json) const override { write_navigation_json(summary_, json); }
+  void write(JsonWriter& json) const override {
+    write_navigation_json(summary_, json);
+    write_localisation_json(summary_, json);
+  }
 
  private:
   const NavigationSummary& summary_;

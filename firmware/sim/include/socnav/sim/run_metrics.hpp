@@ -11,6 +11,7 @@
 
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/hal/static_vector.hpp"
+#include "socnav/sim/pose_error.hpp"
 #include "socnav/sim/run_trace.hpp"
 #include "socnav/sim/wait_distance.hpp"
 
@@ -51,6 +52,11 @@ struct RunMetrics {
   std::uint32_t wall_contacts = 0;
   double min_person_distance_m = kNone;  // NaN: nobody about
   double wait_time_s = 0.0;              // standing still before the goal
+  // The pose the robot used against the truth, and the raw odometry's, each cycle; the cycles
+  // the localiser had lost the robot.
+  PoseError estimate_error;
+  PoseError odometry_error;
+  std::uint64_t lost_cycles = 0;
   // While an injected fault was on: the time, the contacts begun, and the time the robot moved.
   double fault_time_s = 0.0;
   std::uint32_t fault_contacts = 0;

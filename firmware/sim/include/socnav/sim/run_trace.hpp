@@ -52,6 +52,20 @@ struct TraceCycle {
   double robot_y_m = 0.0;
   double robot_yaw_rad = 0.0;
   double robot_speed_mps = 0.0;
+  // Where the robot stood as the cycle read its sensors (the world frame), where it believed it
+  // stood (the pose its stages used), and where its raw odometry, carried from the start, would
+  // have put it.
+  double cycle_truth_x_m = 0.0;
+  double cycle_truth_y_m = 0.0;
+  double cycle_truth_yaw_rad = 0.0;
+  double estimate_x_m = 0.0;
+  double estimate_y_m = 0.0;
+  double estimate_yaw_rad = 0.0;
+  double odometry_x_m = 0.0;
+  double odometry_y_m = 0.0;
+  double odometry_yaw_rad = 0.0;
+  bool localisation_lost = false;
+  bool pose_known = false;     // the base has sent odometry this run: the estimate means something
   TraceAction action;          // chosen at the cycle's start, acted on in the step
   bool motion_allowed = true;  // the supervisor's word this cycle
   bool held_by_field = false;  // the protective field held a Go

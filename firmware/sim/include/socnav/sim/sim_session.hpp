@@ -132,6 +132,7 @@ class SimSession {
   std::uint32_t crowd_left_out_ = 0;
   RunMeter meter_;
   TraceCycle trace_;
+  MapFrame raw_frame_;  // the raw odometry from the run's start, for its error
   TraceSink* trace_sink_ = nullptr;
   std::uint32_t run_index_ = 0;
   std::array<std::uint64_t, kStageCount> stage_totals_us_{};
@@ -139,7 +140,8 @@ class SimSession {
   bool apply_faults(double t_s);
   bool fault_on_ = false;
   // The trace of the cycle just run and the world step after it.
-  void record_trace(TraceAction action, const hal::sim::WorldStats& before);
+  void record_trace(TraceAction action, const hal::sim::WorldStats& before,
+                    const hal::sim::RobotPose& cycle_truth);
   TraceAction planned_action() const;
   // The robot's confirmed track nearest the person at `person` (world frame), within a cell:
   // whether there is one, and whether its G is +1.

@@ -90,6 +90,9 @@ class Navigation {
   NavigationState state() const { return state_; }
   const PlanningGrid& grid() const { return grid_; }
   const ObstacleMap& map() const { return map_; }
+  // Changes with every map loaded or set: what was built from the map (the localiser's
+  // likelihood field) is rebuilt when it differs.
+  std::uint32_t map_version() const { return map_version_; }
   const MdpPlanner& mdp() const { return mdp_; }
   const GridPath& grid_path() const { return grid_path_; }
   // The social model's cells over the map (of 0 m before a map), and the grid path in them
@@ -134,6 +137,7 @@ class Navigation {
   LocalReplanner local_;
   bool last_avoid_local_ = false;
   std::uint64_t map_heap_bytes_ = 0;
+  std::uint32_t map_version_ = 0;
   std::uint32_t person_layer_overflows_ = 0;
 };
 

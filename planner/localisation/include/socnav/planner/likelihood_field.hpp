@@ -1,11 +1,10 @@
 #pragma once
 // The likelihood-field sensor model (Probabilistic Robotics, section 6.4): a beam's end point is
-// likely in the measure that it lies near an occupied pixel of the map. Each pixel keeps its
-// distance to the nearest occupied one (an exact distance transform at map set, in centimetres up
-// to `max_distance_m`), and a table turns that distance into the log of the mixture
-// z_hit * N(d; 0, sigma_hit) + z_rand / z_max. Unknown pixels are no hits: a beam may well end in
-// space the map never saw, and a wall behind the edge of the map is no reason to believe a pose.
-// Fixed memory: one byte a pixel, sized for the largest map.
+// likely in the measure that it lies near a wall of the map. Each cell keeps its distance to the
+// nearest face of what is not free (an occupied or unknown pixel beside a free one; an exact
+// distance transform at map set, in centimetres up to `max_distance_m`), and a table turns that
+// distance into the log of the mixture z_hit * N(d; 0, sigma_hit) + z_rand / z_max. Fixed memory:
+// one byte a cell, sized for the largest map.
 #include <array>
 #include <cstdint>
 
@@ -26,6 +25,7 @@ class LikelihoodField {
  public:
   static constexpr double kStepM = 0.01;  // the stored distances' unit
   static constexpr std::uint32_t kLevels = 256;
+  static constexpr double kFineM = 0.05;  // the cells a coarse map is cut into
 
   // From `map`'s occupied pixels. Initialisation only: the distance transform uses heap scratch.
   hal::Status build(const ObstacleMap& map, const BeamModel& model);

@@ -13,6 +13,7 @@
 // robot stopped because it is lost must still be able to find itself again.
 #include <array>
 #include <cstdint>
+#include <span>
 
 #include "socnav/hal/lidar_scan.hpp"
 #include "socnav/hal/random.hpp"
@@ -57,9 +58,11 @@ struct LocaliserConfig {
   double match_distance_m = 0.15;
   double localised_match = 0.8;
   double lost_match = 0.5;
-  // While the scan matches worse than `localised_match`, at least this share of each resampling
-  // is random poses in free space: a cloud that settled in the wrong place fits its scan well
-  // enough that augmented MCL's averages see no fall, and must keep looking elsewhere.
+  // While the scan matches worse than `localised_match` in an update standing still (the robot
+  // stopped, not localised), at least this share of each resampling is random poses in free
+  // space: a cloud that settled in the wrong place fits its scan well enough that augmented
+  // MCL's averages see no fall, and must keep looking elsewhere. Not while driving: in a
+  // sparse or repetitive place a random pose can fit a few beams better than the truth.
   double unmatched_random_share = 0.1;
 };
 
@@ -85,16 +88,27 @@ class MonteCarloLocaliser {
   void reseed(std::uint64_t seed) { random_.reseed(seed); }
   const hal::Random& random() const { return random_; }
 
-  // Particles spread normally round `pose` (standard deviations in metres and radians): the
-  // configured initial pose, or an operator's set_pose. The next scan is weighed at once.
-  void set_pose(const PlanarPose& pose, double std_xy_m, double std_yaw_rad);
+  // Particles spread normally round `pose` (standard deviations in metres and radians), where
+  // the robot stands while its odometry reads `odometry`: the configured initial pose, or an
+  // operator's set_pose. The next scan is weighed at once.
+  void set_pose(const PlanarPose& pose, double std_xy_m, double std_yaw_rad,
+                const PlanarPose& odometry);
   // Global localisation: particles spread uniformly over the map's free space, any heading.
-  void spread();
+  void spread(const PlanarPose& odometry);
+
+  // Where people stand in the scan (the lidar's frame): beams that end within kPersonM of one are
+  // not weighed. People are not on the map; weighed, they only make the scan fit worse, and a
+  // crowd could make a wrong place fit better.
+  struct ScanPoint {
+    float x_m, y_m;
+  };
+  static constexpr double kPersonM = 0.35;
 
   // One cycle: `odometry` is the base's pose in its odometry frame now, `scan` the latest scan
   // (new or not), `lidar_mount` the lidar on the base. Returns whether the filter updated.
   bool update(const PlanarPose& odometry, hal::TimeNs now_ns, const hal::LidarScan& scan,
-              bool scan_is_new, const PlanarPose& lidar_mount);
+              bool scan_is_new, const PlanarPose& lidar_mount,
+              std::span<const ScanPoint> people = {});
 
   // The estimate at the last update, and the odometry pose it was made at: the pose now is the
   // estimate carried by the odometry since.
@@ -120,10 +134,11 @@ class MonteCarloLocaliser {
   bool moved_enough(const PlanarPose& odometry) const;
   void move(const PlanarPose& odometry, bool stationary);
   // Returns the beams kept (0: nothing to weigh).
-  std::uint32_t select_beams(const hal::LidarScan& scan, const PlanarPose& lidar_mount);
+  std::uint32_t select_beams(const hal::LidarScan& scan, const PlanarPose& lidar_mount,
+                             std::span<const ScanPoint> people);
   void weigh(std::uint32_t beams);
   void estimate_and_judge(std::uint32_t beams);
-  void resample();
+  void resample(bool stationary);
   std::uint32_t kld_count();
   bool random_free_pose(Particle& p);
 

@@ -3,6 +3,8 @@
 // when commands stop arriving (the drive's watchdog), reports odometry, and can play a dead node.
 #include "socnav/hal/base.hpp"
 #include "socnav/hal/clock.hpp"
+#include "socnav/hal/random.hpp"
+#include "socnav/hal/sim/odometry_drift.hpp"
 #include "socnav/hal/sim/sim_robot.hpp"
 
 namespace socnav::hal::sim {
@@ -12,9 +14,13 @@ class SimBase final : public Base {
   // `robot` and `clock` outlive the base (both are members of the same SimWorld).
   SimBase(SimRobot& robot, const Clock& clock) : robot_(robot), clock_(clock) {}
 
-  void reset(TimeNs command_timeout_ns);
+  // A new run: the odometry starts at the robot's pose (as a base switched on where it stands)
+  // and strays from it by `drift`.
+  void reset(TimeNs command_timeout_ns, const OdometryDrift& drift = {}, std::uint64_t seed = 1);
   // Called by the world each physics step: applies the command in force or the watchdog stop.
   void apply(TimeNs now_ns);
+  // Called by the world after each physics step that moved the robot from `from` to `to`.
+  void roll(const RobotPose& from, const RobotPose& to);
   // A dead node: commands are rejected, the drive stops on its own, no odometry.
   void set_dead(bool dead) { dead_ = dead; }
 
@@ -37,6 +43,9 @@ class SimBase final : public Base {
   std::uint32_t watchdog_stops_ = 0;
   std::uint32_t commands_received_ = 0;
   std::uint32_t odometry_sequence_ = 0;
+  OdometryDrift drift_;
+  Random slip_{1};
+  RobotPose odometry_;  // what the wheels say
   bool dead_ = false;
 };
 

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "socnav/hal/sim/base_actuator.hpp"
+#include "socnav/hal/sim/odometry_drift.hpp"
 #include "socnav/hal/sim/replay_source.hpp"
 #include "socnav/hal/sim/scenario.hpp"
 #include "socnav/hal/sim/sim_base.hpp"
@@ -29,6 +30,8 @@ struct WorldSettings {
   double goal_tolerance_m = 0.375;  // half a planning cell
   // The eye contact after which a person is aware of the robot (the paper's epsilon).
   double aware_after_s = 5.0;
+  // How the base's odometry strays from the truth (the direct base and the CANopen drives).
+  OdometryDrift odometry_drift;
 };
 
 struct WorldStats {
@@ -69,6 +72,9 @@ class SimWorld {
   const Scenario& scenario() const { return scenario_; }
   const WorldStats& stats() const { return stats_; }
   TimeNs now_ns() const { return clock_.now_ns(); }
+  const WorldSettings& settings() const { return settings_; }
+  // The wheels' slip for drives that move the robot in the SimBase's place (reseeded per run).
+  Random& slip_random() { return slip_; }
 
  private:
   void step_physics(TimeNs dt_ns);
@@ -91,6 +97,7 @@ class SimWorld {
   SimBase base_;
   Scenario scenario_;
   WorldSettings settings_;
+  Random slip_{1};
   WorldStats stats_;
   std::uint32_t touching_mask_ = 0;  // people in contact with the robot in the last step
   StaticVector<WalkerBody, Scenario::kMaxPeople> others_;  // a step's other walkers

@@ -1,0 +1,103 @@
+#include "socnav/firmware/localise_stage.hpp"
+
+#include <cmath>
+
+namespace socnav::firmware {
+namespace {
+
+// A fixed seed: a run's particles are the same whenever its inputs are (replay).
+constexpr std::uint64_t kLocaliserSeed = 0x6D636C;  // "mcl"
+
+planner::PlanarPose planar(const hal::Odometry& o) {
+  return {o.x_m, o.y_m, o.yaw_rad};
+}
+
+}  // namespace
+
+hal::Status LocaliseStage::configure(const LocalisationConfig& c,
+                                     const perception::Pose2& lidar_mount) {
+  config_ = c;
+  lidar_mount_ = {lidar_mount.x_m, lidar_mount.y_m, lidar_mount.yaw_rad};
+  planner::LocaliserConfig l;
+  l.min_particles = c.min_particles;
+  l.max_particles = c.max_particles;
+  l.beams = c.beams;
+  l.update_distance_m = c.update_distance_m;
+  l.update_angle_rad = c.update_angle_rad;
+  l.beam.sigma_hit_m = c.sigma_hit_m;
+  l.motion = {c.odometry_alpha[0], c.odometry_alpha[1], c.odometry_alpha[2], c.odometry_alpha[3]};
+  l.uncertain_std_m = c.uncertain_std_m;
+  l.lost_std_m = c.lost_std_m;
+  l.localised_match = c.localised_match;
+  l.lost_match = c.lost_match;
+  map_version_ = 0;
+  return localiser_.configure(l);
+}
+
+hal::Status LocaliseStage::prepare_map() {
+  if (!config_.enabled || navigation_.map_version() == map_version_ ||
+      navigation_.state() == planner::NavigationState::kNoMap) {
+    return hal::Status::success();
+  }
+  map_version_ = 0;
+  if (auto built = localiser_.set_map(navigation_.map()); !built) return built;
+  map_version_ = navigation_.map_version();
+  return hal::Status::success();
+}
+
+void LocaliseStage::reset() {
+  localiser_.reseed(kLocaliserSeed);
+  following_frame_ = false;
+  global_requested_ = false;
+  status_ = LocalisationStatus{};
+}
+
+void LocaliseStage::run(const CycleContext& ctx) {
+  SensorSnapshot& s = snapshot_;
+  status_.active = config_.enabled && map_version_ != 0 &&
+                   map_version_ == navigation_.map_version() && frame_.anchored();
+  if (!status_.active) {
+    status_.health = planner::LocaliserHealth::kNone;
+    s.status.localisation_lost = false;
+    return;
+  }
+  // A new anchor that is not the localiser's own (the initial pose, a set_pose): the particles
+  // start round it.
+  if (!following_frame_ || frame_.version() != frame_version_) {
+    localiser_.set_pose(planar(frame_.to_map(s.odometry_raw)), config_.initial_std_m,
+                        config_.initial_std_rad, planar(s.odometry_raw));
+    following_frame_ = true;
+    frame_version_ = frame_.version();
+  }
+  if (global_requested_) {
+    localiser_.spread(planar(s.odometry_raw));
+    global_requested_ = false;
+  }
+  legs_.clear();
+  for (const perception::PersonCandidate& c : people_.legs().people) {
+    (void)legs_.try_push_back({c.x_m, c.y_m});  // the same capacity
+  }
+  if (localiser_.update(planar(s.odometry_raw), ctx.world_now_ns, s.scan, s.scan_is_new,
+                        lidar_mount_, legs_.span())) {
+    const planner::PlanarPose& e = localiser_.estimate();
+    const planner::PlanarPose& at = localiser_.estimate_odometry();
+    hal::Odometry odometry_at = s.odometry_raw;
+    odometry_at.x_m = at.x_m;
+    odometry_at.y_m = at.y_m;
+    odometry_at.yaw_rad = at.yaw_rad;
+    frame_.correct({e.x_m, e.y_m, e.yaw_rad}, odometry_at, s.odometry_raw);
+    frame_version_ = frame_.version();
+    s.odometry = frame_.to_map(s.odometry_raw);
+  }
+  const planner::LocaliserHealth health = localiser_.health();
+  status_.health = health;
+  status_.position_std_m = localiser_.covariance().position_std_m();
+  status_.heading_std_rad = std::sqrt(localiser_.covariance().yawyaw);
+  status_.match_share = localiser_.match_share();
+  status_.particles = localiser_.particle_count();
+  status_.updates = localiser_.updates();
+  if (health == planner::LocaliserHealth::kLost) ++status_.lost_cycles;
+  s.status.localisation_lost = health == planner::LocaliserHealth::kLost;
+}
+
+}  // namespace socnav::firmware
