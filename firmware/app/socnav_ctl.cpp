@@ -33,7 +33,7 @@ constexpr CliOption kOptions[] = {
 
 constexpr const char* kCommands =
     "commands: goal X Y [YAW] | cancel | stop | resume | status | set_pose X Y [YAW] | watch | "
-    "record | "
+    "record | localise | "
     "send LINE";
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -86,7 +86,7 @@ bool build_line(int argc, char** argv, const char* secret, hal::FixedString<8192
     }
     return true;
   }
-  for (const char* simple : {"cancel", "stop", "resume", "status", "watch", "record"}) {
+  for (const char* simple : {"cancel", "stop", "resume", "status", "watch", "record", "localise"}) {
     if (cmd != simple) continue;
     if (argc != 1) {
       std::fprintf(stderr, "socnav_ctl: %s takes no arguments\n", argv[0]);

@@ -505,6 +505,11 @@ int main(int argc, char** argv) {
         fw::FigureText("%.3f", o.position_m.percentile(0.95)).text,
         fw::FigureText("%.3f", o.position_m.max()).text,
         fw::FigureText("%.2f", o.heading_deg.percentile(0.95)).text);
+    std::printf("localised within %.1f m of the truth in %" PRIu64 "/%" PRIu64
+                " runs, after %s s on average, %s s at most\n",
+                fw::RunMetrics::kFoundM, nav.localised_runs, nav.runs,
+                fw::FigureText("%.1f", nav.localised_at_mean_s).text,
+                fw::FigureText("%.1f", nav.localised_at_max_s).text);
   }
   if (!g_scenario.faults.empty()) {
     std::printf("faults: on for %.1f s; meanwhile %" PRIu64

@@ -24,15 +24,18 @@ const char* to_string(CommandKind kind) {
       return "watch";
     case CommandKind::kRecord:
       return "record";
+    case CommandKind::kLocalise:
+      return "localise";
   }
   return "?";
 }
 
 namespace {
 
-constexpr CommandKind kKinds[] = {CommandKind::kGoal,   CommandKind::kCancel,  CommandKind::kStop,
-                                  CommandKind::kResume, CommandKind::kSetPose, CommandKind::kStatus,
-                                  CommandKind::kWatch,  CommandKind::kRecord};
+constexpr CommandKind kKinds[] = {
+    CommandKind::kGoal,   CommandKind::kCancel,  CommandKind::kStop,
+    CommandKind::kResume, CommandKind::kSetPose, CommandKind::kStatus,
+    CommandKind::kWatch,  CommandKind::kRecord,  CommandKind::kLocalise};
 
 // A cursor over the line; each reader reports the first problem into `parse`.
 class Reader {

@@ -244,6 +244,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
   v.boolean("localisation.enabled", c.localisation.enabled,
             "Monte Carlo localisation on the map: the scan keeps the odometry on the map (off: "
             "odometry alone, from the initial pose)");
+  v.boolean("localisation.start_global", c.localisation.start_global,
+            "start each run with global localisation (the particles over the map's free space) "
+            "instead of round the initial pose; the base stands until the scan has found it");
   v.u32("localisation.min_particles", c.localisation.min_particles, 10, 5'000,
         "the fewest particles KLD-sampling keeps");
   v.u32("localisation.max_particles", c.localisation.max_particles, 10, 5'000,

@@ -56,7 +56,9 @@ Firmware::Firmware(const RobotIo& io)
       report_(snapshot_, control_status_, telemetry_, channel_, operator_),
       operator_(navigation_, supervisor_, frame_,
                 OperatorView{&snapshot_, &plan_, &control_status_, &people_, &awareness_,
-                             &executive_, &channel_, false, &localise_}) {}
+                             &executive_, &channel_, false, &localise_}) {
+  operator_.set_localise_stage(&localise_);
+}
 
 // The stage table's slots (stage_table.hpp: order, rates, budgets) and what runs in each: the
 // whole schedule, read together. A slot without a handler is reported as not wired.

@@ -66,6 +66,7 @@ void LocaliseStage::run(const CycleContext& ctx) {
   if (!following_frame_ || frame_.version() != frame_version_) {
     localiser_.set_pose(planar(frame_.to_map(s.odometry_raw)), config_.initial_std_m,
                         config_.initial_std_rad, planar(s.odometry_raw));
+    if (!following_frame_ && config_.start_global) global_requested_ = true;
     following_frame_ = true;
     frame_version_ = frame_.version();
   }

@@ -28,6 +28,13 @@ bool OperatorCommands::execute(const Command& command, hal::TimeNs now_ns, JsonW
     case CommandKind::kRecord:
       ++record_requests_;  // the program writes it between cycles
       break;
+    case CommandKind::kLocalise:
+      if (localise_ == nullptr || !localise_->status().active) {
+        refusal.assign("localise: localisation is off, or there is no map");
+        return false;
+      }
+      localise_->request_global();
+      break;
     case CommandKind::kStatus:
     case CommandKind::kWatch:
       break;  // the channel answers these itself

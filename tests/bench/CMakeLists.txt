@@ -1,5 +1,5 @@
 # Google Benchmark programs (host only; not run by CTest: run them by hand, see README.md).
-foreach(bench loop_bench perception_bench planner_bench solver_bench)
+foreach(bench localiser_bench loop_bench perception_bench planner_bench solver_bench)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE socnav::sim_session benchmark::benchmark socnav_build_options)
   target_compile_definitions(${bench} PRIVATE SOCNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

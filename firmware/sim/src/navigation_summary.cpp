@@ -49,7 +49,7 @@ void write_zones(JsonWriter& json, std::string_view key,
 
 NavigationSummary summarise(std::span<const SimRunResult> runs) {
   NavigationSummary s;
-  Spread steps, time, path, wait_time, least;
+  Spread steps, time, path, wait_time, least, localised_at;
   WaitDistance aware, non_aware, known;
   ZoneTime any, zone_aware, zone_unaware;
   double time_total_s = 0.0, closest_sum_m = 0.0, delay_sum_s = 0.0;
@@ -64,6 +64,10 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
     s.estimate_error.merge(m.estimate_error);
     s.odometry_error.merge(m.odometry_error);
     s.lost_cycles += m.lost_cycles;
+    if (!std::isnan(m.localised_at_s)) {
+      localised_at.add(m.localised_at_s);
+      ++s.localised_runs;
+    }
     wait_time.add(m.wait_time_s);
     aware.add(m.wait_aware);
     non_aware.add(m.wait_non_aware);
@@ -103,6 +107,8 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
   s.time_to_goal_mean_s = time.mean();
   s.path_length_mean_m = path.mean();
   s.wait_time_mean_s = wait_time.mean();
+  s.localised_at_mean_s = localised_at.mean();
+  s.localised_at_max_s = localised_at.max;
   s.wait_distance_aware_mean_m = aware.mean_m();
   s.wait_distance_non_aware_mean_m = non_aware.mean_m();
   s.wait_distance_aware_known_mean_m = known.mean_m();
@@ -179,6 +185,9 @@ void write_localisation_json(const NavigationSummary& s, JsonWriter& json) {
   json.begin_object("localisation");
   errors(s.estimate_error);
   json.value("lost_cycles", s.lost_cycles);
+  json.value("localised_runs", s.localised_runs);
+  json.value("localised_at_mean_s", s.localised_at_mean_s);
+  json.value("localised_at_max_s", s.localised_at_max_s);
   json.value("cycles", s.estimate_error.position_m.count());
   json.begin_object("raw_odometry");
   errors(s.odometry_error);

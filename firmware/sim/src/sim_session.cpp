@@ -304,6 +304,8 @@ void SimSession::record_trace(TraceAction action, const hal::sim::WorldStats& be
   trace_.odometry_y_m = raw.y_m;
   trace_.odometry_yaw_rad = raw.yaw_rad;
   trace_.localisation_lost = snapshot.status.localisation_lost;
+  trace_.localised =
+      firmware_.localise_stage().status().health == planner::LocaliserHealth::kLocalised;
   trace_.pose_known = raw_frame_.anchored();
   trace_.action = action;
   trace_.motion_allowed = firmware_.control_status().motion_allowed;

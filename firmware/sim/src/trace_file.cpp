@@ -36,6 +36,7 @@ void write_trace_cycle(const TraceCycle& c, const StageTable& stages, JsonWriter
     json.null("raw_odometry");
   }
   json.value("localisation_lost", c.localisation_lost);
+  json.value("localised", c.localised);
   json.value("action", to_string(c.action));
   json.value("motion_allowed", c.motion_allowed);
   json.value("held_by_field", c.held_by_field);

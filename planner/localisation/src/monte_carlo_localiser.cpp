@@ -279,15 +279,16 @@ std::uint32_t MonteCarloLocaliser::kld_count() {
   // Fox's sampling loop, counting only: samples drawn by weight until the bound for the bins
   // they occupy is met. Low-variance resampling then draws that many (it needs the count first).
   bins_.clear();
+  double total = 0.0;
+  for (std::uint32_t k = 0; k < count_; ++k) cumulative_[k] = total += weights_[k];
   std::uint32_t n = 0;
   double bound = config_.min_particles;
   while (n < config_.max_particles && (n < config_.min_particles || n < bound)) {
-    // A draw by weight: the first particle whose cumulative weight passes u (a linear walk from
-    // a random start would do no better; the set is at most a few thousand).
-    double u = random_.uniform();
-    std::uint32_t k = 0;
-    while (k + 1 < count_ && u >= weights_[k]) u -= weights_[k++];
-    const Particle& p = particles_[k];
+    // A draw by weight: the first particle whose cumulative weight passes u.
+    const double u = random_.uniform() * total;
+    const double* at = std::upper_bound(cumulative_.data(), cumulative_.data() + count_, u);
+    const Particle& p = particles_[std::min<std::uint32_t>(
+        static_cast<std::uint32_t>(at - cumulative_.data()), count_ - 1)];
     if (bins_.insert(p.x_m, p.y_m, p.yaw_rad, config_.bin_xy_m, config_.bin_yaw_rad)) {
       bound = kld_sample_bound(bins_.occupied(), config_.kld_epsilon, config_.kld_z);
     }

@@ -29,6 +29,7 @@ TEST(Command, ReadsEveryCommandByName) {
       {R"({"cmd":"status"})", CommandKind::kStatus},
       {R"({"cmd":"watch"})", CommandKind::kWatch},
       {R"({"cmd":"record"})", CommandKind::kRecord},
+      {R"({"cmd":"localise"})", CommandKind::kLocalise},
       {R"({ "cmd" : "set_pose", "x":0, "y":1, "secret":"a\"b" })", CommandKind::kSetPose}};
   for (const auto& [line, kind] : cases) {
     Command c;

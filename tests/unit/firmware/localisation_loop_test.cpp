@@ -104,5 +104,37 @@ TEST(LocalisationLoop, ALostRobotStopsItsBaseAndTakesNoGoalUntilItFindsItselfAga
   RecordProperty("found_after_cycles", found_after);
 }
 
+// The operator's `localise`: the particles spread over the whole map, the base stands while the
+// scan is matched against every place, and the robot is found where it stands.
+TEST(LocalisationLoop, TheLocaliseCommandFindsTheRobotStandingAnywhere) {
+  auto session = std::make_unique<SimSession>();
+  ASSERT_TRUE(session->init(loop_config()));
+  auto scenario = test::shipped_scenario("empty", 1);
+  ASSERT_TRUE(scenario);
+  ASSERT_TRUE(session->begin_run(scenario.value(), 1));
+  SimRunResult result;
+  session->start_result(result);
+  for (int c = 0; c < 20; ++c) session->run_cycle(result);
+  hal::sim::MemoryCommandLink& link = session->command_link();
+  ASSERT_TRUE(link.post(R"({"cmd":"localise"})"));
+  session->run_cycle(result);
+  session->run_cycle(result);
+  EXPECT_NE(session->firmware().localise_stage().status().health,
+            planner::LocaliserHealth::kLocalised);
+  int found_after = -1;
+  for (int c = 0; c < 1200 && found_after < 0; ++c) {
+    session->run_cycle(result);
+    if (session->firmware().localise_stage().status().health ==
+            planner::LocaliserHealth::kLocalised &&
+        session->firmware().supervisor().motion_allowed()) {
+      found_after = c;
+    }
+  }
+  ASSERT_GE(found_after, 0) << "not found in two minutes";
+  // Found standing still: within the spread that counts as localised; driving refines it.
+  EXPECT_LT(pose_error_m(*session), 0.20);
+  RecordProperty("found_after_cycles", found_after);
+}
+
 }  // namespace
 }  // namespace socnav::firmware

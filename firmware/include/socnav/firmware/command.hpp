@@ -4,6 +4,7 @@
 //   {"cmd":"cancel"} {"cmd":"stop"} {"cmd":"resume"} {"cmd":"status"} {"cmd":"watch"}
 //   {"cmd":"record"}   writes the flight recording (socnav_fw, between cycles)
 //   {"cmd":"set_pose","x":0,"y":1,"yaw":0}
+//   {"cmd":"localise"} global localisation: the particles spread over the map's free space
 // plus "secret" when the channel is reachable from other machines. Parsed without the heap: the
 // object is flat, its keys are known, its values are numbers or short strings.
 #include <cstdint>
@@ -21,7 +22,8 @@ enum class CommandKind : std::uint8_t {
   kSetPose,
   kStatus,
   kWatch,
-  kRecord
+  kRecord,
+  kLocalise
 };
 const char* to_string(CommandKind kind);
 

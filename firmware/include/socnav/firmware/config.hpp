@@ -195,6 +195,9 @@ struct SimConfig {
 // follower use is the odometry carried from the localiser's last estimate.
 struct LocalisationConfig {
   bool enabled = true;
+  // Each run starts with global localisation (the particles over all the free space) instead of
+  // round the initial pose; the base stands until the scan has found it.
+  bool start_global = false;
   std::uint32_t min_particles = 500;
   std::uint32_t max_particles = 2000;
   std::uint32_t beams = 60;

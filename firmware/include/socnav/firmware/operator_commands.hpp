@@ -42,6 +42,8 @@ class OperatorCommands final : public CommandTarget {
   void set_social(bool social) { view_.social = social; }
   // How many times the operator asked for the flight recording to be written.
   std::uint64_t record_requests() const { return record_requests_; }
+  // Where `localise` asks for global localisation (none: the command is refused).
+  void set_localise_stage(LocaliseStage* stage) { localise_ = stage; }
   void reset() {
     goal_yaw_rad_ = 0.0;
     goal_has_yaw_ = false;
@@ -61,6 +63,7 @@ class OperatorCommands final : public CommandTarget {
   double goal_yaw_rad_ = 0.0;
   bool goal_has_yaw_ = false;
   std::uint64_t record_requests_ = 0;
+  LocaliseStage* localise_ = nullptr;
 };
 
 }  // namespace socnav::firmware

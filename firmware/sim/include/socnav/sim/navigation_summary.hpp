@@ -64,6 +64,10 @@ struct NavigationSummary {
   PoseError estimate_error;
   PoseError odometry_error;
   std::uint64_t lost_cycles = 0;
+  // The runs in which the localiser found the robot, and the mean and largest time it took.
+  std::uint64_t localised_runs = 0;
+  double localised_at_mean_s = kNone;
+  double localised_at_max_s = kNone;
 };
 
 NavigationSummary summarise(std::span<const SimRunResult> runs);

@@ -57,6 +57,10 @@ struct RunMetrics {
   PoseError estimate_error;
   PoseError odometry_error;
   std::uint64_t lost_cycles = 0;
+  // The first time the localiser said localised with the pose within kFoundM of the truth (NaN:
+  // never): after a global start, the time it took to find the robot.
+  static constexpr double kFoundM = 0.3;
+  double localised_at_s = kNone;
   // While an injected fault was on: the time, the contacts begun, and the time the robot moved.
   double fault_time_s = 0.0;
   std::uint32_t fault_contacts = 0;

@@ -65,6 +65,7 @@ struct TraceCycle {
   double odometry_y_m = 0.0;
   double odometry_yaw_rad = 0.0;
   bool localisation_lost = false;
+  bool localised = false;      // the localiser's health said so
   bool pose_known = false;     // the base has sent odometry this run: the estimate means something
   TraceAction action;          // chosen at the cycle's start, acted on in the step
   bool motion_allowed = true;  // the supervisor's word this cycle

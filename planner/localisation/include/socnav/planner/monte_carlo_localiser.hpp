@@ -150,7 +150,8 @@ class MonteCarloLocaliser {
 
   std::array<Particle, kMaxParticles> particles_{};
   std::array<Particle, kMaxParticles> next_{};
-  std::array<double, kMaxParticles> weights_{};  // normalised
+  std::array<double, kMaxParticles> weights_{};     // normalised
+  std::array<double, kMaxParticles> cumulative_{};  // their running sum, for draws by weight
   std::uint32_t count_ = 0;
   // The chosen beams' end points in the base frame.
   std::array<float, hal::LidarScan::kMaxBeams> beam_x_{}, beam_y_{};
