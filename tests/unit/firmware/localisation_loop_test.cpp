@@ -25,6 +25,18 @@ double pose_error_m(const SimSession& session) {
   return std::hypot(pose.x_m - truth.x_m, pose.y_m - truth.y_m);
 }
 
+// The paper's map with nobody about, two seconds into the run (the robot on its way).
+::testing::AssertionResult drive_off_on_the_empty_paper_map(SimSession& session,
+                                                            SimRunResult& result) {
+  if (!session.init(loop_config())) return ::testing::AssertionFailure() << "init";
+  auto scenario = test::shipped_scenario("empty", 1);
+  if (!scenario) return ::testing::AssertionFailure() << "no empty scenario";
+  if (!session.begin_run(scenario.value(), 1)) return ::testing::AssertionFailure() << "begin";
+  session.start_result(result);
+  for (int c = 0; c < 20; ++c) session.run_cycle(result);
+  return ::testing::AssertionSuccess();
+}
+
 // Wheels that read 1 % long on the right and 1 % short on the left turn the odometry by 4 degrees
 // a metre: by the goal it is off by far more than the localiser is.
 TEST(LocalisationLoop, TheRobotStaysOnTheMapWhileItsOdometryStrays) {
@@ -48,13 +60,8 @@ TEST(LocalisationLoop, TheRobotStaysOnTheMapWhileItsOdometryStrays) {
 
 TEST(LocalisationLoop, ALostRobotStopsItsBaseAndTakesNoGoalUntilItFindsItselfAgain) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(loop_config()));
-  auto scenario = test::shipped_scenario("empty", 1);
-  ASSERT_TRUE(scenario);
-  ASSERT_TRUE(session->begin_run(scenario.value(), 1));
   SimRunResult result;
-  session->start_result(result);
-  for (int c = 0; c < 20; ++c) session->run_cycle(result);
+  ASSERT_TRUE(drive_off_on_the_empty_paper_map(*session, result));
   ASSERT_LT(pose_error_m(*session), 0.1);
   // The operator puts the robot where it is not: two metres off and turned half round.
   const hal::sim::RobotPose truth = session->world().robot().pose();
@@ -108,13 +115,8 @@ TEST(LocalisationLoop, ALostRobotStopsItsBaseAndTakesNoGoalUntilItFindsItselfAga
 // scan is matched against every place, and the robot is found where it stands.
 TEST(LocalisationLoop, TheLocaliseCommandFindsTheRobotStandingAnywhere) {
   auto session = std::make_unique<SimSession>();
-  ASSERT_TRUE(session->init(loop_config()));
-  auto scenario = test::shipped_scenario("empty", 1);
-  ASSERT_TRUE(scenario);
-  ASSERT_TRUE(session->begin_run(scenario.value(), 1));
   SimRunResult result;
-  session->start_result(result);
-  for (int c = 0; c < 20; ++c) session->run_cycle(result);
+  ASSERT_TRUE(drive_off_on_the_empty_paper_map(*session, result));
   hal::sim::MemoryCommandLink& link = session->command_link();
   ASSERT_TRUE(link.post(R"({"cmd":"localise"})"));
   session->run_cycle(result);
