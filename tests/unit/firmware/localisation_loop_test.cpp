@@ -103,9 +103,10 @@ TEST(LocalisationLoop, ALostRobotStopsItsBaseAndTakesNoGoalUntilItFindsItselfAga
   }
   EXPECT_LT(moved_m, 0.05);
   ASSERT_GE(found_after, 0) << "not found again in a minute";
-  // Found, it goes on refining while it stands (not yet localised, it updates each second).
+  // Found, it goes on refining while it stands and is not yet localised (an update a second);
+  // localised, it stands on an estimate within the spread that counts as localised.
   for (int c = 0; c < 100; ++c) session->run_cycle(result);
-  EXPECT_LT(pose_error_m(*session), 0.10);
+  EXPECT_LT(pose_error_m(*session), 0.20);
   EXPECT_EQ(session->firmware().localise_stage().status().health,
             planner::LocaliserHealth::kLocalised);
   RecordProperty("found_after_cycles", found_after);

@@ -457,6 +457,9 @@ SimRunResult head_on_walker_run(bool give_way, std::uint64_t& steps) {
   Config config = repeatable_config();
   config.planner.give_way = give_way;
   config.sim.lidar_link = SimLidarLinkKind::kDirect;
+  // The step on the true pose (the odometry here is exact): the localiser's few centimetres and
+  // its share of a slow emulated cycle are the LocalisationLoop tests' subject, not this one's.
+  config.localisation.enabled = false;
   SimRunResult result;
   if (!session->init(config)) return result;
   hal::sim::Scenario hall = empty_hall();
