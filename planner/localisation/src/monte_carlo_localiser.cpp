@@ -81,7 +81,7 @@ void MonteCarloLocaliser::set_pose(const PlanarPose& pose, double std_xy_m, doub
 
 void MonteCarloLocaliser::spread(const PlanarPose& odometry) {
   odometry_at_update_ = odometry;
-  count_ = config_.max_particles;
+  count_ = kMaxParticles;  // all of them: KLD-sampling keeps as many as the scan leaves alike
   std::uint32_t n = 0;
   for (std::uint32_t k = 0; k < count_; ++k) {
     if (random_free_pose(particles_[n])) ++n;

@@ -9,7 +9,7 @@
 //   (augmented MCL, w_slow and w_fast);
 // - the weighted mean and covariance as the estimate, and from them a health: localised,
 //   uncertain or lost.
-// Standing still it updates only while it is not localised, once every `stationary_update_s`: a
+// Standing still it updates only while it is not localised, every `stationary_update_s`: a
 // robot stopped because it is lost must still be able to find itself again.
 #include <array>
 #include <cstdint>
@@ -39,7 +39,7 @@ struct LocaliserConfig {
   std::uint32_t beams = 60;        // beams weighed per update
   double update_distance_m = 0.1;  // moved this far, or turned this much, before an update
   double update_angle_rad = 0.1;
-  double stationary_update_s = 1.0;
+  double stationary_update_s = 0.3;
   // A stationary update moves each particle by this much noise instead of the motion model's
   // none: resampling alone only copies particles and could never refine a spread-out start.
   double stationary_jitter_m = 0.03;
@@ -93,7 +93,9 @@ class MonteCarloLocaliser {
   // operator's set_pose. The next scan is weighed at once.
   void set_pose(const PlanarPose& pose, double std_xy_m, double std_yaw_rad,
                 const PlanarPose& odometry);
-  // Global localisation: particles spread uniformly over the map's free space, any heading.
+  // Global localisation: particles spread uniformly over the map's free space, any heading, all
+  // kMaxParticles of them (a place the robot could be needs a particle near it; the first
+  // resampling keeps what KLD-sampling asks for, at most max_particles).
   void spread(const PlanarPose& odometry);
 
   // Where people stand in the scan (the lidar's frame): beams that end within kPersonM of one are
