@@ -76,12 +76,4 @@ hal::Status LikelihoodField::build(const ObstacleMap& map, const BeamModel& mode
   return hal::Status::success();
 }
 
-double LikelihoodField::distance_m(double x_m, double y_m) const {
-  const double gx = (x_m - origin_x_m_) * inverse_resolution_;
-  const double gy = (y_m - origin_y_m_) * inverse_resolution_;
-  if (!(gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) return kStepM * far_level_;
-  const std::size_t i = static_cast<std::size_t>(gx), j = static_cast<std::size_t>(gy);
-  return kStepM * distance_cm_[j * width_ + i];
-}
-
 }  // namespace socnav::planner

@@ -32,19 +32,21 @@ class LikelihoodField {
   bool built() const { return width_ > 0; }
 
   // The log-likelihood of a beam ending at (x, y); off the map, that of the farthest distance.
-  double log_likelihood(double x_m, double y_m) const {
-    const double gx = (x_m - origin_x_m_) * inverse_resolution_;
-    const double gy = (y_m - origin_y_m_) * inverse_resolution_;
-    if (!(gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) return log_table_[kLevels - 1];
-    const std::size_t i = static_cast<std::size_t>(gx), j = static_cast<std::size_t>(gy);
-    return log_table_[distance_cm_[j * width_ + i]];
-  }
-  // The distance to the nearest occupied pixel, as stored (capped at max_distance_m).
-  double distance_m(double x_m, double y_m) const;
+  double log_likelihood(double x_m, double y_m) const { return log_table_[level_at(x_m, y_m)]; }
+  // The distance to the nearest face, as stored (in whole centimetres, capped at max_distance_m).
+  double distance_m(double x_m, double y_m) const { return kStepM * level_at(x_m, y_m); }
   // The lowest log-likelihood a beam can have: a beam far from every wall.
   double floor_log_likelihood() const { return log_table_[kLevels - 1]; }
 
  private:
+  // The stored distance at (x, y) in centimetres; off the map, the farthest.
+  std::uint8_t level_at(double x_m, double y_m) const {
+    const double gx = (x_m - origin_x_m_) * inverse_resolution_;
+    const double gy = (y_m - origin_y_m_) * inverse_resolution_;
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < width_ && gy < height_)) return far_level_;
+    return distance_cm_[static_cast<std::size_t>(gy) * width_ + static_cast<std::size_t>(gx)];
+  }
+
   std::uint32_t width_ = 0;
   std::uint32_t height_ = 0;
   double origin_x_m_ = 0.0;
