@@ -28,7 +28,7 @@ TEST(ConfigFile, AnEmptyFileGivesTheDefaults) {
 
 TEST(ConfigFile, ReadsEveryKindOfField) {
   auto result = load_config_text(
-      "loop:\n  period_us: 90000\n"
+      "loop:\n  period_us: 95000\n"
       "stages:\n  plan:\n    budget_us: 20000\n  persons:\n    rate_divisor: 3\n"
       "supervisor:\n  camera_required: true\n"
       "robot:\n  max_speed_mps: 0.3\n"
@@ -36,7 +36,7 @@ TEST(ConfigFile, ReadsEveryKindOfField) {
       "robot.yaml");
   ASSERT_TRUE(result) << result.error().message.c_str();
   const Config& c = result.value();
-  EXPECT_EQ(c.loop.period_us, 90'000u);
+  EXPECT_EQ(c.loop.period_us, 95'000u);
   EXPECT_EQ(c.stages[index_of(StageId::kPlan)].budget_us, 20'000u);
   EXPECT_EQ(c.stages[index_of(StageId::kPersons)].rate_divisor, 3u);
   EXPECT_EQ(c.stage_table()[index_of(StageId::kPersons)].rate_divisor, 3u);
