@@ -278,6 +278,16 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "the share of beams that must end at a wall of the map for the pose to be localised");
   v.f64("localisation.lost_match", c.localisation.lost_match, 0.0, 1.0,
         "below this share the robot is lost");
+  v.f64("localisation.search_turn_radps", c.localisation.search_turn_radps, 0.0, 1.0,
+        "global localisation turns the base on the spot at this rate while it searches, and "
+        "trusts a place it finds after a full turn (0: it stands and trusts its first fix)");
+  v.f64("localisation.search_timeout_s", c.localisation.search_timeout_s, 1.0, 3'600.0,
+        "a global search that has confirmed no place by then gives up: the base stands, lost");
+  v.f64("localisation.search_likelihood_scale", c.localisation.search_likelihood_scale, 0.001, 1.0,
+        "until it finds a place, a search weighs each scan by this share of its log-likelihood: "
+        "a flatter likelihood, so that near misses of the true pose live on");
+  v.u32("localisation.search_particles", c.localisation.search_particles, 10, 5'000,
+        "the most particles a search keeps until it finds a place");
 
   v.f64("sim.odometry_drift.right_scale_error", c.sim.odometry_right_scale_error, -0.5, 0.5,
         "the right wheel's odometry reads this share too far (0.02: 2 %)");
@@ -331,9 +341,13 @@ hal::FixedString<256> cross_check(const Config& c) {
         "planner.social.walker_radius_m = %.2f must lie between aware_radius_m = %.2f and "
         "non_aware_radius_m = %.2f",
         c.planner.walker_radius_m, c.planner.aware_radius_m, c.planner.non_aware_radius_m);
-  } else if (c.localisation.min_particles > c.localisation.max_particles) {
-    problem.format("localisation.min_particles = %u must not exceed max_particles = %u",
-                   c.localisation.min_particles, c.localisation.max_particles);
+  } else if (c.localisation.min_particles > c.localisation.max_particles ||
+             c.localisation.min_particles > c.localisation.search_particles) {
+    problem.format(
+        "localisation.min_particles = %u must not exceed max_particles = %u or search_particles "
+        "= %u",
+        c.localisation.min_particles, c.localisation.max_particles,
+        c.localisation.search_particles);
   } else if (c.localisation.uncertain_std_m >= c.localisation.lost_std_m ||
              c.localisation.lost_match > c.localisation.localised_match) {
     problem.format(

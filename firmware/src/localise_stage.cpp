@@ -30,6 +30,11 @@ hal::Status LocaliseStage::configure(const LocalisationConfig& c,
   l.lost_std_m = c.lost_std_m;
   l.localised_match = c.localised_match;
   l.lost_match = c.lost_match;
+  l.search_timeout_s = c.search_timeout_s;
+  l.search_likelihood_scale = c.search_likelihood_scale;
+  l.search_max_particles = c.search_particles;
+  // A base that does not turn to look cannot confirm a place by turning: its first fix counts.
+  if (c.search_turn_radps <= 0.0) l.confirm_turn_rad = 0.0;
   map_version_ = 0;
   return localiser_.configure(l);
 }
@@ -59,6 +64,7 @@ void LocaliseStage::run(const CycleContext& ctx) {
   if (!status_.active) {
     status_.health = planner::LocaliserHealth::kNone;
     s.status.localisation_lost = false;
+    s.status.search_turn_radps = 0.0f;
     return;
   }
   // A new anchor that is not the localiser's own (the initial pose, a set_pose): the particles
@@ -71,7 +77,7 @@ void LocaliseStage::run(const CycleContext& ctx) {
     frame_version_ = frame_.version();
   }
   if (global_requested_) {
-    localiser_.spread(planar(s.odometry_raw));
+    localiser_.spread(planar(s.odometry_raw), ctx.world_now_ns);
     global_requested_ = false;
   }
   legs_.clear();
@@ -97,8 +103,11 @@ void LocaliseStage::run(const CycleContext& ctx) {
   status_.match_share = localiser_.match_share();
   status_.particles = localiser_.particle_count();
   status_.updates = localiser_.updates();
+  status_.search = localiser_.search();
   if (health == planner::LocaliserHealth::kLost) ++status_.lost_cycles;
   s.status.localisation_lost = health == planner::LocaliserHealth::kLost;
+  s.status.search_turn_radps =
+      localiser_.wants_turn() ? static_cast<float>(config_.search_turn_radps) : 0.0f;
 }
 
 }  // namespace socnav::firmware

@@ -103,6 +103,7 @@ void OperatorCommands::write_status(JsonWriter& out, hal::TimeNs now_ns) const {
     out.value("heading_std_rad", l.heading_std_rad);
     out.value("scan_match", l.match_share);
     out.value("particles", l.particles);
+    out.value("search", planner::to_string(l.search));
     out.end_object();
   }
   out.value("goal_state", to_string(planner::goal_state(navigation_.state())));

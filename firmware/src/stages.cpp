@@ -197,6 +197,9 @@ void ControlStage::run(const CycleContext& ctx) {
     }
     cmd.wz_radps = std::clamp(static_cast<float>(follow.w_radps), -limits_.max_yaw_rate_radps,
                               limits_.max_yaw_rate_radps);
+  } else if (!allowed && snapshot_.status.search_turn_radps > 0.0f &&
+             supervisor_.turn_on_spot_allowed()) {
+    cmd.wz_radps = std::min(snapshot_.status.search_turn_radps, limits_.max_yaw_rate_radps);
   }
   const hal::TimeNs base_started_ns = io_.timing_clock->now_ns();
   const hal::CommandResult result = io_.base->command(cmd);

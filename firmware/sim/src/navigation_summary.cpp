@@ -64,6 +64,7 @@ NavigationSummary summarise(std::span<const SimRunResult> runs) {
     s.estimate_error.merge(m.estimate_error);
     s.odometry_error.merge(m.odometry_error);
     s.lost_cycles += m.lost_cycles;
+    s.wrong_fix_cycles += m.wrong_fix_cycles;
     if (!std::isnan(m.localised_at_s)) {
       localised_at.add(m.localised_at_s);
       ++s.localised_runs;
@@ -185,6 +186,7 @@ void write_localisation_json(const NavigationSummary& s, JsonWriter& json) {
   json.begin_object("localisation");
   errors(s.estimate_error);
   json.value("lost_cycles", s.lost_cycles);
+  json.value("wrong_fix_cycles", s.wrong_fix_cycles);
   json.value("localised_runs", s.localised_runs);
   json.value("localised_at_mean_s", s.localised_at_mean_s);
   json.value("localised_at_max_s", s.localised_at_max_s);

@@ -54,6 +54,11 @@ void RunMeter::add(const TraceCycle& c) {
                           c.odometry_yaw_rad - c.cycle_truth_yaw_rad);
   }
   if (c.localisation_lost) ++m_.lost_cycles;
+  if (c.pose_known && c.localised &&
+      std::hypot(c.estimate_x_m - c.cycle_truth_x_m, c.estimate_y_m - c.cycle_truth_y_m) >
+          RunMetrics::kWrongFixM) {
+    ++m_.wrong_fix_cycles;
+  }
   if (std::isnan(m_.localised_at_s) && c.pose_known && c.localised &&
       std::hypot(c.estimate_x_m - c.cycle_truth_x_m, c.estimate_y_m - c.cycle_truth_y_m) <=
           RunMetrics::kFoundM) {

@@ -24,6 +24,12 @@ OdometryStep OdometryStep::between(const PlanarPose& from, const PlanarPose& to)
   return step;
 }
 
+PlanarPose OdometryStep::applied_to(const PlanarPose& pose) const {
+  const double heading = pose.yaw_rad + rot1_rad;
+  return {pose.x_m + trans_m * std::cos(heading), pose.y_m + trans_m * std::sin(heading),
+          wrap_angle(heading + rot2_rad)};
+}
+
 StepVariances step_variances(const OdometryStep& step, const MotionNoise& noise) {
   const double r1 = turn_size(step.rot1_rad), r2 = turn_size(step.rot2_rad), t = step.trans_m;
   return {noise.alpha1 * r1 * r1 + noise.alpha2 * t * t,
@@ -33,12 +39,11 @@ StepVariances step_variances(const OdometryStep& step, const MotionNoise& noise)
 
 PlanarPose sample_motion(const PlanarPose& pose, const OdometryStep& step,
                          const StepVariances& variances, hal::Random& random) {
-  const double rot1 = step.rot1_rad - std::sqrt(variances.rot1) * random.normal();
-  const double trans = step.trans_m - std::sqrt(variances.trans) * random.normal();
-  const double rot2 = step.rot2_rad - std::sqrt(variances.rot2) * random.normal();
-  const double heading = pose.yaw_rad + rot1;
-  return {pose.x_m + trans * std::cos(heading), pose.y_m + trans * std::sin(heading),
-          wrap_angle(heading + rot2)};
+  OdometryStep noisy;
+  noisy.rot1_rad = step.rot1_rad - std::sqrt(variances.rot1) * random.normal();
+  noisy.trans_m = step.trans_m - std::sqrt(variances.trans) * random.normal();
+  noisy.rot2_rad = step.rot2_rad - std::sqrt(variances.rot2) * random.normal();
+  return noisy.applied_to(pose);
 }
 
 }  // namespace socnav::planner

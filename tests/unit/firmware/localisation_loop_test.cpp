@@ -112,9 +112,10 @@ TEST(LocalisationLoop, ALostRobotStopsItsBaseAndTakesNoGoalUntilItFindsItselfAga
   RecordProperty("found_after_cycles", found_after);
 }
 
-// The operator's `localise`: the particles spread over the whole map, the base stands while the
-// scan is matched against every place, and the robot is found where it stands.
-TEST(LocalisationLoop, TheLocaliseCommandFindsTheRobotStandingAnywhere) {
+// The operator's `localise`: the particles spread over the whole map, the base turns on the spot
+// while the scan is matched against every place, and the robot is found where it stands once a
+// full turn has confirmed the place.
+TEST(LocalisationLoop, TheLocaliseCommandTurnsTheRobotOnTheSpotUntilItIsFound) {
   auto session = std::make_unique<SimSession>();
   SimRunResult result;
   ASSERT_TRUE(drive_off_on_the_empty_paper_map(*session, result));
@@ -122,20 +123,35 @@ TEST(LocalisationLoop, TheLocaliseCommandFindsTheRobotStandingAnywhere) {
   ASSERT_TRUE(link.post(R"({"cmd":"localise"})"));
   session->run_cycle(result);
   session->run_cycle(result);
-  EXPECT_NE(session->firmware().localise_stage().status().health,
-            planner::LocaliserHealth::kLocalised);
+  const LocaliseStage& stage = session->firmware().localise_stage();
+  EXPECT_NE(stage.status().health, planner::LocaliserHealth::kLocalised);
+  EXPECT_NE(stage.status().search, planner::GlobalSearch::kNone);
+  const hal::sim::RobotPose start = session->world().robot().pose();
+  double turned_rad = 0.0, last_yaw = start.yaw_rad, moved_m = 0.0;
+  bool only_turned = true;
   int found_after = -1;
   for (int c = 0; c < 1200 && found_after < 0; ++c) {
     session->run_cycle(result);
-    if (session->firmware().localise_stage().status().health ==
-            planner::LocaliserHealth::kLocalised &&
+    const hal::VelocityCommand& cmd = session->firmware().control_status().command;
+    if (stage.status().search != planner::GlobalSearch::kNone) {
+      only_turned = only_turned && cmd.vx_mps == 0.0f && cmd.vy_mps == 0.0f;
+    }
+    const hal::sim::RobotPose& truth = session->world().robot().pose();
+    turned_rad += std::fabs(std::remainder(truth.yaw_rad - last_yaw, 2.0 * std::acos(-1.0)));
+    last_yaw = truth.yaw_rad;
+    moved_m = std::max(moved_m, std::hypot(truth.x_m - start.x_m, truth.y_m - start.y_m));
+    if (stage.status().health == planner::LocaliserHealth::kLocalised &&
         session->firmware().supervisor().motion_allowed()) {
       found_after = c;
     }
   }
   ASSERT_GE(found_after, 0) << "not found in two minutes";
-  // Found standing still: within the spread that counts as localised; driving refines it.
-  EXPECT_LT(pose_error_m(*session), 0.20);
+  EXPECT_EQ(stage.status().search, planner::GlobalSearch::kNone);
+  EXPECT_EQ(stage.localiser().confirmed_searches(), 1u);
+  EXPECT_TRUE(only_turned);
+  EXPECT_LT(moved_m, 0.05);
+  EXPECT_GT(turned_rad, 2.0 * std::acos(-1.0));  // at least the full turn that confirmed it
+  EXPECT_LT(pose_error_m(*session), 0.15);
   RecordProperty("found_after_cycles", found_after);
 }
 

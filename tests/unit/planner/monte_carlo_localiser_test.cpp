@@ -108,6 +108,11 @@ struct Drive {
                 wrap_angle(odometry.yaw_rad + odyaw)};
     now_ns += hal::ms_to_ns(100);
   }
+  // A turn on the spot; the odometry turns 2 % short, with noise.
+  void turn(double dyaw) {
+    truth.yaw_rad = wrap_angle(truth.yaw_rad + dyaw);
+    odometry.yaw_rad = wrap_angle(odometry.yaw_rad + dyaw * 0.98 + 0.002 * noise.normal());
+  }
   PlanarPose lidar() const {
     const double c = std::cos(truth.yaw_rad), s = std::sin(truth.yaw_rad);
     return {truth.x_m + c * mount.x_m, truth.y_m + s * mount.x_m, truth.yaw_rad};
@@ -120,6 +125,13 @@ struct Drive {
     const double dx = odometry.x_m - o.x_m, dy = odometry.y_m - o.y_m;
     return {e.x_m + c * dx - s * dy, e.y_m + s * dx + c * dy, wrap_angle(odometry.yaw_rad + dyaw)};
   }
+};
+
+// What a global search did, step by step (Localiser::search).
+struct SearchLog {
+  int steps = 0;
+  bool confirming_seen = false;
+  bool trusted_while_searching = false;  // localised before the search ended
 };
 
 class Localiser : public ::testing::Test {
@@ -144,6 +156,34 @@ class Localiser : public ::testing::Test {
         worst_rad = std::max(worst_rad, heading_error_rad(estimate, drive.truth));
       }
     }
+  }
+  // One 0.1 s step of a search: a turn of 0.04 rad on the spot if `turn` and the search asks
+  // for it, then a new scan.
+  void step_search(Drive& drive, bool turn) {
+    if (turn && mcl_->wants_turn()) drive.turn(0.04);
+    drive.now_ns += hal::ms_to_ns(100);
+    cast_scan(*map_, drive.lidar(), 0.01, drive.scan_noise, *scan_);
+    mcl_->update(drive.odometry, drive.now_ns, *scan_, true, drive.mount);
+  }
+  // A robot standing at (3.0, 2.5, 0.7) and a global search begun, the draws seeded `seed`.
+  Drive start_search(std::uint64_t seed) {
+    Drive drive;
+    drive.truth = {3.0, 2.5, 0.7};
+    mcl_->reseed(seed);
+    mcl_->spread(drive.odometry, drive.now_ns);
+    return drive;
+  }
+  // Up to `steps` steps, until the search has ended.
+  SearchLog search(Drive& drive, int steps, bool turn) {
+    SearchLog log;
+    for (; log.steps < steps && mcl_->search() != GlobalSearch::kNone; ++log.steps) {
+      step_search(drive, turn);
+      log.confirming_seen = log.confirming_seen || mcl_->search() == GlobalSearch::kConfirming;
+      log.trusted_while_searching =
+          log.trusted_while_searching ||
+          (mcl_->search() != GlobalSearch::kNone && mcl_->health() == LocaliserHealth::kLocalised);
+    }
+    return log;
   }
   std::unique_ptr<ObstacleMap> map_;
   std::unique_ptr<MonteCarloLocaliser> mcl_;
@@ -190,26 +230,79 @@ TEST_F(Localiser, FindsItselfAgainAfterAKidnapping) {
   EXPECT_EQ(mcl_->health(), LocaliserHealth::kLocalised);
 }
 
-TEST_F(Localiser, GlobalLocalisationFindsARobotStandingStill) {
-  Drive drive;
-  drive.truth = {3.0, 2.5, 0.7};
-  mcl_->reseed(13);
-  mcl_->spread(drive.odometry);
+TEST_F(Localiser, GlobalLocalisationTrustsAPlaceOnlyAfterATurnOnTheSpot) {
+  Drive drive = start_search(13);
   EXPECT_EQ(mcl_->health(), LocaliserHealth::kLost);
-  int updates = 0;
-  for (int s = 0; s < 120 && mcl_->health() != LocaliserHealth::kLocalised; ++s) {
-    drive.now_ns += hal::ms_to_ns(1000);
-    cast_scan(*map_, drive.lidar(), 0.01, drive.scan_noise, *scan_);
-    updates += mcl_->update(drive.odometry, drive.now_ns, *scan_, true, drive.mount) ? 1 : 0;
-  }
+  EXPECT_EQ(mcl_->search(), GlobalSearch::kSearching);
+  const SearchLog log = search(drive, 1500, true);
+  EXPECT_EQ(mcl_->search(), GlobalSearch::kNone);
+  EXPECT_TRUE(log.confirming_seen);
+  EXPECT_FALSE(log.trusted_while_searching);
   EXPECT_EQ(mcl_->health(), LocaliserHealth::kLocalised);
+  EXPECT_EQ(mcl_->confirmed_searches(), 1u);
   EXPECT_LT(position_error_m(Drive::now(*mcl_, drive.odometry), drive.truth), 0.15);
+  EXPECT_LT(heading_error_rad(Drive::now(*mcl_, drive.odometry), drive.truth), 3.0 * kDeg);
+  // A full turn at 0.4 rad/s is 157 steps: the place was found before it.
+  EXPECT_GT(log.steps, 157);
   // Localised, it no longer updates standing still.
   const std::uint64_t before = mcl_->updates();
   drive.now_ns += hal::ms_to_ns(5000);
   EXPECT_FALSE(mcl_->update(drive.odometry, drive.now_ns, *scan_, true, drive.mount));
   EXPECT_EQ(mcl_->updates(), before);
-  RecordProperty("updates", updates);
+  RecordProperty("steps", log.steps);
+}
+
+TEST_F(Localiser, AStandingSearchFindsACandidateButNeverTrustsIt) {
+  Drive drive = start_search(13);
+  const SearchLog log = search(drive, 600, false);
+  EXPECT_TRUE(log.confirming_seen);
+  EXPECT_FALSE(log.trusted_while_searching);
+  EXPECT_EQ(mcl_->search(), GlobalSearch::kConfirming);
+  EXPECT_TRUE(mcl_->wants_turn());
+  EXPECT_EQ(mcl_->health(), LocaliserHealth::kLost);
+}
+
+TEST_F(Localiser, ACandidateTheTurnDisprovesIsDroppedAndTheRightPlaceFound) {
+  Drive drive = start_search(14);
+  int steps = 0;
+  for (; steps < 1500 && mcl_->search() != GlobalSearch::kConfirming; ++steps) {
+    step_search(drive, true);
+  }
+  ASSERT_EQ(mcl_->search(), GlobalSearch::kConfirming);
+  drive.truth = {8.0, 2.5, 1.0};  // carried off mid-turn; the odometry saw nothing
+  const SearchLog log = search(drive, 1500, true);
+  EXPECT_GE(mcl_->rejected_candidates(), 1u);
+  EXPECT_FALSE(log.trusted_while_searching);
+  EXPECT_EQ(mcl_->search(), GlobalSearch::kNone);
+  EXPECT_EQ(mcl_->health(), LocaliserHealth::kLocalised);
+  EXPECT_LT(position_error_m(Drive::now(*mcl_, drive.odometry), drive.truth), 0.15);
+}
+
+TEST_F(Localiser, ASearchGivesUpAtItsTimeoutAndTheRobotStaysLost) {
+  LocaliserConfig c;
+  c.search_timeout_s = 5.0;
+  ASSERT_TRUE(mcl_->configure(c));
+  Drive drive = start_search(13);
+  (void)search(drive, 49, false);
+  EXPECT_TRUE(mcl_->wants_turn());
+  (void)search(drive, 20, false);
+  EXPECT_EQ(mcl_->search(), GlobalSearch::kFailed);
+  EXPECT_FALSE(mcl_->wants_turn());
+  EXPECT_EQ(mcl_->health(), LocaliserHealth::kLost);
+  // A set pose ends it.
+  mcl_->set_pose(drive.truth, 0.1, 0.05, drive.odometry);
+  EXPECT_EQ(mcl_->search(), GlobalSearch::kNone);
+}
+
+TEST_F(Localiser, ABeamThroughAWallIsToldFromOneThatEndsAtIt) {
+  // The room's half wall runs x 4.2-4.3 m, y 0.1-5.2 m.
+  EXPECT_TRUE(mcl_->through_wall(3.0, 2.0, 6.0, 2.0));   // across it
+  EXPECT_TRUE(mcl_->through_wall(6.0, 4.0, 2.0, 3.0));   // across it the other way, slanted
+  EXPECT_FALSE(mcl_->through_wall(3.0, 2.0, 4.2, 2.0));  // ending on its face
+  EXPECT_FALSE(mcl_->through_wall(3.0, 2.0, 3.0, 7.0));  // beside it
+  EXPECT_FALSE(mcl_->through_wall(3.0, 6.0, 6.0, 6.0));  // past its open end
+  // Along its face, a centimetre into it, ending in it: no crossing.
+  EXPECT_FALSE(mcl_->through_wall(4.21, 5.5, 4.21, 1.0));
 }
 
 TEST_F(Localiser, UpdatesTouchNoHeap) {
@@ -222,7 +315,7 @@ TEST_F(Localiser, UpdatesTouchNoHeap) {
     cast_scan(*map_, drive.lidar(), 0.01, drive.scan_noise, *scan_);
     const hal::alloc::Scope scope;
     mcl_->update(drive.odometry, drive.now_ns, *scan_, true, drive.mount);
-    if (c == 100) mcl_->spread(drive.odometry);
+    if (c == 100) mcl_->spread(drive.odometry, drive.now_ns);
     allocations += scope.allocations();
   }
   EXPECT_EQ(allocations, 0u);

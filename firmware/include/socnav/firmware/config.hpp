@@ -214,6 +214,14 @@ struct LocalisationConfig {
   double lost_std_m = 1.0;
   double localised_match = 0.8;
   double lost_match = 0.5;
+  // Global localisation turns the base on the spot at this rate while it searches (0: it
+  // stands), and gives up after search_timeout_s; a place it finds is trusted after a full turn.
+  double search_turn_radps = 0.4;
+  double search_timeout_s = 180.0;
+  // Until a place is found, the search weighs each scan by this share of its log-likelihood, on
+  // up to search_particles particles (planner::LocaliserConfig says why).
+  double search_likelihood_scale = 0.1;
+  std::uint32_t search_particles = 5000;
 };
 
 // The map the robot navigates on, and where it starts on it. Until a localiser runs, the pose is

@@ -28,6 +28,7 @@ struct LocalisationStatus {
   double match_share = 0.0;
   std::uint32_t particles = 0;
   std::uint64_t updates = 0;
+  planner::GlobalSearch search = planner::GlobalSearch::kNone;
   std::uint64_t lost_cycles = 0;  // cycles this run in which the robot was lost
 };
 
@@ -47,7 +48,8 @@ class LocaliseStage final : public StageHook {
   hal::Status prepare_map();
   // A new run: the particles wait for the next anchor of the map frame.
   void reset();
-  // Global localisation: the particles spread over the map's free space at the next cycle.
+  // Global localisation: the particles spread over the map's free space at the next cycle, and
+  // the base turns on the spot (search_turn_radps) until the localiser has confirmed a place.
   void request_global() { global_requested_ = true; }
 
   void run(const CycleContext& ctx) override;

@@ -40,6 +40,9 @@ struct SensorStatus {
   // The localiser has lost the robot on its map: the pose the planner and the follower use is
   // not to be driven on (never set while localisation is off).
   bool localisation_lost = false;
+  // While it searches the map for the robot, the localiser asks the base to turn on the spot at
+  // this rate (0: no turn): the scan all round is what tells one place from another.
+  float search_turn_radps = 0.0f;
 };
 
 class Supervisor final : public DeadlineHandler {
@@ -59,6 +62,9 @@ class Supervisor final : public DeadlineHandler {
   void on_deadline_miss(hal::TimeNs world_now_ns, std::int64_t overrun_us) override;
 
   bool motion_allowed() const { return active_mask_ == 0; }
+  // A turn on the spot, the localiser's search, is allowed when lost localisation is the only
+  // stop: the base is round, so a turn in place sweeps no floor it does not already cover.
+  bool turn_on_spot_allowed() const { return active_mask_ == bit(StopReason::kLocalisationLost); }
   // The active stops, one bit per StopReason.
   std::uint32_t active_mask() const { return active_mask_; }
   bool active(StopReason reason) const { return (active_mask_ & bit(reason)) != 0; }

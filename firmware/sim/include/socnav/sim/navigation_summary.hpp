@@ -64,6 +64,7 @@ struct NavigationSummary {
   PoseError estimate_error;
   PoseError odometry_error;
   std::uint64_t lost_cycles = 0;
+  std::uint64_t wrong_fix_cycles = 0;  // localised, yet more than 0.5 m from the truth
   // The runs in which the localiser found the robot, and the mean and largest time it took.
   std::uint64_t localised_runs = 0;
   double localised_at_mean_s = kNone;

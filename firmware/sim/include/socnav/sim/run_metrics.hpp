@@ -61,6 +61,10 @@ struct RunMetrics {
   // never): after a global start, the time it took to find the robot.
   static constexpr double kFoundM = 0.3;
   double localised_at_s = kNone;
+  // Cycles the localiser said localised with the pose more than kWrongFixM from the truth: a
+  // wrong place trusted, which the planner then drives on.
+  static constexpr double kWrongFixM = 0.5;
+  std::uint64_t wrong_fix_cycles = 0;
   // While an injected fault was on: the time, the contacts begun, and the time the robot moved.
   double fault_time_s = 0.0;
   std::uint32_t fault_contacts = 0;

@@ -35,6 +35,8 @@ class LikelihoodField {
   double log_likelihood(double x_m, double y_m) const { return log_table_[level_at(x_m, y_m)]; }
   // The distance to the nearest face, as stored (in whole centimetres, capped at max_distance_m).
   double distance_m(double x_m, double y_m) const { return kStepM * level_at(x_m, y_m); }
+  // The side of the cells the distances are kept for (the map's pixel, or a cut of it).
+  double cell_m() const { return 1.0 / inverse_resolution_; }
   // The lowest log-likelihood a beam can have: a beam far from every wall.
   double floor_log_likelihood() const { return log_table_[kLevels - 1]; }
 

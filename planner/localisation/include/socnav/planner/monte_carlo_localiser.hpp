@@ -11,8 +11,11 @@
 //   uncertain or lost.
 // Standing still it updates only while it is not localised, every `stationary_update_s`: a
 // robot stopped because it is lost must still be able to find itself again.
+// A global search (spread) asks the robot to turn on the spot, and trusts a pose it finds only
+// once the turn has shown the scan all round from there (GlobalSearch).
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <span>
 
 #include "socnav/hal/lidar_scan.hpp"
@@ -26,6 +29,9 @@
 #include "socnav/planner/planar_pose.hpp"
 
 namespace socnav::planner {
+
+// How many particles the localiser can hold (MonteCarloLocaliser::kMaxParticles).
+inline constexpr std::uint32_t kParticleCapacity = 5000;
 
 struct LocaliserConfig {
   std::uint32_t min_particles = 500;
@@ -64,10 +70,38 @@ struct LocaliserConfig {
   // MCL's averages see no fall, and must keep looking elsewhere. Not while driving: in a
   // sparse or repetitive place a random pose can fit a few beams better than the truth.
   double unmatched_random_share = 0.1;
+  // Global localisation. A place the search finds is a candidate, not yet the robot's pose: in
+  // a map that repeats itself a wrong place can fit one view as well as the right one. It is
+  // borne out once the robot has turned `confirm_turn_rad` (summed, either way) since it was
+  // found, every update in between localised and within `confirm_drift_m` and
+  // `confirm_drift_rad` of the candidate as odometry carries it; until then the health stays
+  // lost. A search that has confirmed nothing after `search_timeout_s` gives up:
+  // the robot stands, lost, until set_pose or a new search.
+  double confirm_turn_rad = 2.0 * std::numbers::pi;
+  double confirm_drift_m = 0.3;
+  double confirm_drift_rad = 0.35;
+  double search_timeout_s = 180.0;
+  // A disproved candidate, or a search that has turned this far since its particles scattered
+  // without finding one (0: never), starts afresh: the particles scatter over the map again.
+  // The cloud has settled by then, on a place that fits the turn's views only in part.
+  double restart_turn_rad = 4.0 * std::numbers::pi;
+  // Until it has a candidate, a search weighs each update's log-likelihood by this share (a
+  // tempered, flatter likelihood) and keeps up to `search_max_particles`. Sixty sharp beams
+  // multiplied single out one particle of thousands at once: a particle a degree or two off the
+  // true pose, whose far beams miss their walls by decimetres, dies beside a wrong place that
+  // fits this one view. Tempered, the near misses live on to be refined, and the views of the
+  // turn, each weighed a little, decide between the places together.
+  double search_likelihood_scale = 0.1;
+  std::uint32_t search_max_particles = kParticleCapacity;
 };
 
 enum class LocaliserHealth : std::uint8_t { kNone, kLocalised, kUncertain, kLost };
 const char* to_string(LocaliserHealth health);
+
+// Where a global search stands: looking for a candidate (the particles scattered), turning to
+// confirm one, or given up. kSearching and kConfirming ask for a turn on the spot.
+enum class GlobalSearch : std::uint8_t { kNone, kSearching, kConfirming, kFailed };
+const char* to_string(GlobalSearch search);
 
 struct PoseCovariance {
   double xx = 0, xy = 0, yy = 0, yawyaw = 0;
@@ -77,7 +111,7 @@ struct PoseCovariance {
 
 class MonteCarloLocaliser {
  public:
-  static constexpr std::uint32_t kMaxParticles = 5000;
+  static constexpr std::uint32_t kMaxParticles = kParticleCapacity;
 
   // Checks and keeps the configuration (particle counts within kMaxParticles, positive terms).
   hal::Status configure(const LocaliserConfig& config);
@@ -95,8 +129,9 @@ class MonteCarloLocaliser {
                 const PlanarPose& odometry);
   // Global localisation: particles spread uniformly over the map's free space, any heading, all
   // kMaxParticles of them (a place the robot could be needs a particle near it; the first
-  // resampling keeps what KLD-sampling asks for, at most max_particles).
-  void spread(const PlanarPose& odometry);
+  // resampling keeps what KLD-sampling asks for, at most max_particles). A search starts at
+  // `now_ns` (GlobalSearch).
+  void spread(const PlanarPose& odometry, hal::TimeNs now_ns);
 
   // Where people stand in the scan (the lidar's frame): beams that end within kPersonM of one are
   // not weighed. People are not on the map; weighed, they only make the scan fit worse, and a
@@ -118,6 +153,16 @@ class MonteCarloLocaliser {
   const PlanarPose& estimate_odometry() const { return odometry_at_update_; }
   const PoseCovariance& covariance() const { return covariance_; }
   LocaliserHealth health() const { return health_; }
+  GlobalSearch search() const { return search_; }
+  // The search wants the robot to turn on the spot: it has neither confirmed nor given up.
+  bool wants_turn() const {
+    return search_ != GlobalSearch::kNone && search_ != GlobalSearch::kFailed;
+  }
+  // Candidates the turn disproved, and searches confirmed, since configure.
+  std::uint64_t rejected_candidates() const { return rejected_candidates_; }
+  std::uint64_t confirmed_searches() const { return confirmed_searches_; }
+  // Scatters of a search whose cloud a long turn brought to no candidate.
+  std::uint64_t restarts() const { return restarts_; }
   std::uint32_t particle_count() const { return count_; }
   // The share of the last update's beams that matched the map at the estimate.
   double match_share() const { return match_share_; }
@@ -127,6 +172,11 @@ class MonteCarloLocaliser {
   double w_fast() const { return w_fast_; }
   double w_slow() const { return w_slow_; }
   const LikelihoodField& field() const { return field_; }
+  // Whether the beam from (x0, y0) to (x1, y1) went into what the map holds not free and out
+  // again before its last match_distance_m: through a wall. A beam that runs along a wall's
+  // face, a little into it, and ends there is no crossing. In a search such a beam does not
+  // match.
+  bool through_wall(double x0_m, double y0_m, double x1_m, double y1_m) const;
   const LocaliserConfig& config() const { return config_; }
 
  private:
@@ -140,7 +190,16 @@ class MonteCarloLocaliser {
                              std::span<const ScanPoint> people);
   void weigh(std::uint32_t beams);
   void estimate_and_judge(std::uint32_t beams);
-  void resample(bool stationary);
+  // Particles over all the free space, a search starting afresh (spread, and a restart).
+  void scatter(const PlanarPose& odometry);
+  // The search's part of the health: a candidate is kept, confirmed or dropped. Returns whether
+  // the search started afresh (the particles scattered).
+  bool follow_search(const PlanarPose& odometry, double turned_rad);
+  // Whether the estimate is `pose`, found when the odometry read `odometry_then`, carried by the
+  // odometry since (within confirm_drift_m and confirm_drift_rad).
+  bool estimate_agrees(const PlanarPose& pose, const PlanarPose& odometry_then,
+                       const PlanarPose& odometry_now) const;
+  void resample(bool inject_when_unmatched);
   std::uint32_t kld_count();
   bool random_free_pose(Particle& p);
 
@@ -157,6 +216,7 @@ class MonteCarloLocaliser {
   std::uint32_t count_ = 0;
   // The chosen beams' end points in the base frame.
   std::array<float, hal::LidarScan::kMaxBeams> beam_x_{}, beam_y_{};
+  double lidar_x_m_ = 0.0, lidar_y_m_ = 0.0;  // where they start
 
   bool initialised_ = false;
   bool weigh_next_scan_ = false;  // after set_pose or spread
@@ -169,6 +229,15 @@ class MonteCarloLocaliser {
   double match_share_ = 0.0;
   std::uint64_t updates_ = 0;
   std::uint64_t random_particles_ = 0;
+
+  GlobalSearch search_ = GlobalSearch::kNone;
+  hal::TimeNs search_started_ns_ = 0;
+  PlanarPose candidate_, candidate_odometry_;
+  double turned_since_candidate_rad_ = 0.0;
+  double searched_turn_rad_ = 0.0;  // since the particles last scattered
+  std::uint64_t restarts_ = 0;
+  std::uint64_t rejected_candidates_ = 0;
+  std::uint64_t confirmed_searches_ = 0;
 };
 
 }  // namespace socnav::planner

@@ -24,6 +24,8 @@ struct OdometryStep {
   // A move shorter than this has no direction of its own: it is all turn (rot1 = 0).
   static constexpr double kNoDirectionM = 0.01;
   static OdometryStep between(const PlanarPose& from, const PlanarPose& to);
+  // The pose this step, without noise, takes `pose` to.
+  PlanarPose applied_to(const PlanarPose& pose) const;
 };
 
 // The variances of the three sampled parameters (the book's Table 5.6). The base drives backwards
