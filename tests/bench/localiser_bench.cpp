@@ -2,7 +2,9 @@
 // 5000 particles, weighing the default 60 of a UST-20LX scan's 1081 beams, against all 1081 in
 // the same run. Each iteration moves the odometry 10 cm so that every update is a full one
 // (motion, weighing, KLD count, low-variance resampling); the particle count is held fixed by
-// setting the minimum to the maximum.
+// setting the minimum to the maximum. A global search's update, beside them: all 5000 particles
+// over the office, a tenth of the scan's log-likelihood, the estimate's beams traced for walls
+// they pass through.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -68,6 +70,32 @@ BENCHMARK(BM_LocaliserUpdate)
     ->Args({5000, 60})
     ->Args({2000, 1081})
     ->Unit(benchmark::kMicrosecond);
+
+void BM_GlobalSearchUpdate(benchmark::State& state) {
+  WillowFixture& f = willow();
+  if (!f.ok) {
+    state.SkipWithError("the Willow map did not load");
+    return;
+  }
+  static auto mcl = std::make_unique<MonteCarloLocaliser>();
+  if (!mcl->configure(LocaliserConfig{}) || !mcl->set_map(*f.map)) {
+    state.SkipWithError("the localiser refused its set-up");
+    return;
+  }
+  PlanarPose odometry{};
+  socnav::hal::TimeNs now = 0;
+  for (auto _ : state) {
+    // Each timed update is a search's first: all 5000 particles scattered (untimed).
+    state.PauseTiming();
+    mcl->spread(odometry, now);
+    state.ResumeTiming();
+    odometry.yaw_rad = wrap_angle(odometry.yaw_rad + 0.1);  // turning: an update each time
+    now += 250'000'000;
+    benchmark::DoNotOptimize(mcl->update(odometry, now, *f.scan, true, {0.0, 0.0, 0.0}));
+  }
+  state.counters["particles"] = mcl->particle_count();
+}
+BENCHMARK(BM_GlobalSearchUpdate)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
