@@ -18,6 +18,7 @@ hal::Status LocaliseStage::configure(const LocalisationConfig& c,
                                      const perception::Pose2& lidar_mount) {
   config_ = c;
   lidar_mount_ = {lidar_mount.x_m, lidar_mount.y_m, lidar_mount.yaw_rad};
+  mount_ = lidar_mount;
   planner::LocaliserConfig l;
   l.min_particles = c.min_particles;
   l.max_particles = c.max_particles;
@@ -80,12 +81,22 @@ void LocaliseStage::run(const CycleContext& ctx) {
     localiser_.spread(planar(s.odometry_raw), ctx.world_now_ns);
     global_requested_ = false;
   }
-  legs_.clear();
+  people_points_.clear();
   for (const perception::PersonCandidate& c : people_.legs().people) {
-    (void)legs_.try_push_back({c.x_m, c.y_m});  // the same capacity
+    (void)people_points_.try_push_back({c.x_m, c.y_m});  // room for every candidate and track
+  }
+  // The tracks are in the map frame the track stage saw this cycle: the pose before this
+  // stage's correction.
+  const perception::Pose2 sensor =
+      perception::Pose2{s.odometry.x_m, s.odometry.y_m, s.odometry.yaw_rad} * mount_;
+  for (const perception::Track& t : people_.tracker().tracks()) {
+    if (!t.confirmed) continue;
+    double x = 0.0, y = 0.0;
+    sensor.to_local(t.state.x(), t.state.y(), x, y);
+    (void)people_points_.try_push_back({static_cast<float>(x), static_cast<float>(y)});
   }
   if (localiser_.update(planar(s.odometry_raw), ctx.world_now_ns, s.scan, s.scan_is_new,
-                        lidar_mount_, legs_.span())) {
+                        lidar_mount_, people_points_.span())) {
     const planner::PlanarPose& e = localiser_.estimate();
     const planner::PlanarPose& at = localiser_.estimate_odometry();
     hal::Odometry odometry_at = s.odometry_raw;

@@ -36,7 +36,9 @@ class LocaliseStage final : public StageHook {
  public:
   // The stage writes the snapshot's map pose (`snapshot.odometry`) and the lost flag of its
   // status, after the sense stage and before the planners read them.
-  // The legs the legs stage found in this scan are people, not the map: their beams are left out.
+  // The legs the legs stage found in this scan, and the tracker's people, are not the map: their
+  // beams are left out. A crowd round the robot hides its legs from the detector (legs merge,
+  // and one person's hide another's); the tracks keep them.
   LocaliseStage(SensorSnapshot& snapshot, MapFrame& frame, const planner::Navigation& navigation,
                 const perception::LaserPeople& people)
       : snapshot_(snapshot), frame_(frame), navigation_(navigation), people_(people) {}
@@ -63,10 +65,12 @@ class LocaliseStage final : public StageHook {
   const planner::Navigation& navigation_;
   const perception::LaserPeople& people_;
   hal::StaticVector<planner::MonteCarloLocaliser::ScanPoint,
-                    perception::LegDetection::kMaxCandidates>
-      legs_;
+                    perception::LegDetection::kMaxCandidates +
+                        perception::PersonTracker::kMaxTracks>
+      people_points_;
   LocalisationConfig config_;
   planner::PlanarPose lidar_mount_;
+  perception::Pose2 mount_;
   planner::MonteCarloLocaliser localiser_;
   std::uint32_t map_version_ = 0;  // of the map the field was built from (0: none)
   std::uint32_t frame_version_ = 0;
