@@ -40,20 +40,28 @@ WillowFixture& willow() {
   return f;
 }
 
-void BM_LocaliserUpdate(benchmark::State& state) {
-  WillowFixture& f = willow();
-  if (!f.ok) {
-    state.SkipWithError("the Willow map did not load");
-    return;
-  }
+// The localiser, set up with `config` on the office; null (the benchmark skipped) when it cannot
+// be. One localiser serves every benchmark: the likelihood field is large.
+MonteCarloLocaliser* localiser_on_willow(benchmark::State& state, const LocaliserConfig& config) {
   static auto mcl = std::make_unique<MonteCarloLocaliser>();
+  if (!willow().ok) {
+    state.SkipWithError("the Willow map did not load");
+    return nullptr;
+  }
+  if (!mcl->configure(config) || !mcl->set_map(*willow().map)) {
+    state.SkipWithError("the localiser refused its set-up");
+    return nullptr;
+  }
+  return mcl.get();
+}
+
+void BM_LocaliserUpdate(benchmark::State& state) {
   LocaliserConfig config;
   config.max_particles = config.min_particles = static_cast<std::uint32_t>(state.range(0));
   config.beams = static_cast<std::uint32_t>(state.range(1));
-  if (!mcl->configure(config) || !mcl->set_map(*f.map)) {
-    state.SkipWithError("the localiser refused its set-up");
-    return;
-  }
+  MonteCarloLocaliser* mcl = localiser_on_willow(state, config);
+  if (mcl == nullptr) return;
+  const WillowFixture& f = willow();
   PlanarPose odometry{};
   mcl->set_pose(f.truth, 0.1, 0.05, odometry);
   socnav::hal::TimeNs now = 0;
@@ -72,16 +80,9 @@ BENCHMARK(BM_LocaliserUpdate)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_GlobalSearchUpdate(benchmark::State& state) {
-  WillowFixture& f = willow();
-  if (!f.ok) {
-    state.SkipWithError("the Willow map did not load");
-    return;
-  }
-  static auto mcl = std::make_unique<MonteCarloLocaliser>();
-  if (!mcl->configure(LocaliserConfig{}) || !mcl->set_map(*f.map)) {
-    state.SkipWithError("the localiser refused its set-up");
-    return;
-  }
+  MonteCarloLocaliser* mcl = localiser_on_willow(state, LocaliserConfig{});
+  if (mcl == nullptr) return;
+  const WillowFixture& f = willow();
   PlanarPose odometry{};
   socnav::hal::TimeNs now = 0;
   for (auto _ : state) {
