@@ -50,7 +50,11 @@ bool read_event(ByteReader& in, ClockSteps& clocks, RecordedEvent& e, hal::Lidar
     case EventTag::kWorldClock:
     case EventTag::kTimingClock: {
       hal::TimeNs& last = clocks.of(e.tag);
-      last += in.varint();
+      // A step is a difference of two readings: one that carries the clock past its range is
+      // no recording's.
+      if (__builtin_add_overflow(last, in.varint(), &last)) {
+        what = "a clock step past the clock's range";
+      }
       e.time_ns = last;
       break;
     }

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "socnav/firmware/byte_codec.hpp"
@@ -63,6 +65,26 @@ TEST(ByteCodec, AReaderPastItsEndStopsAndSaysSo) {
   out.u32(0xFFFFFFFF);
   EXPECT_FALSE(out.ok());
   EXPECT_EQ(out.size(), 0u);
+}
+
+TEST(RecordedEvents, AClockStepPastTheClocksRangeIsMalformedNotAnOverflow) {
+  std::vector<std::uint8_t> buffer(64);
+  ByteWriter out(buffer);
+  out.u8(static_cast<std::uint8_t>(EventTag::kWorldClock));
+  out.varint(1'000'000);
+  out.u8(static_cast<std::uint8_t>(EventTag::kWorldClock));
+  out.varint(std::numeric_limits<std::int64_t>::max());
+  ASSERT_TRUE(out.ok());
+  ByteReader in({buffer.data(), out.size()});
+  ClockSteps clocks;
+  RecordedEvent e;
+  auto scan = std::make_unique<hal::LidarScan>();
+  const char* what = nullptr;
+  ASSERT_TRUE(read_event(in, clocks, e, *scan, what));
+  EXPECT_EQ(e.time_ns, 1'000'000);
+  EXPECT_FALSE(read_event(in, clocks, e, *scan, what));
+  ASSERT_NE(what, nullptr);
+  EXPECT_NE(std::string(what).find("clock"), std::string::npos) << what;
 }
 
 TEST(RecordedValues, AScanComesBackBitForBitWithoutIntensitiesWhenAllZero) {
