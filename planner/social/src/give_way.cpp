@@ -16,6 +16,9 @@ constexpr int kJudgedHorizons = 2;
 
 // The first part of a step, not checked against the walls.
 constexpr double kLeaveM = 0.1;
+// The shortest step worth taking, and how much shorter each try at a blocked step is.
+constexpr double kShortestStepM = 0.15;
+constexpr double kStepShorteningM = 0.05;
 
 struct Motion {
   double x_m, y_m;
@@ -46,11 +49,28 @@ double least_gap(const Motion& base, std::span<const PersonReport> people,
   return least;
 }
 
+// How far the base may step from (x, y) along the unit heading (c, s): the longest of `longest_m`
+// and shorter lengths down to kShortestStepM that keeps `wall_clearance_m` of the map, measured
+// from a little way out, so that a base already near a wall may step away from it, not along it;
+// 0 if none does. A step that had to be whole was no step at all beside a wall: above the paper
+// map's wall, 0.2 m from being as far off a walker's line as the corridor allows, the base had no
+// step down and drove on into a walker 0.43 m aside (paper run 64).
+double clear_reach(const ObstacleMap& map, double x_m, double y_m, double c, double s,
+                   double longest_m, const GiveWayConfig& config) {
+  for (double reach = longest_m; reach >= kShortestStepM; reach -= kStepShorteningM) {
+    if (map.segment_keeps_clear(x_m + kLeaveM * c, y_m + kLeaveM * s, x_m + reach * c,
+                                y_m + reach * s, config.wall_clearance_m)) {
+      return reach;
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonReport> people,
                           const ObstacleMap& map, const WalkerGuardConfig& guard,
-                          const GiveWayConfig& config) {
+                          const GiveWayConfig& config, int under_way) {
   GiveWayStep step;
   if (!config.enabled || config.speed_mps <= 0.0) return step;
   const Motion as_planned{
@@ -59,25 +79,21 @@ GiveWayStep plan_give_way(const BaseMotion& planned, std::span<const PersonRepor
   if (least_gap(as_planned, people, guard, 1, true) >= guard.clearance_m) return step;
   const double planned_gap = least_gap(as_planned, people, guard, kJudgedHorizons, false);
   step.planned_gap_m = planned_gap;
-  double best = planned_gap + config.min_gain_m;
-  const double stop_s = config.max_step_m / config.speed_mps;
+  double best = -std::numeric_limits<double>::infinity();
+  const double longest =
+      std::min(config.max_step_m, config.speed_mps * kJudgedHorizons * guard.horizon_s);
   for (int h = 0; h < kGiveWayHeadings; ++h) {
     const double a = 2.0 * std::numbers::pi * h / kGiveWayHeadings;
-    const Motion stepping{planned.x_m, planned.y_m, config.speed_mps * std::cos(a),
-                          config.speed_mps * std::sin(a), stop_s};
-    const double gap = least_gap(stepping, people, guard, kJudgedHorizons, false);
-    if (gap <= best) continue;
-    const double reach =
-        std::min(config.max_step_m, config.speed_mps * kJudgedHorizons * guard.horizon_s);
-    // From a little way out: a base already near a wall may step away from it, not along it.
     const double c = std::cos(a), s = std::sin(a);
-    if (!map.segment_keeps_clear(planned.x_m + kLeaveM * c, planned.y_m + kLeaveM * s,
-                                 planned.x_m + reach * c, planned.y_m + reach * s,
-                                 config.wall_clearance_m)) {
-      continue;
-    }
+    const double reach = clear_reach(map, planned.x_m, planned.y_m, c, s, longest, config);
+    if (reach <= 0.0) continue;
+    const Motion stepping{planned.x_m, planned.y_m, config.speed_mps * c, config.speed_mps * s,
+                          reach / config.speed_mps};
+    const double gap = least_gap(stepping, people, guard, kJudgedHorizons, false);
+    const double needed = h == under_way ? planned_gap : planned_gap + config.min_gain_m;
+    if (gap <= std::max(best, needed)) continue;
     best = gap;
-    step = {true, stepping.vx_mps, stepping.vy_mps, planned_gap, gap};
+    step = {true, h, stepping.vx_mps, stepping.vy_mps, planned_gap, gap};
   }
   return step;
 }

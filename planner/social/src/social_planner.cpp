@@ -54,6 +54,7 @@ void SocialPlanner::reset() {
   map_ = nullptr;
   have_path_ = false;
   waiting_since_ns_ = -1;
+  step_heading_ = -1;
   scenario_count_ = 0;
   belief_time_ns_ = -1;
   belief_stats_ = {};
@@ -121,6 +122,8 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
                                      const despot::SearchCut* replay_cut) {
   SocialDecision d;
   d.people = people_;
+  const int step_under_way = step_heading_;  // goes on only if this cycle takes it again
+  step_heading_ = -1;
   if (!have_path_ || scenario_count_ == 0) {
     d.no_path = true;
     return d;  // Wait
@@ -164,7 +167,8 @@ SocialDecision SocialPlanner::decide(const hal::Clock& clock, hal::TimeNs deadli
         d.action == SocialAction::kWait || held ? 0.0 : base_.speed_mps * d.speed_scale;
     const GiveWayStep step =
         plan_give_way(planned, std::span<const PersonReport>(reports_.data(), people_), *map_,
-                      config_.walker_guard, config_.give_way);
+                      config_.walker_guard, config_.give_way, step_under_way);
+    step_heading_ = step.heading;
     if (step.taken) {
       d.action = SocialAction::kGiveWay;
       d.give_way_vx_mps = step.vx_mps;

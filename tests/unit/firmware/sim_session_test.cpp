@@ -764,9 +764,9 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   EXPECT_EQ(s.collisions, 0u);
   // Through the CANopen base (the default link): the loop's pose is the master's odometry, kept
   // on the map by the localiser.
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.536000000000001);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.7276810405215637);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.7313801679647507);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.516444444444446);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.693814804691661);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.7261650953371905);
   EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6977463362035925);
   EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1743498959052117);
   EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.44958906045201735);

@@ -99,6 +99,32 @@ TEST_F(GiveWayTest, OnACoarseGridTheWallsAreCheckedInMetres) {
   EXPECT_GT(taken, 4);
 }
 
+TEST_F(GiveWayTest, BesideAWallTheBaseTakesTheShorterStepTheWallLeaves) {
+  // 0.7 m above the lower wall (its face at 0.05 m): the wall leaves 0.38 m down before the
+  // base's clearance, not the whole step. A walker comes 0.3 m above the base's line: the way
+  // off it is down, as far as the wall lets the base go.
+  const std::array<PersonReport, 1> people{report(1, 7.5, 1.0, -0.8, 0.0, false)};
+  const GiveWayStep s = plan_give_way({5.0, 0.7, 0.0, 0.0}, people, *map_, guard_, config_);
+  ASSERT_TRUE(s.taken);
+  EXPECT_LT(s.vy_mps, -0.1);
+  EXPECT_GT(s.stepping_gap_m, s.planned_gap_m + config_.min_gain_m);
+}
+
+TEST_F(GiveWayTest, AStepUnderWayGoesOnWhileItIsNoWorseThanThePlan) {
+  const std::array<PersonReport, 1> people{report(1, 7.5, 1.1, -0.8, 0.0, false)};
+  const GiveWayStep first = step(people);
+  ASSERT_TRUE(first.taken);
+  // A gain no new step could make: only the step already under way is taken, and no other.
+  config_.min_gain_m = 10.0;
+  EXPECT_FALSE(step(people).taken);
+  const GiveWayStep going_on =
+      plan_give_way({5.0, 1.0, 0.0, 0.0}, people, *map_, guard_, config_, first.heading);
+  ASSERT_TRUE(going_on.taken);
+  EXPECT_EQ(going_on.heading, first.heading);
+  EXPECT_DOUBLE_EQ(going_on.vx_mps, first.vx_mps);
+  EXPECT_DOUBLE_EQ(going_on.vy_mps, first.vy_mps);
+}
+
 TEST_F(GiveWayTest, AGoThatLeavesTheBaseInTheWayIsReplacedToo) {
   // Going on along +x at 0.22 m/s into a walker on its line.
   const std::array<PersonReport, 1> people{report(1, 7.5, 1.0, -0.8, 0.0, false)};

@@ -84,6 +84,7 @@ class SocialPlanner {
   hal::Random rng_{kSeed};
   bool have_path_ = false;
   hal::TimeNs waiting_since_ns_ = -1;
+  int step_heading_ = -1;  // the give-way step under way (give_way.hpp), -1: none
   std::uint32_t people_ = 0;
   std::array<PersonReport, PeopleBelief::kMaxPeople> reports_{};  // this cycle's, nearest first
   BaseMotion base_;
