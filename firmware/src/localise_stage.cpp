@@ -17,8 +17,7 @@ planner::PlanarPose planar(const hal::Odometry& o) {
 hal::Status LocaliseStage::configure(const LocalisationConfig& c,
                                      const perception::Pose2& lidar_mount) {
   config_ = c;
-  lidar_mount_ = {lidar_mount.x_m, lidar_mount.y_m, lidar_mount.yaw_rad};
-  mount_ = lidar_mount;
+  lidar_mount_ = lidar_mount;
   planner::LocaliserConfig l;
   l.min_particles = c.min_particles;
   l.max_particles = c.max_particles;
@@ -88,7 +87,7 @@ void LocaliseStage::run(const CycleContext& ctx) {
   // The tracks are in the map frame the track stage saw this cycle: the pose before this
   // stage's correction.
   const perception::Pose2 sensor =
-      perception::Pose2{s.odometry.x_m, s.odometry.y_m, s.odometry.yaw_rad} * mount_;
+      perception::Pose2{s.odometry.x_m, s.odometry.y_m, s.odometry.yaw_rad} * lidar_mount_;
   for (const perception::Track& t : people_.tracker().tracks()) {
     if (!t.confirmed) continue;
     double x = 0.0, y = 0.0;
@@ -96,7 +95,8 @@ void LocaliseStage::run(const CycleContext& ctx) {
     (void)people_points_.try_push_back({static_cast<float>(x), static_cast<float>(y)});
   }
   if (localiser_.update(planar(s.odometry_raw), ctx.world_now_ns, s.scan, s.scan_is_new,
-                        lidar_mount_, people_points_.span())) {
+                        {lidar_mount_.x_m, lidar_mount_.y_m, lidar_mount_.yaw_rad},
+                        people_points_.span())) {
     const planner::PlanarPose& e = localiser_.estimate();
     const planner::PlanarPose& at = localiser_.estimate_odometry();
     hal::Odometry odometry_at = s.odometry_raw;

@@ -69,8 +69,7 @@ class LocaliseStage final : public StageHook {
                         perception::PersonTracker::kMaxTracks>
       people_points_;
   LocalisationConfig config_;
-  planner::PlanarPose lidar_mount_;
-  perception::Pose2 mount_;
+  perception::Pose2 lidar_mount_;
   planner::MonteCarloLocaliser localiser_;
   std::uint32_t map_version_ = 0;  // of the map the field was built from (0: none)
   std::uint32_t frame_version_ = 0;
