@@ -57,7 +57,9 @@ double least_gap(const Motion& base, std::span<const PersonReport> people,
 // step down and drove on into a walker 0.43 m aside (paper run 64).
 double clear_reach(const ObstacleMap& map, double x_m, double y_m, double c, double s,
                    double longest_m, const GiveWayConfig& config) {
-  for (double reach = longest_m; reach >= kShortestStepM; reach -= kStepShorteningM) {
+  // Counted, not summed: 0.6 less nine 0.05s must still reach the shortest step.
+  for (int k = 0; longest_m - k * kStepShorteningM >= kShortestStepM - 1e-9; ++k) {
+    const double reach = longest_m - k * kStepShorteningM;
     if (map.segment_keeps_clear(x_m + kLeaveM * c, y_m + kLeaveM * s, x_m + reach * c,
                                 y_m + reach * s, config.wall_clearance_m)) {
       return reach;
