@@ -109,6 +109,12 @@ hal::Status CanopenBase::open(CanPort& port, const CanopenBaseConfig& config) {
   watchdog_stops_ = 0;
   sdo_failed_ = false;
   stop_requested_ = false;
+  reconfiguring_ = false;
+  // The ramp starts from rest: the drives come up from their power-on state. A ramp that began
+  // at the last session's twist would move a base that was only told to stop.
+  last_command_ = hal::VelocityCommand{};
+  commanded_ = {};
+  sent_twist_ = {};
   return hal::Status::success();
 }
 
@@ -247,7 +253,15 @@ void CanopenBase::take(const CanFrame& frame, hal::TimeNs now_ns) {
   if (const std::optional<Heartbeat> beat = decode_heartbeat(frame)) {
     (void)heartbeats_.note(frame, now_ns);
     for (std::size_t j = 0; j < kJointCount; ++j) {
-      if (config_.nodes[j] == beat->node && beat->state == NmtState::kBootUp) booted_[j] = true;
+      if (config_.nodes[j] != beat->node || beat->state != NmtState::kBootUp) continue;
+      booted_[j] = true;
+      // A node that boots at bring-up is in its power-on state: what it reported before (a TPDO
+      // still queued from before the reset) no longer holds, and must not pass for its
+      // enabling. (A node that reboots in the loop stops the base until it is configured again.)
+      if (phase_ != Phase::kAwaitBoot) continue;
+      nodes_[j].state = DriveState::kNotReadyToSwitchOn;
+      nodes_[j].statusword = 0;
+      fresh_velocity_[j] = fresh_position_[j] = false;
     }
     return;
   }

@@ -169,6 +169,26 @@ TEST(CanopenBase, TurningAndSideStepsFollowTheTwistThroughTheRollJoint) {
   EXPECT_NEAR(o.vx_mps, 0.0, 0.01);
 }
 
+// Brought up again on the same bus (the next run, a restarted controller), the base starts
+// afresh: the drives are enabled again after their reset, whatever TPDOs of the session before
+// were still queued, and the first stop sends no motion, whatever that session last drove at.
+TEST(CanopenBase, ABringUpAgainEnablesTheDrivesAfreshAndStartsFromRest) {
+  BaseBench bench;
+  ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kDone);
+  bench.run(0.2, 0.0, 0.0, 20);
+  ASSERT_GT(bench.wheel_speed(0), 1.0);
+  ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kDone) << bench.base.bring_up_error().c_str();
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(bench.drives.drive(k).state(), DriveState::kOperationEnabled) << k;
+  }
+  const hal::VelocityCommand stop = hal::VelocityCommand::stop(bench.clock.now_ns());
+  bench.cycle(&stop);
+  EXPECT_EQ(bench.base.commanded_twist().vx_mps, 0.0);
+  EXPECT_TRUE(bench.drives_at_rest());
+  bench.run(0.2, 0.0, 0.0, 10);
+  EXPECT_NEAR(bench.wheel_speed(0), 0.2 / 0.0445, 1e-3);
+}
+
 TEST(CanopenBase, TheWatchdogStopsTheDrivesWhenCommandsStop) {
   BaseBench bench;
   ASSERT_EQ(bench.bring_up(), CanopenBase::BringUp::kDone);

@@ -747,6 +747,16 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
     ASSERT_TRUE(session->run(scenario.value(), 1 + k, 0, runs[k]));
     cuts += session->firmware().plan_stage().deadline_cuts();  // the stage's count is per run
   }
+  // A run depends on its seed alone, not on the runs before it: the last seed, run first in a
+  // session of its own, goes the same way (nothing of a run, the base's ramp included, is left
+  // to the next).
+  auto alone = std::make_unique<SimSession>();
+  ASSERT_TRUE(alone->init(config));
+  SimRunResult alone_run;
+  auto last = test::shipped_scenario("paper", runs.size());
+  ASSERT_TRUE(last);
+  ASSERT_TRUE(alone->run(last.value(), runs.size(), 0, alone_run));
+  cuts += alone->firmware().plan_stage().deadline_cuts();
   // The figures repeat only where no decision followed the clock: a cycle late past its
   // deadline, a stage skipped for want of time, or a search cut by the deadline before its 30
   // trials (a sanitizer's build, or a loaded machine, runs slower).
@@ -764,12 +774,15 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   EXPECT_EQ(s.collisions, 0u);
   // Through the CANopen base (the default link): the loop's pose is the master's odometry, kept
   // on the map by the localiser.
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.516444444444446);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.693814804691661);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.7261650953371905);
-  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6977463362035925);
-  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1743498959052117);
-  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.44958906045201735);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.52622222222222);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.7613032212078301);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.7969560599153753);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6526684780078509);
+  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1848526434333602);
+  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.44994982039133374);
+  EXPECT_EQ(alone_run.cycles, runs.back().cycles);
+  EXPECT_EQ(alone_run.metrics.steps_to_goal, runs.back().metrics.steps_to_goal);
+  EXPECT_EQ(alone_run.metrics.min_person_distance_m, runs.back().metrics.min_person_distance_m);
 }
 
 }  // namespace
