@@ -262,6 +262,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "see update_distance_m");
   v.f64("localisation.sigma_hit_m", c.localisation.sigma_hit_m, 0.01, 2.0,
         "the likelihood field's spread of a beam's end round the nearest wall");
+  choice(v, "localisation.drive_model", c.localisation.drive_model,
+         "the odometry motion model: omni, a holonomic base that steps sideways without turning "
+         "(the HSR's); differential, a base that goes only where it heads");
   v.f64("localisation.odometry_alpha1", c.localisation.odometry_alpha[0], 0.0, 10.0,
         "odometry motion model: turn noise from turning");
   v.f64("localisation.odometry_alpha2", c.localisation.odometry_alpha[1], 0.0, 10.0,
@@ -270,6 +273,8 @@ void visit_config(Config& c, ConfigVisitor& v) {
         "distance noise from driving");
   v.f64("localisation.odometry_alpha4", c.localisation.odometry_alpha[3], 0.0, 10.0,
         "distance noise from turning");
+  v.f64("localisation.odometry_alpha5", c.localisation.odometry_alpha[4], 0.0, 10.0,
+        "omni: noise across the step from driving");
   v.f64("localisation.uncertain_std_m", c.localisation.uncertain_std_m, 0.01, 10.0,
         "a position standard deviation above this is uncertain");
   v.f64("localisation.lost_std_m", c.localisation.lost_std_m, 0.02, 100.0,

@@ -25,7 +25,9 @@ hal::Status LocaliseStage::configure(const LocalisationConfig& c,
   l.update_distance_m = c.update_distance_m;
   l.update_angle_rad = c.update_angle_rad;
   l.beam.sigma_hit_m = c.sigma_hit_m;
-  l.motion = {c.odometry_alpha[0], c.odometry_alpha[1], c.odometry_alpha[2], c.odometry_alpha[3]};
+  l.motion = {c.odometry_alpha[0], c.odometry_alpha[1], c.odometry_alpha[2], c.odometry_alpha[3],
+              c.odometry_alpha[4]};
+  l.drive = c.drive_model;
   l.uncertain_std_m = c.uncertain_std_m;
   l.lost_std_m = c.lost_std_m;
   l.localised_match = c.localised_match;

@@ -59,9 +59,9 @@ hal::Status MonteCarloLocaliser::configure(const LocaliserConfig& c) {
       c.match_distance_m > 0.0 && c.lost_match >= 0.0 && c.lost_match <= c.localised_match &&
       c.localised_match <= 1.0 && c.unmatched_random_share >= 0.0 &&
       c.unmatched_random_share <= 1.0 && c.motion.alpha1 >= 0.0 && c.motion.alpha2 >= 0.0 &&
-      c.motion.alpha3 >= 0.0 && c.motion.alpha4 >= 0.0 && c.confirm_turn_rad >= 0.0 &&
-      c.confirm_drift_m > 0.0 && c.confirm_drift_rad > 0.0 && c.search_timeout_s > 0.0 &&
-      c.restart_turn_rad >= 0.0 && c.search_likelihood_scale > 0.0 &&
+      c.motion.alpha3 >= 0.0 && c.motion.alpha4 >= 0.0 && c.motion.alpha5 >= 0.0 &&
+      c.confirm_turn_rad >= 0.0 && c.confirm_drift_m > 0.0 && c.confirm_drift_rad > 0.0 &&
+      c.search_timeout_s > 0.0 && c.restart_turn_rad >= 0.0 && c.search_likelihood_scale > 0.0 &&
       c.search_likelihood_scale <= 1.0;
   if (!positive) {
     return hal::Error::make(hal::ErrorCode::kInvalidArgument,
@@ -182,10 +182,14 @@ bool MonteCarloLocaliser::update(const PlanarPose& odometry, hal::TimeNs now_ns,
 
 void MonteCarloLocaliser::move(const PlanarPose& odometry, bool stationary) {
   const OdometryStep step = OdometryStep::between(odometry_at_update_, odometry);
+  const bool omni = config_.drive == DriveModel::kOmnidirectional;
   const StepVariances v = step_variances(step, config_.motion);
+  const OmniStepVariances omni_v = omni_step_variances(step, config_.motion);
   for (std::uint32_t k = 0; k < count_; ++k) {
     Particle& p = particles_[k];
-    PlanarPose moved = sample_motion({p.x_m, p.y_m, p.yaw_rad}, step, v, random_);
+    const PlanarPose from{p.x_m, p.y_m, p.yaw_rad};
+    PlanarPose moved = omni ? sample_omni_motion(from, step, omni_v, random_)
+                            : sample_motion(from, step, v, random_);
     if (stationary) {
       moved.x_m += config_.stationary_jitter_m * random_.normal();
       moved.y_m += config_.stationary_jitter_m * random_.normal();

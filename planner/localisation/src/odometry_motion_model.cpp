@@ -46,4 +46,23 @@ PlanarPose sample_motion(const PlanarPose& pose, const OdometryStep& step,
   return noisy.applied_to(pose);
 }
 
+OmniStepVariances omni_step_variances(const OdometryStep& step, const MotionNoise& noise) {
+  const double turn = wrap_angle(step.rot1_rad + step.rot2_rad), t = step.trans_m;
+  const double from_turn = noise.alpha4 * turn * turn;
+  return {noise.alpha3 * t * t + from_turn, noise.alpha5 * t * t + from_turn,
+          noise.alpha1 * turn * turn + noise.alpha2 * t * t};
+}
+
+PlanarPose sample_omni_motion(const PlanarPose& pose, const OdometryStep& step,
+                              const OmniStepVariances& variances, hal::Random& random) {
+  const double along = step.trans_m - std::sqrt(variances.along) * random.normal();
+  const double across = std::sqrt(variances.across) * random.normal();
+  const double turn =
+      wrap_angle(step.rot1_rad + step.rot2_rad) - std::sqrt(variances.turn) * random.normal();
+  const double direction = pose.yaw_rad + step.rot1_rad;
+  const double c = std::cos(direction), s = std::sin(direction);
+  return {pose.x_m + along * c - across * s, pose.y_m + along * s + across * c,
+          wrap_angle(pose.yaw_rad + turn)};
+}
+
 }  // namespace socnav::planner

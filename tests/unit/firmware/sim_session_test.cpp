@@ -774,12 +774,12 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   EXPECT_EQ(s.collisions, 0u);
   // Through the CANopen base (the default link): the loop's pose is the master's odometry, kept
   // on the map by the localiser.
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.52622222222222);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.7613032212078301);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.7969560599153753);
-  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.6526684780078509);
-  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1848526434333602);
-  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.44994982039133374);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.369777777777781);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.7505226309538024);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.925119033237197);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.7129190863564694);
+  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1611718327983009);
+  EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.46700744195973115);
   EXPECT_EQ(alone_run.cycles, runs.back().cycles);
   EXPECT_EQ(alone_run.metrics.steps_to_goal, runs.back().metrics.steps_to_goal);
   EXPECT_EQ(alone_run.metrics.min_person_distance_m, runs.back().metrics.min_person_distance_m);

@@ -230,6 +230,50 @@ TEST_F(Localiser, FindsItselfAgainAfterAKidnapping) {
   EXPECT_EQ(mcl_->health(), LocaliserHealth::kLocalised);
 }
 
+// The base gives way as an omnidirectional base does: steps of 10 cm straight to its left and
+// back, facing the same way throughout, its odometry 3 % long. Returns the updates that were not
+// localised; `worst_m` is the largest error. The omnidirectional model stays localised and
+// close; the differential model, to which each step is two quarter turns, spreads the cloud by
+// decimetres at a step, and in this room, whose walls pull it back, strays 18 cm.
+int side_step_updates_not_localised(MonteCarloLocaliser& mcl, const ObstacleMap& map,
+                                    hal::LidarScan& scan, double& worst_m) {
+  Drive drive;
+  drive.truth = {2.5, 2.0, 0.3};
+  mcl.reseed(21);
+  mcl.set_pose(drive.truth, 0.02, 0.01, drive.odometry);
+  int not_localised = 0;
+  worst_m = 0.0;
+  for (int c = 0; c < 160; ++c) {
+    const double side = (c / 10) % 2 == 0 ? 0.1 : -0.1;  // ten steps left, ten back
+    const double left = drive.truth.yaw_rad + 0.5 * std::numbers::pi;
+    drive.truth.x_m += side * std::cos(left);
+    drive.truth.y_m += side * std::sin(left);
+    const double odometry_left = drive.odometry.yaw_rad + 0.5 * std::numbers::pi;
+    drive.odometry.x_m += 1.03 * side * std::cos(odometry_left);
+    drive.odometry.y_m += 1.03 * side * std::sin(odometry_left);
+    drive.now_ns += hal::ms_to_ns(100);
+    cast_scan(map, drive.lidar(), 0.01, drive.scan_noise, scan);
+    if (!mcl.update(drive.odometry, drive.now_ns, scan, true, drive.mount)) continue;
+    if (mcl.health() != LocaliserHealth::kLocalised) ++not_localised;
+    worst_m = std::max(worst_m, position_error_m(Drive::now(mcl, drive.odometry), drive.truth));
+  }
+  return not_localised;
+}
+
+TEST_F(Localiser, AnOmnidirectionalBaseStaysLocalisedSteppingSideways) {
+  LocaliserConfig c;
+  c.motion = {0.05, 0.05, 0.05, 0.05, 0.05};  // the firmware's
+  ASSERT_TRUE(mcl_->configure(c));
+  double omni_worst_m = 0.0;
+  EXPECT_EQ(side_step_updates_not_localised(*mcl_, *map_, *scan_, omni_worst_m), 0);
+  EXPECT_LT(omni_worst_m, 0.06);
+  c.drive = DriveModel::kDifferential;
+  ASSERT_TRUE(mcl_->configure(c));
+  double differential_worst_m = 0.0;
+  (void)side_step_updates_not_localised(*mcl_, *map_, *scan_, differential_worst_m);
+  EXPECT_GT(differential_worst_m, 0.12);  // 18 cm here, against under 4
+}
+
 TEST_F(Localiser, GlobalLocalisationTrustsAPlaceOnlyAfterATurnOnTheSpot) {
   Drive drive = start_search(13);
   EXPECT_EQ(mcl_->health(), LocaliserHealth::kLost);

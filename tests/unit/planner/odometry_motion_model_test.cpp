@@ -69,5 +69,56 @@ TEST(OdometryMotionModel, TheSamplesMomentsAreTheClosedFormsOfTable5_6) {
   EXPECT_NEAR(sum_x / kSamples, expected_x, 0.01);
 }
 
+// On the omnidirectional model a step keeps its direction in the particle's own frame, and the
+// samples' spread along the step, across it and of the turn are the model's variances.
+TEST(OdometryMotionModel, TheOmniSamplesSpreadAlongAcrossAndInTurnAsTheirVariances) {
+  const MotionNoise noise{0.05, 0.02, 0.03, 0.01, 0.04};
+  const PlanarPose from{1.0, -2.0, 0.5};
+  const OdometryStep step{1.2, 0.4, -1.0};  // a slant step to the left with a turn of 0.2 rad
+  const OmniStepVariances v = omni_step_variances(step, noise);
+  EXPECT_NEAR(v.along, 0.03 * 0.16 + 0.01 * 0.04, 1e-12);
+  EXPECT_NEAR(v.across, 0.04 * 0.16 + 0.01 * 0.04, 1e-12);
+  EXPECT_NEAR(v.turn, 0.05 * 0.04 + 0.02 * 0.16, 1e-12);
+  hal::Random random(5);
+  const PlanarPose exact = sample_omni_motion(from, step, OmniStepVariances{}, random);
+  const PlanarPose expected = step.applied_to(from);
+  EXPECT_NEAR(exact.x_m, expected.x_m, 1e-12);
+  EXPECT_NEAR(exact.y_m, expected.y_m, 1e-12);
+  EXPECT_NEAR(exact.yaw_rad, expected.yaw_rad, 1e-12);
+  constexpr int kSamples = 40000;
+  const double direction = from.yaw_rad + step.rot1_rad;
+  const double c = std::cos(direction), s = std::sin(direction);
+  double sum[3] = {}, sum2[3] = {};
+  for (int n = 0; n < kSamples; ++n) {
+    const PlanarPose p = sample_omni_motion(from, step, v, random);
+    const double dx = p.x_m - from.x_m, dy = p.y_m - from.y_m;
+    const double values[3] = {c * dx + s * dy, -s * dx + c * dy,
+                              wrap_angle(p.yaw_rad - from.yaw_rad)};
+    for (int k = 0; k < 3; ++k) sum[k] += values[k], sum2[k] += values[k] * values[k];
+  }
+  const double means[3] = {step.trans_m, 0.0, 0.2};
+  const double variances[3] = {v.along, v.across, v.turn};
+  for (int k = 0; k < 3; ++k) {
+    const double mean = sum[k] / kSamples, var = sum2[k] / kSamples - mean * mean;
+    EXPECT_NEAR(mean, means[k], 4.0 * std::sqrt(variances[k] / kSamples)) << k;
+    EXPECT_NEAR(var, variances[k], 4.0 * variances[k] * std::sqrt(2.0 / kSamples)) << k;
+  }
+}
+
+// A 10 cm step sideways, as an omnidirectional base gives way: to the differential model it is
+// two quarter turns, and its turn terms spread the particles by decimetres; the omnidirectional
+// model spreads them by the step's own few centimetres.
+TEST(OdometryMotionModel, ASideStepSpreadsAnOmniBaseByCentimetresNotDecimetres) {
+  const MotionNoise noise{0.05, 0.05, 0.05, 0.05, 0.05};
+  const PlanarPose from{0.0, 0.0, 0.0};
+  const OdometryStep step = OdometryStep::between(from, {0.0, 0.1, 0.0});
+  const StepVariances differential = step_variances(step, noise);
+  const OmniStepVariances omni = omni_step_variances(step, noise);
+  EXPECT_GT(std::sqrt(differential.trans), 0.3);
+  EXPECT_LT(std::sqrt(omni.along), 0.03);
+  EXPECT_LT(std::sqrt(omni.across), 0.03);
+  EXPECT_LT(std::sqrt(omni.turn), 0.03);
+}
+
 }  // namespace
 }  // namespace socnav::planner

@@ -207,9 +207,12 @@ struct LocalisationConfig {
   double update_distance_m = 0.1;
   double update_angle_rad = 0.1;
   double sigma_hit_m = 0.2;
-  // The odometry motion model's noise (alpha1-alpha4): a calibrated base's. AMCL's defaults
-  // (0.2 each) suit any base; on the simulated HSR they double the estimate's largest error.
-  double odometry_alpha[4] = {0.05, 0.05, 0.05, 0.05};
+  // The odometry motion model: the HSR's omnidirectional base, or a differential drive.
+  planner::DriveModel drive_model = planner::DriveModel::kOmnidirectional;
+  // Its noise (alpha1-alpha5, alpha5 the omnidirectional model's across the step): a calibrated
+  // base's. AMCL's defaults (0.2 each) suit any base; on the simulated HSR they double the
+  // estimate's largest error.
+  double odometry_alpha[5] = {0.05, 0.05, 0.05, 0.05, 0.05};
   double uncertain_std_m = 0.25;
   double lost_std_m = 1.0;
   double localised_match = 0.8;

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "socnav/perception/awareness.hpp"
+#include "socnav/planner/odometry_motion_model.hpp"
 
 namespace socnav::firmware {
 
@@ -76,6 +77,11 @@ struct ChoiceNames<PeopleFinderKind> {
 template <>
 struct ChoiceNames<perception::AwarenessMode> {
   static constexpr std::array<std::string_view, 2> names = {"latched", "decaying"};
+};
+
+template <>
+struct ChoiceNames<planner::DriveModel> {
+  static constexpr std::array<std::string_view, 2> names = {"differential", "omni"};
 };
 
 template <typename E>

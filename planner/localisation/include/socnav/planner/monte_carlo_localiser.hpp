@@ -41,6 +41,7 @@ struct LocaliserConfig {
   double bin_xy_m = 0.5;        // KLD bins
   double bin_yaw_rad = 0.1745;  // 10 degrees
   MotionNoise motion;
+  DriveModel drive = DriveModel::kOmnidirectional;  // the HSR's base steps sideways
   BeamModel beam;
   std::uint32_t beams = 60;        // beams weighed per update
   double update_distance_m = 0.1;  // moved this far, or turned this much, before an update
