@@ -183,8 +183,14 @@ if(NOT CMAKE_CROSSCOMPILING)
               -DSCRIPT=${PROJECT_SOURCE_DIR}/firmware/tools/trace_metrics.py
               -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/socnav_sim_trace
               -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_socnav_sim_trace.cmake)
+    # The oracle's search on hand-made traces whose answers are known.
+    add_test(NAME trace_oracle_on_hand_made_traces
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/programs/check_trace_oracle.py
+              ${PROJECT_SOURCE_DIR}/firmware/tools/trace_oracle.py
+              ${CMAKE_CURRENT_BINARY_DIR}/trace_oracle)
   else()
-    message(WARNING "no Python 3: the trace's recomputation check (trace_metrics.py) is not run")
+    message(WARNING "no Python 3: the trace scripts' checks (trace_metrics.py, trace_oracle.py) "
+                    "are not run")
   endif()
   add_test(NAME socnav_sim_map
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:socnav_sim> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

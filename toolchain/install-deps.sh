@@ -28,7 +28,7 @@ host_packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev opencv-data libopenni2-dev
   opencv-doc facedetect
-  python3
+  python3 python3-yaml
 )
 
 if [ "$want_cross" -eq 1 ]; then
