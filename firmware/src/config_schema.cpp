@@ -218,6 +218,9 @@ void visit_config(Config& c, ConfigVisitor& v) {
          "latched: aware for good once reached; decaying: forgets while the person looks away");
   v.f64("perception.awareness.decay_per_s", c.perception.awareness_decay_per_s, 0.0, 10.0,
         "decaying mode: how fast the integral falls while the person looks away");
+  v.f64("perception.awareness.identity_doubt_m", c.perception.awareness_identity_doubt_m, 0.0, 5.0,
+        "two tracks this near may swap their people: each keeps only the awareness both had (0: "
+        "never)");
   choice(v, "perception.camera_people", c.perception.camera_people,
          "detector: people from a detector behind the HAL (in simulation, the camera model's list "
          "with each one's true eye contact); vision: the persons and gaze stages on the camera's "

@@ -151,6 +151,7 @@ hal::Status Firmware::init(const Config& config) {
   awareness.epsilon_s = config.perception.awareness_epsilon_s;
   awareness.mode = config.perception.awareness_mode;
   awareness.decay_per_s = config.perception.awareness_decay_per_s;
+  awareness.identity_doubt_m = config.perception.awareness_identity_doubt_m;
   awareness_.configure(awareness, hal::ns_to_s(hal::us_to_ns(config.loop.period_us)));
   awareness_.set_planned(config.planner.awareness);
   if (config.planner.social) {

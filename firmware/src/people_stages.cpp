@@ -48,6 +48,10 @@ void AwarenessStage::run(const CycleContext&) {
   const perception::FusionResult& fused = track_.fused();
   for (const perception::Track& t : people_.tracker().tracks()) {
     perception::GazeSample s{t.id, -1.0};
+    if (t.confirmed) {
+      s.x_m = t.state(0);
+      s.y_m = t.state(1);
+    }
     if (camera.valid && t.updated && t.detection >= 0 &&
         static_cast<std::size_t>(t.detection) < fused.people.size()) {
       const int c = fused.camera_of[static_cast<std::size_t>(t.detection)];

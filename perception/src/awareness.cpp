@@ -1,6 +1,7 @@
 #include "socnav/perception/awareness.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace socnav::perception {
 
@@ -23,6 +24,7 @@ void AwarenessIntegrator::update(std::span<const GazeSample> samples, double dt_
       people_.swap_remove(i);
     }
   }
+  doubt_close_pairs(samples);
   for (const GazeSample& s : samples) {
     int index = index_of(s.track_id);
     if (index < 0) {
@@ -39,6 +41,28 @@ void AwarenessIntegrator::update(std::span<const GazeSample> samples, double dt_
     if (config_.mode == AwarenessMode::kDecaying) next -= config_.decay_per_s * (1.0 - p) * dt_s;
     person->integral_s = std::max(0.0, next);
     if (person->integral_s > config_.epsilon_s) person->latched = true;
+  }
+}
+
+void AwarenessIntegrator::doubt_close_pairs(std::span<const GazeSample> samples) {
+  const double reach = config_.identity_doubt_m;
+  if (!(reach > 0.0)) return;
+  for (std::size_t a = 0; a < samples.size(); ++a) {
+    for (std::size_t b = a + 1; b < samples.size(); ++b) {
+      const GazeSample& sa = samples[a];
+      const GazeSample& sb = samples[b];
+      // NaN (not placed) fails the comparison: never doubted.
+      if (!(std::hypot(sa.x_m - sb.x_m, sa.y_m - sb.y_m) < reach)) continue;
+      const int ia = index_of(sa.track_id), ib = index_of(sb.track_id);
+      if (ia < 0 || ib < 0) continue;  // a new track has no awareness to pass on
+      Person& pa = people_[static_cast<std::size_t>(ia)];
+      Person& pb = people_[static_cast<std::size_t>(ib)];
+      const double least = std::min(pa.integral_s, pb.integral_s);
+      const bool both = pa.latched && pb.latched;
+      if (pa.integral_s != pb.integral_s || pa.latched != pb.latched) ++doubts_;
+      pa.integral_s = pb.integral_s = least;
+      pa.latched = pb.latched = both;
+    }
   }
 }
 

@@ -774,11 +774,11 @@ TEST(SimSession, ACappedBatchHasExactFigures) {
   EXPECT_EQ(s.collisions, 0u);
   // Through the CANopen base (the default link): the loop's pose is the master's odometry, kept
   // on the map by the localiser.
-  EXPECT_DOUBLE_EQ(s.steps_mean, 19.369777777777781);
-  EXPECT_DOUBLE_EQ(s.steps_std, 1.7505226309538024);
-  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.925119033237197);
-  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.7129190863564694);
-  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1611718327983009);
+  EXPECT_DOUBLE_EQ(s.steps_mean, 19.330666666666669);
+  EXPECT_DOUBLE_EQ(s.steps_std, 1.6830279590996207);
+  EXPECT_DOUBLE_EQ(s.wait_distance_aware_mean_m, 1.8741265049563278);
+  EXPECT_DOUBLE_EQ(s.wait_distance_non_aware_mean_m, 2.7122897118335336);
+  EXPECT_DOUBLE_EQ(s.closest_unaware_approach_mean_m, 4.1554044169521003);
   EXPECT_DOUBLE_EQ(s.min_person_distance_m, 0.46700744195973115);
   EXPECT_EQ(alone_run.cycles, runs.back().cycles);
   EXPECT_EQ(alone_run.metrics.steps_to_goal, runs.back().metrics.steps_to_goal);

@@ -48,6 +48,43 @@ TEST(Awareness, LatchedStaysAwareDecayingForgets) {
   EXPECT_NEAR(decays.integral_s(1), 4.0, 1e-9);
 }
 
+// Track 1 is an aware person's (6 s of eye contact), track 2 an unaware one's. Walking apart they
+// keep their own G; once they pass within identity_doubt_m the tracks may have swapped, and each
+// keeps only what both had: neither is aware until eye contact makes them so again. Far apart,
+// or with the test off, nothing passes between them.
+TEST(Awareness, TwoTracksThatPassCloseKeepOnlyTheAwarenessBothHad) {
+  const auto walk = [](AwarenessIntegrator& a, double gap_m) {
+    for (int cycle = 0; cycle < 60; ++cycle) {
+      a.update(std::vector<GazeSample>{{1, 1.0, 0.0, 0.0}, {2, 0.0, 3.0, 0.0}}, 0.1);
+    }
+    a.update(std::vector<GazeSample>{{1, -1.0, 0.0, 0.0}, {2, -1.0, gap_m, 0.0}}, 0.1);
+  };
+  AwarenessIntegrator crossed;
+  walk(crossed, 0.3);
+  EXPECT_EQ(crossed.awareness(1), -1);
+  EXPECT_EQ(crossed.awareness(2), -1);
+  EXPECT_EQ(crossed.integral_s(1), 0.0);
+  EXPECT_EQ(crossed.doubts(), 1u);
+  // Looked at again for epsilon, the one who looks is aware again.
+  for (int cycle = 0; cycle < 51; ++cycle)
+    crossed.update(std::vector<GazeSample>{{1, 1.0, 0.0, 0.0}, {2, 0.0, 3.0, 0.0}}, 0.1);
+  EXPECT_EQ(crossed.awareness(1), 1);
+  AwarenessIntegrator apart;
+  walk(apart, 0.7);
+  EXPECT_EQ(apart.awareness(1), 1);
+  EXPECT_EQ(apart.awareness(2), -1);
+  AwarenessConfig off;
+  off.identity_doubt_m = 0.0;
+  AwarenessIntegrator trusting(off);
+  walk(trusting, 0.3);
+  EXPECT_EQ(trusting.awareness(1), 1);
+  // Not placed (a tentative track): never doubted.
+  AwarenessIntegrator unplaced;
+  for (int cycle = 0; cycle < 60; ++cycle) unplaced.update(std::vector<GazeSample>{{1, 1.0}}, 0.1);
+  unplaced.update(std::vector<GazeSample>{{1, -1.0}, {2, -1.0}}, 0.1);
+  EXPECT_EQ(unplaced.awareness(1), 1);
+}
+
 TEST(Awareness, AnEndedTrackIsForgottenAndAnUnknownIdIsNotAware) {
   AwarenessIntegrator a;
   for (int cycle = 0; cycle < 60; ++cycle) a.update(std::vector<GazeSample>{{5, 1.0}}, 0.1);

@@ -123,6 +123,9 @@ struct PerceptionConfig {
   // the integral falls back while the person looks away.
   perception::AwarenessMode awareness_mode = perception::AwarenessMode::kLatched;
   double awareness_decay_per_s = 1.0;
+  // Two confirmed tracks this near may swap their people: each keeps only the awareness both had
+  // (perception::AwarenessConfig::identity_doubt_m; 0: never).
+  double awareness_identity_doubt_m = 0.6;
   // detector: the people a detector behind the HAL delivers (in simulation, the camera model's
   // list with the truth of each one's eye contact); vision: the persons and gaze stages on the
   // camera's own frames.

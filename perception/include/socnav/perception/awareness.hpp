@@ -8,7 +8,14 @@
 // looks away (at `decay_per_s` times the share of the time not looking), so G returns to -1.
 // A person the camera does not see this cycle keeps their integral: out of view is not looking
 // away. Keyed by track id; tracks that end are forgotten; fixed capacity.
+// Awareness belongs to a person, but is kept by track: where two people pass within
+// `identity_doubt_m` of each other their tracks may swap, and an aware person's G would pass to
+// one who never looked (paper, seed 138: an unaware walker crossed an aware one 0.3 m off, took
+// over their track's G, and the robot drove past them at 0.4 m). There each of the two keeps only
+// the awareness both had: the smaller integral, latched only if both were. Two who walk together
+// that near are both taken as unaware while they do: the safe side.
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "socnav/hal/static_vector.hpp"
@@ -21,13 +28,17 @@ struct AwarenessConfig {
   double epsilon_s = 5.0;
   AwarenessMode mode = AwarenessMode::kLatched;
   double decay_per_s = 1.0;
+  double identity_doubt_m = 0.6;  // 0: never doubted
 };
 
-// One tracked person this cycle: their id, and p_gaze when the camera saw them (negative: not
-// seen).
+// One tracked person this cycle: their id, p_gaze when the camera saw them (negative: not
+// seen), and where a confirmed track is (NaN: not placed, never doubted; a tentative track is no
+// one yet).
 struct GazeSample {
   std::uint32_t track_id = 0;
   double p_gaze = -1.0;
+  double x_m = std::numeric_limits<double>::quiet_NaN();
+  double y_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 class AwarenessIntegrator {
@@ -43,6 +54,8 @@ class AwarenessIntegrator {
   double integral_s(std::uint32_t track_id) const;
   const AwarenessConfig& config() const { return config_; }
   std::uint64_t overflows() const { return overflows_; }
+  // Pairs of tracks that came within identity_doubt_m and so shared their awareness.
+  std::uint64_t doubts() const { return doubts_; }
 
  private:
   struct Person {
@@ -51,10 +64,12 @@ class AwarenessIntegrator {
     bool latched = false;
   };
   int index_of(std::uint32_t track_id) const;  // -1: not known
+  void doubt_close_pairs(std::span<const GazeSample> samples);
 
   AwarenessConfig config_;
   hal::StaticVector<Person, kMaxPeople> people_;
   std::uint64_t overflows_ = 0;
+  std::uint64_t doubts_ = 0;
 };
 
 }  // namespace socnav::perception
