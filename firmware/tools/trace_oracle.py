@@ -33,7 +33,6 @@ MAX_SPEED_MPS = 0.22  # hal/include/socnav/hal/hsr.hpp
 ROBOT_RADIUS_M = 0.215
 CONTACT_M = 0.435  # the robot's radius and a person's body (hal/sim: SimPerson::kBodyRadiusM)
 GOAL_TOLERANCE_M = 0.375
-TRACE_STEP_S = 0.1
 
 
 class Unscorable(Exception):
@@ -166,8 +165,14 @@ def read_runs(path, planner):
                     continue
                 r = runs.setdefault(key, {"seed": c.get("seed"), "t": [], "people": [],
                                           "contacts": 0, "arrival_s": None})
-                if r["t"] and t <= r["t"][-1]:
+                last = r["t"][-1] if r["t"] else 0.0
+                if r["t"] and t <= last:
                     raise Unscorable(f"{path}:{n}: run {key[1]} goes back in time")
+                # Each search step checks the people recorded within it: a gap longer than a
+                # step (a missing cycle, the run's start cut off) would leave them unchecked.
+                if t - last > STEP_S + 1e-9:
+                    raise Unscorable(f"{path}:{n}: run {key[1]} has no cycle for {t - last:.2f} s "
+                                     f"(at most {STEP_S} s between cycles)")
                 r["t"].append(t)
                 r["people"].append(people)
                 r["contacts"] += contacts
@@ -240,8 +245,6 @@ def main():
         feasible = clean = 0
         arrivals = []
         for (planner, run), r in runs.items():
-            if abs(r["t"][0] - TRACE_STEP_S) > 1e-6:
-                raise Unscorable(f"run {run} does not start at its first cycle")
             arrival = oracle_arrival(grid, free, scenario, r, a.margin_m)
             feasible += arrival is not None
             clean += r["contacts"] == 0 and r["arrival_s"] is not None

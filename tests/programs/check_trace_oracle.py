@@ -82,6 +82,14 @@ def main():
         f.write('{"run": 0, "t_s": 60.1, "peo')
     rc, out, err = oracle(script, trace, scenario)
     check(rc == 2 and "not a trace cycle" in err, f"cut-off line: {rc} {err}")
+    # A run whose first second is missing: the people then were never seen, so not scored.
+    write_trace(trace, lambda t: [])
+    with open(trace) as f:
+        lines = f.readlines()
+    with open(trace, "w") as f:
+        f.writelines(lines[10:])
+    rc, out, err = oracle(script, trace, scenario)
+    check(rc == 2 and "has no cycle" in err, f"missing cycles: {rc} {err}")
     write_trace(trace, lambda t: [])
     with open(scenario, "w") as f:
         f.write("name: m\nmap: {file: depot.yaml}\nstart: [0, 0]\ngoal: [1, 1]\n")
